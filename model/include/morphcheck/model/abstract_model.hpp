@@ -1,0 +1,128 @@
+#pragma once
+// The abstract model of model.md §3: organism faces, free robots as a
+// multiset (counter abstraction), IR messages in flight and the grid, with
+// every nondeterministic choice a transition. The rules themselves come from
+// the protocol core (newcomer.hpp, recruiter.hpp, strategy.hpp).
+
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "morphcheck/model/instance.hpp"
+#include "morphcheck/model/label.hpp"
+#include "morphcheck/model/site_state.hpp"
+#include "morphcheck/model/state_codec.hpp"
+#include "morphcheck/model/strategy.hpp"
+#include "morphcheck/organisms/grid.hpp"
+
+namespace morphcheck::model {
+
+inline constexpr int kMaxSites = 64;
+
+/// An instance the model cannot represent (too large, bad parameters).
+class ModelError : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A face that some robot may open: the candidate sites are computed from
+/// the protocol core, so a buggy protocol may open faces the target lacks.
+struct Site {
+  NodeId recruiter = organisms::kNoNode;
+  Side side = Side::Back;
+  NodeId child = organisms::kNoNode;   // the target node docking here; kNoNode: off-target
+  organisms::SiteGeometry geometry;
+};
+
+/// A state with its fields unpacked for reading.
+struct Decoded {
+  StateWords words{};
+  std::array<std::uint8_t, kMaxSites> site_code{};
+  std::array<std::uint16_t, kMaxFreeRobots> free_code{};  // sorted, largest first; 0 = empty slot
+  std::uint32_t out_of_sync = 0;  // single entry, bus-loss: robots that missed a MSG-NewRobotAttached
+};
+
+/// Receives the successors of a state.
+class SuccessorSink {
+ public:
+  virtual ~SuccessorSink() = default;
+  virtual void operator()(const std::uint64_t* words, Label label) = 0;
+};
+
+/// Per-thread memo of the geometric open-site rule, keyed by occupied nodes.
+struct GeometryCache {
+  std::unordered_map<std::uint32_t, std::uint64_t> open_by_occupied;
+};
+
+class AbstractModel {
+ public:
+  explicit AbstractModel(Instance instance);
+
+  const Instance& instance() const { return instance_; }
+  const ProtocolDef& protocol() const { return instance_.protocol; }
+  const organisms::Layout& layout() const { return layout_; }
+  const std::vector<Site>& sites() const { return sites_; }
+  /// The site where target node `node` docks, or -1 if no robot ever opens it.
+  int site_of_node(NodeId node) const { return node_site_[node]; }
+  /// Multiple entries: the sequence robot `node` holds once informed.
+  const std::string& node_sequence(NodeId node) const { return node_sequence_[node]; }
+  /// Single entry: the ID robot `node` takes once informed.
+  NodeId node_identity(NodeId node) const { return node_identity_[node]; }
+  const SingleEntryPlan& plan() const { return plan_; }
+
+  int words() const { return codec_.words(); }
+  int bits_used() const { return codec_.bits_used(); }
+  void initial_state(std::uint64_t* out) const;
+  void decode(const std::uint64_t* words, Decoded& out) const;
+
+  const SiteState& site(const Decoded& d, int s) const { return site_book_[d.site_code[s]]; }
+  const FreeRobot& free_robot(std::uint16_t code) const { return free_book_[code]; }
+  int free_slots() const { return instance_.free_robots; }
+  /// Codebook lookups (throw std::logic_error for a record outside the book).
+  std::uint16_t free_code(const FreeRobot& f) const;
+  std::uint8_t site_code(const SiteState& s) const;
+  /// The site robot `recruiter` opens on `side`, or -1.
+  int find_site(NodeId recruiter, Side side) const;
+  /// Robots in the organism as the organism counts them (the seed included).
+  int organism_count(const Decoded& d) const;
+  /// Bit s set: site s is open by the grid rule, given the robots docked now.
+  std::uint64_t open_sites(const Decoded& d, GeometryCache& cache) const;
+  /// Target node d has a robot docked (its site filled with a real robot).
+  bool node_present(const Decoded& d, NodeId node) const;
+  /// Every target face filled and every robot informed.
+  bool complete(const Decoded& d) const;
+  /// A robot locked at a face the target does not have: the model stops there.
+  bool off_target(const Decoded& d) const;
+
+  /// Calls sink once per transition enabled in d.
+  void successors(const Decoded& d, GeometryCache& cache, SuccessorSink& sink) const;
+
+ private:
+  friend class SuccessorBuilder;
+  void build_sites();
+  void build_codebooks();
+
+  Instance instance_;
+  organisms::Layout layout_;
+  SingleEntryPlan plan_;
+  std::vector<Site> sites_;
+  std::vector<int> node_site_;
+  std::vector<std::string> node_sequence_;
+  std::vector<NodeId> node_identity_;
+  std::vector<std::vector<int>> faces_of_node_;   // multiple entries: sites a node opens when informed
+
+  std::vector<SiteState> site_book_;               // code -> site state
+  std::unordered_map<std::uint32_t, std::uint8_t> site_index_;
+  std::vector<FreeRobot> free_book_;               // code -> free robot; code 0 = empty slot
+  std::unordered_map<std::uint32_t, std::uint16_t> free_index_;
+
+  StateCodec codec_;
+  std::vector<Field> site_fields_;
+  std::vector<Field> free_fields_;
+  std::vector<Field> sync_fields_;                 // single entry, bus-loss only
+  std::uint16_t flocking_code_ = 0;
+};
+
+}  // namespace morphcheck::model

@@ -1,0 +1,39 @@
+#pragma once
+// Words for one transition: who acted, its state before and after, the event
+// and the messages, as a counterexample shows them (model.md §4).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "morphcheck/model/abstract_model.hpp"
+
+namespace morphcheck::model {
+
+struct MessageNote {
+  Message kind = Message::None;
+  std::string sender;
+  std::string receiver;
+  bool delivered = true;
+};
+
+struct StepNote {
+  bool by_free_robot = false;
+  std::uint16_t free_code_before = 0;  // the acting free robot's code
+  std::uint16_t free_code_after = 0;   // 0 when it joined the organism
+  NodeId node = organisms::kNoNode;    // the acting organism robot, or the node a free robot became
+  std::string before;
+  std::string after;
+  std::string event;
+  std::vector<MessageNote> messages;
+};
+
+/// "robot 2's back face"-style name of a site.
+std::string site_name(const AbstractModel& m, int s);
+/// The organism-mode state of a robot, as Fig. 4 names it.
+std::string organism_state(const AbstractModel& m, const Decoded& d, NodeId node);
+/// Describes `label` taken in `before`; `actor` is the concrete name the
+/// caller gives the acting free robot.
+StepNote describe_step(const AbstractModel& m, const Decoded& before, const Label& label, std::string_view actor);
+
+}  // namespace morphcheck::model

@@ -1,0 +1,22 @@
+#pragma once
+// One instance to check (model.md §3): a shape, a protocol, K free robots
+// and a fault model.
+
+#include "morphcheck/model/faults.hpp"
+#include "morphcheck/model/protocol.hpp"
+#include "morphcheck/organisms/grid.hpp"
+#include "morphcheck/organisms/tree.hpp"
+
+namespace morphcheck::model {
+
+inline constexpr int kMaxFreeRobots = 8;
+
+struct Instance {
+  organisms::Tree target;          // the shape to assemble
+  ProtocolDef protocol;
+  int free_robots = 1;             // K: free robots roaming at once, 1..kMaxFreeRobots
+  FaultSet faults;
+  organisms::GridOptions grid;
+};
+
+}  // namespace morphcheck::model

@@ -1,0 +1,50 @@
+#pragma once
+// The organism-level rules of the two recruitment strategies: which faces a
+// robot opens and what it hands a newly docked child (paper Algorithms 2, 4).
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "morphcheck/model/protocol.hpp"
+#include "morphcheck/organisms/node_lists.hpp"
+#include "morphcheck/organisms/tree.hpp"
+
+namespace morphcheck::model {
+
+using organisms::NodeId;
+using organisms::Side;
+
+// --- multiple entries -------------------------------------------------------
+
+/// The faces a robot holding `sequence` opens: one per branch.
+std::vector<Side> faces_to_open(std::string_view sequence);
+/// The sequence handed to the child docked on `side`: its branch with the
+/// first and last symbol removed.
+std::string handover(const ProtocolDef& def, std::string_view sequence, Side side);
+
+// --- single entry -----------------------------------------------------------
+
+/// What every robot stores: the two lists of paper §4.2. Robot IDs are the
+/// target's node ids.
+struct SingleEntryPlan {
+  std::vector<NodeId> sorted;                          // sortedNodeList
+  std::vector<organisms::Recruitment> recruitment;     // recruitmentNodeList
+  static SingleEntryPlan of(const organisms::Tree& tree);
+};
+
+/// Organism information a recruiter hands its new child.
+struct OrganismInfo {
+  int organism_index = 0;
+  int count = 0;        // robots in the organism, the child included
+};
+
+/// The faces robot `id` must open when it counts `count` robots in the
+/// organism (Algorithm 2, line 5): entry count - 1 of recruitmentNodeList.
+std::vector<Side> due_faces(const ProtocolDef& def, const SingleEntryPlan& plan, NodeId id, int count);
+/// The info a recruiter sends after the lock, its own count already raised.
+OrganismInfo info_for_child(int count_after_lock);
+/// The ID a newcomer takes from the info it received.
+NodeId id_from_info(const ProtocolDef& def, const SingleEntryPlan& plan, const OrganismInfo& info);
+
+}  // namespace morphcheck::model

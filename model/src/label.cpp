@@ -1,0 +1,23 @@
+#include "morphcheck/model/label.hpp"
+
+namespace morphcheck::model {
+
+std::uint64_t Label::pack() const {
+  return static_cast<std::uint64_t>(kind) | (std::uint64_t{site} << 8) | (std::uint64_t{actor} << 16) |
+         (std::uint64_t{delivered} << 32) | (std::uint64_t{lock_closed} << 33) | (std::uint64_t{phantom} << 34) |
+         (std::uint64_t{lost_link} << 40);
+}
+
+Label Label::unpack(std::uint64_t bits) {
+  Label l;
+  l.kind = static_cast<StepKind>(bits & 0xff);
+  l.site = static_cast<std::uint8_t>((bits >> 8) & 0xff);
+  l.actor = static_cast<std::uint16_t>((bits >> 16) & 0xffff);
+  l.delivered = ((bits >> 32) & 1) != 0;
+  l.lock_closed = ((bits >> 33) & 1) != 0;
+  l.phantom = ((bits >> 34) & 1) != 0;
+  l.lost_link = static_cast<std::uint8_t>((bits >> 40) & 0xff);
+  return l;
+}
+
+}  // namespace morphcheck::model

@@ -1,0 +1,23 @@
+#include "morphcheck/model/state_codec.hpp"
+
+#include <bit>
+#include <stdexcept>
+
+namespace morphcheck::model {
+
+Field StateCodec::add(std::uint64_t max_value) {
+  const int width = max_value == 0 ? 0 : static_cast<int>(std::bit_width(max_value));
+  // The last word's top bit belongs to the engine, so a word holds 63 bits.
+  if (next_bit_ + width > 63) {
+    ++words_;
+    next_bit_ = 0;
+  }
+  if (words_ > kMaxWords) throw std::length_error("state does not fit in the supported state vector size");
+  Field f{static_cast<std::uint8_t>(words_ - 1), static_cast<std::uint8_t>(next_bit_),
+          width == 0 ? 0 : (~std::uint64_t{0} >> (64 - width))};
+  next_bit_ += width;
+  bits_used_ += width;
+  return f;
+}
+
+}  // namespace morphcheck::model
