@@ -1,0 +1,37 @@
+#pragma once
+// How to run a search: limits, threads and progress, each with a visible
+// default (the Box2D `Def` habit).
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+
+#include "morphcheck/checker/transition_system.hpp"
+
+namespace morphcheck::checker {
+
+/// A snapshot of a running search, for progress lines.
+struct Progress {
+  std::uint64_t states = 0;       // distinct states stored
+  std::uint64_t transitions = 0;  // successors generated
+  std::uint64_t queue = 0;        // states waiting to be expanded
+  std::uint32_t depth = 0;        // BFS level being expanded
+  double seconds = 0;
+  std::size_t memory_bytes = 0;
+};
+
+struct CheckDef {
+  PropertyMask properties = ~PropertyMask{0};  // which properties to decide
+  std::uint64_t max_states = 0;                // 0: no limit; reaching it gives incomplete
+  std::size_t max_memory_bytes = 0;            // 0: no limit; counts the visited set and queues
+  double time_limit_seconds = 0;               // 0: no limit
+  int threads = 1;                             // 0: one per hardware thread
+  bool want_traces = true;                     // reconstruct counterexamples
+  std::function<void(const Progress&)> on_progress;  // called about once a second, if set
+  double progress_interval_seconds = 1.0;
+};
+
+inline CheckDef default_check_def() { return CheckDef{}; }
+
+}  // namespace morphcheck::checker

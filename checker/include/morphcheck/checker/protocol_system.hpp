@@ -1,0 +1,29 @@
+#pragma once
+// The abstract protocol model with its safety properties, as a
+// TransitionSystem the engines can explore.
+
+#include "morphcheck/checker/transition_system.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/properties/evaluate.hpp"
+
+namespace morphcheck::checker {
+
+class ProtocolSystem final : public TransitionSystem {
+ public:
+  explicit ProtocolSystem(const model::AbstractModel& model);
+
+  int words() const override { return model_.words(); }
+  void initial_state(std::uint64_t* out) const override { model_.initial_state(out); }
+  std::unique_ptr<Expander> make_expander() const override;
+  PropertyMask properties() const override { return properties::kAllSafety; }
+  PropertyMask deadlock_property() const override { return properties::bit(properties::PropertyId::NoDeadlock); }
+
+  const model::AbstractModel& model() const { return model_; }
+  const properties::Evaluator& evaluator() const { return evaluator_; }
+
+ private:
+  const model::AbstractModel& model_;
+  properties::Evaluator evaluator_;
+};
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,50 @@
+#pragma once
+// The visited set: exact (lossless) states in open-addressing tables split
+// into shards by hash, so that each shard can be filled by one thread with
+// no locks. A slot holds the state's words with the top bit of the last
+// word set as the "in use" marker.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace morphcheck::checker {
+
+class StateStore {
+ public:
+  static constexpr int kShardBits = 6;
+  static constexpr int kShards = 1 << kShardBits;
+
+  explicit StateStore(int words);
+
+  int words() const { return words_; }
+  static std::uint64_t hash(const std::uint64_t* state, int words);
+  static int shard_of(std::uint64_t hash) { return static_cast<int>(hash >> (64 - kShardBits)); }
+
+  /// Inserts into its shard; true if the state was new. Only one thread may
+  /// insert into a given shard at a time.
+  bool insert(int shard, std::uint64_t hash, const std::uint64_t* state);
+  /// Global slot index of a stored state, or -1.
+  std::int64_t find(const std::uint64_t* state) const;
+  /// Slots in all shards (what find's indices range over).
+  std::size_t total_slots() const;
+
+  std::size_t size() const;
+  std::size_t bytes() const;
+
+ private:
+  struct Shard {
+    std::vector<std::uint64_t> slots;  // capacity * words
+    std::size_t capacity = 0;
+    std::size_t count = 0;
+  };
+  std::size_t slot_of(const Shard& s, std::uint64_t hash) const;
+  void grow(Shard& s);
+  bool equal(const std::uint64_t* slot, const std::uint64_t* state) const;
+
+  int words_;
+  std::uint64_t marker_;
+  std::vector<Shard> shards_;
+};
+
+}  // namespace morphcheck::checker

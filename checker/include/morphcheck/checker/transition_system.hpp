@@ -1,0 +1,47 @@
+#pragma once
+// What an engine explores: fixed-size states of a few 64-bit words, an
+// initial state and a successor function, with properties as bit masks. The
+// engines know nothing else of any model.
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+namespace morphcheck::checker {
+
+using PropertyMask = std::uint32_t;
+
+/// Receives the successors of one state.
+class SuccessorVisitor {
+ public:
+  virtual ~SuccessorVisitor() = default;
+  /// `step_violations`: properties this very step violates.
+  virtual void operator()(const std::uint64_t* successor, std::uint64_t label, PropertyMask step_violations) = 0;
+};
+
+struct Expansion {
+  PropertyMask state_violations = 0;  // properties the expanded state violates
+  bool final = false;                 // the run may end here: no deadlock if nothing follows
+};
+
+/// Per-thread working memory of a system (caches, decoded buffers).
+class Expander {
+ public:
+  virtual ~Expander() = default;
+  virtual Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit) = 0;
+};
+
+class TransitionSystem {
+ public:
+  virtual ~TransitionSystem() = default;
+  /// Words per state; the top bit of the last word is always 0.
+  virtual int words() const = 0;
+  virtual void initial_state(std::uint64_t* out) const = 0;
+  virtual std::unique_ptr<Expander> make_expander() const = 0;
+  /// The properties this system can decide.
+  virtual PropertyMask properties() const = 0;
+  /// The property bit that stands for "no deadlock", or 0 if none.
+  virtual PropertyMask deadlock_property() const = 0;
+};
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,296 @@
+#include "morphcheck/checker/bfs.hpp"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "counterexample.hpp"
+#include "morphcheck/checker/state_store.hpp"
+
+namespace morphcheck::checker {
+
+std::string_view to_string(Verdict v) {
+  switch (v) {
+    case Verdict::Holds: return "holds";
+    case Verdict::Violated: return "violated";
+    case Verdict::Incomplete: return "incomplete";
+  }
+  return "?";
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr std::size_t kChunkStates = 512;
+constexpr int kMaxProperties = 32;
+
+/// The first violation of a property met in a chunk. Violations are ordered
+/// by the frontier position of the state and then by the order of its
+/// steps, which is the order a one-threaded search meets them in.
+struct Hit {
+  std::uint64_t key = ~std::uint64_t{0};  // frontier index * 2^20 + sub-order
+  std::uint64_t index = 0;
+  std::optional<std::uint64_t> step_label;
+  std::vector<std::uint64_t> step_successor;
+};
+
+struct ChunkOut {
+  std::vector<std::uint64_t> raw;          // successors in generation order
+  std::vector<std::uint64_t> raw_hash;
+  std::vector<std::uint64_t> by_shard;     // the same, grouped by shard
+  std::vector<std::uint64_t> by_shard_hash;
+  std::array<std::uint32_t, StateStore::kShards + 1> offsets{};
+  std::uint64_t transitions = 0;
+  std::array<Hit, kMaxProperties> hits;
+  PropertyMask hit_mask = 0;
+};
+
+class ChunkVisitor final : public SuccessorVisitor {
+ public:
+  ChunkVisitor(ChunkOut& out, int words, PropertyMask wanted) : out_(out), words_(words), wanted_(wanted) {}
+  void start(std::uint64_t index) { index_ = index; produced_ = 0; }
+  std::uint64_t produced() const { return produced_; }
+  void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask step_violations) override {
+    out_.raw.insert(out_.raw.end(), s, s + words_);
+    out_.raw_hash.push_back(StateStore::hash(s, words_));
+    ++produced_;
+    PropertyMask fresh = step_violations & wanted_;
+    while (fresh) {
+      const int p = std::countr_zero(fresh);
+      fresh &= fresh - 1;
+      const std::uint64_t key = (index_ << 20) | std::min<std::uint64_t>(produced_, (1u << 20) - 1);
+      Hit& h = out_.hits[static_cast<std::size_t>(p)];
+      if (key < h.key) {
+        h = Hit{key, index_, label, std::vector<std::uint64_t>(s, s + words_)};
+        out_.hit_mask |= PropertyMask{1} << p;
+      }
+    }
+  }
+
+ private:
+  ChunkOut& out_;
+  int words_;
+  PropertyMask wanted_;
+  std::uint64_t index_ = 0;
+  std::uint64_t produced_ = 0;
+};
+
+void group_by_shard(ChunkOut& c, int words) {
+  const auto w = static_cast<std::size_t>(words);
+  std::array<std::uint32_t, StateStore::kShards + 1> count{};
+  for (std::uint64_t h : c.raw_hash) ++count[static_cast<std::size_t>(StateStore::shard_of(h)) + 1];
+  for (int j = 0; j < StateStore::kShards; ++j) count[static_cast<std::size_t>(j) + 1] += count[static_cast<std::size_t>(j)];
+  c.offsets = count;
+  c.by_shard.resize(c.raw.size());
+  c.by_shard_hash.resize(c.raw_hash.size());
+  for (std::size_t i = 0; i < c.raw_hash.size(); ++i) {
+    const auto pos = count[static_cast<std::size_t>(StateStore::shard_of(c.raw_hash[i]))]++;
+    c.by_shard_hash[pos] = c.raw_hash[i];
+    std::copy(&c.raw[i * w], &c.raw[i * w] + w, &c.by_shard[pos * w]);
+  }
+  c.raw.clear();
+  c.raw_hash.clear();
+}
+
+template <class Work>
+void run_parallel(int threads, Work&& work) {
+  if (threads <= 1) { work(0); return; }
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
+  work(0);
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace
+
+CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef& def) {
+  const int words = system.words();
+  const auto w = static_cast<std::size_t>(words);
+  const int threads = def.threads > 0 ? def.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const PropertyMask wanted = def.properties & system.properties();
+  const PropertyMask deadlock = system.deadlock_property() & wanted;
+  const auto start = Clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+
+  CheckResult result;
+  result.stats.threads = threads;
+  result.stats.state_words = words;
+
+  StateStore store(words);
+  std::vector<std::uint64_t> frontier(w);
+  system.initial_state(frontier.data());
+  store.insert(StateStore::shard_of(StateStore::hash(frontier.data(), words)),
+               StateStore::hash(frontier.data(), words), frontier.data());
+
+  std::vector<std::unique_ptr<Expander>> expanders;
+  for (int t = 0; t < threads; ++t) expanders.push_back(system.make_expander());
+
+  PropertyMask violated = 0;
+  std::array<detail::ViolationSite, kMaxProperties> where;
+  std::uint64_t transitions = 0;
+  std::uint32_t depth = 0;
+  std::vector<ChunkOut> chunks;
+  std::array<std::vector<std::uint64_t>, StateStore::kShards> next_by_shard;
+  std::atomic<bool> abort{false};
+  std::string abort_reason;
+  std::mutex abort_mutex;
+  std::size_t peak = 0;
+  auto stop = [&](std::string why) {
+    std::lock_guard lock(abort_mutex);
+    if (!abort.exchange(true)) abort_reason = std::move(why);
+  };
+  auto last_progress = Clock::now();
+
+  for (;;) {
+    const std::size_t frontier_states = frontier.size() / w;
+    const std::size_t nchunks = (frontier_states + kChunkStates - 1) / kChunkStates;
+    if (chunks.size() < nchunks) chunks.resize(nchunks);
+    std::atomic<std::size_t> next_chunk{0};
+    std::atomic<std::uint64_t> level_transitions{0};
+    const std::size_t stored = store.size();
+
+    // Expand the level, chunk by chunk, in any order across threads.
+    run_parallel(threads, [&](int t) {
+      Expander& ex = *expanders[static_cast<std::size_t>(t)];
+      for (;;) {
+        const std::size_t c = next_chunk.fetch_add(1);
+        if (c >= nchunks || abort.load(std::memory_order_relaxed)) return;
+        ChunkOut& out = chunks[c];
+        out.raw.clear();
+        out.raw_hash.clear();
+        out.hit_mask = 0;
+        for (Hit& h : out.hits) h.key = ~std::uint64_t{0};
+        ChunkVisitor visitor(out, words, wanted & ~violated);
+        const std::size_t end = std::min(frontier_states, (c + 1) * kChunkStates);
+        try {
+          for (std::size_t i = c * kChunkStates; i < end; ++i) {
+            visitor.start(i);
+            const Expansion e = ex.expand(&frontier[i * w], visitor);
+            PropertyMask bad = e.state_violations & wanted & ~violated;
+            if (visitor.produced() == 0 && !e.final) bad |= deadlock & ~violated;
+            while (bad) {
+              const int p = std::countr_zero(bad);
+              bad &= bad - 1;
+              Hit& h = out.hits[static_cast<std::size_t>(p)];
+              const std::uint64_t key = static_cast<std::uint64_t>(i) << 20;
+              if (key < h.key) {
+                h = Hit{key, i, std::nullopt, {}};
+                out.hit_mask |= PropertyMask{1} << p;
+              }
+            }
+          }
+        } catch (const std::exception& e) {
+          stop(e.what());
+          return;
+        }
+        level_transitions += out.raw_hash.size();
+        group_by_shard(out, words);
+        if (def.time_limit_seconds > 0 && elapsed() > def.time_limit_seconds) {
+          stop("time limit reached");
+        }
+        if (t == 0 && def.on_progress && Clock::now() - last_progress >= std::chrono::duration<double>(def.progress_interval_seconds)) {
+          last_progress = Clock::now();
+          Progress p{stored, transitions + level_transitions.load(), frontier_states - std::min(frontier_states, end),
+                     depth, elapsed(), store.bytes() + frontier.capacity() * 8};
+          def.on_progress(p);
+        }
+      }
+    });
+    transitions += level_transitions.load();
+    if (abort) break;
+
+    // Collect this level's first violations, in frontier order.
+    for (int p = 0; p < kMaxProperties; ++p) {
+      const PropertyMask b = PropertyMask{1} << p;
+      if (!(wanted & b) || (violated & b)) continue;
+      const Hit* best = nullptr;
+      for (std::size_t c = 0; c < nchunks; ++c) {
+        if ((chunks[c].hit_mask & b) && (!best || chunks[c].hits[static_cast<std::size_t>(p)].key < best->key)) {
+          best = &chunks[c].hits[static_cast<std::size_t>(p)];
+        }
+      }
+      if (!best) continue;
+      violated |= b;
+      detail::ViolationSite& site = where[static_cast<std::size_t>(p)];
+      site.depth = depth;
+      site.state.assign(&frontier[best->index * w], &frontier[best->index * w] + w);
+      site.step_label = best->step_label;
+      site.step_successor = best->step_successor;
+    }
+    if ((violated & wanted) == wanted) break;
+
+    // Insert the successors, each shard by one thread, chunks in order.
+    std::atomic<int> next_shard{0};
+    run_parallel(threads, [&](int) {
+      for (;;) {
+        const int j = next_shard.fetch_add(1);
+        if (j >= StateStore::kShards) return;
+        auto& out = next_by_shard[static_cast<std::size_t>(j)];
+        out.clear();
+        for (std::size_t c = 0; c < nchunks; ++c) {
+          const ChunkOut& ch = chunks[c];
+          for (std::uint32_t i = ch.offsets[static_cast<std::size_t>(j)]; i < ch.offsets[static_cast<std::size_t>(j) + 1]; ++i) {
+            const std::uint64_t* s = &ch.by_shard[i * w];
+            if (store.insert(j, ch.by_shard_hash[i], s)) out.insert(out.end(), s, s + w);
+          }
+        }
+      }
+    });
+    std::size_t buffered = 0;
+    for (std::size_t c = 0; c < nchunks; ++c) buffered += chunks[c].by_shard.capacity() * 8 + chunks[c].by_shard_hash.capacity() * 8;
+    frontier.clear();
+    for (const auto& part : next_by_shard) frontier.insert(frontier.end(), part.begin(), part.end());
+    std::size_t next_bytes = 0;
+    for (const auto& part : next_by_shard) next_bytes += part.capacity() * 8;
+    peak = std::max(peak, store.bytes() + frontier.capacity() * 8 + buffered + next_bytes);
+    if (frontier.empty()) {
+      result.exhausted = true;
+      break;
+    }
+    ++depth;
+    if (def.max_states && store.size() > def.max_states) { stop("state limit reached"); break; }
+    if (def.max_memory_bytes && peak > def.max_memory_bytes) { stop("memory limit reached"); break; }
+    if (def.time_limit_seconds > 0 && elapsed() > def.time_limit_seconds) { stop("time limit reached"); break; }
+  }
+
+  result.incomplete_reason = abort ? abort_reason : std::string{};
+  result.stats.states = store.size();
+  result.stats.transitions = transitions;
+  result.stats.depth = depth;
+  result.stats.bytes_per_state = static_cast<double>(store.bytes()) / static_cast<double>(std::max<std::size_t>(1, store.size()));
+  result.stats.peak_memory_bytes = std::max(peak, store.bytes());
+
+  std::vector<detail::ViolationSite> sites;
+  std::vector<int> site_property;
+  for (int p = 0; p < kMaxProperties; ++p) {
+    const PropertyMask b = PropertyMask{1} << p;
+    if (!(wanted & b)) continue;
+    PropertyOutcome o;
+    o.property = p;
+    if (violated & b) {
+      o.verdict = Verdict::Violated;
+      o.depth = where[static_cast<std::size_t>(p)].depth;
+      sites.push_back(where[static_cast<std::size_t>(p)]);
+      site_property.push_back(static_cast<int>(result.outcomes.size()));
+    } else {
+      // Holds only when nothing is left unexplored.
+      o.verdict = result.exhausted ? Verdict::Holds : Verdict::Incomplete;
+    }
+    result.outcomes.push_back(std::move(o));
+  }
+  if (def.want_traces && !sites.empty()) {
+    auto traces = detail::rebuild_counterexamples(system, store, sites);
+    for (std::size_t i = 0; i < traces.size(); ++i) {
+      result.outcomes[static_cast<std::size_t>(site_property[i])].trace = std::move(traces[i]);
+    }
+  }
+  result.stats.seconds = elapsed();
+  return result;
+}
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,93 @@
+#include "counterexample.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace morphcheck::checker::detail {
+
+namespace {
+
+struct Collect final : SuccessorVisitor {
+  int words;
+  std::vector<std::uint64_t> states;
+  std::vector<std::uint64_t> labels;
+  explicit Collect(int w) : words(w) {}
+  void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
+    states.insert(states.end(), s, s + words);
+    labels.push_back(label);
+  }
+  void clear() { states.clear(); labels.clear(); }
+};
+
+}  // namespace
+
+std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& system, const StateStore& store,
+                                                    const std::vector<ViolationSite>& sites) {
+  const int w = system.words();
+  const auto uw = static_cast<std::size_t>(w);
+  std::uint32_t max_depth = 0;
+  for (const auto& s : sites) max_depth = std::max(max_depth, s.depth);
+
+  // Replay the search: levels[k] holds the states at BFS depth k, in the
+  // order the search met them.
+  std::vector<bool> seen(store.total_slots(), false);
+  std::vector<std::vector<std::uint64_t>> levels(1);
+  levels[0].resize(uw);
+  system.initial_state(levels[0].data());
+  seen[static_cast<std::size_t>(store.find(levels[0].data()))] = true;
+  auto expander = system.make_expander();
+  Collect succ(w);
+  for (std::uint32_t k = 0; k < max_depth; ++k) {
+    std::vector<std::uint64_t> next;
+    const auto& level = levels[k];
+    for (std::size_t i = 0; i < level.size(); i += uw) {
+      succ.clear();
+      expander->expand(&level[i], succ);
+      for (std::size_t j = 0; j < succ.states.size(); j += uw) {
+        const std::int64_t slot = store.find(&succ.states[j]);
+        if (slot < 0) throw std::logic_error("counterexample replay met a state the search never stored");
+        if (seen[static_cast<std::size_t>(slot)]) continue;
+        seen[static_cast<std::size_t>(slot)] = true;
+        next.insert(next.end(), &succ.states[j], &succ.states[j] + uw);
+      }
+    }
+    levels.push_back(std::move(next));
+  }
+
+  std::vector<Counterexample> out;
+  for (const ViolationSite& site : sites) {
+    Counterexample cx;
+    std::vector<std::uint64_t> current = site.state;
+    std::vector<std::vector<std::uint64_t>> rev_states{current};
+    std::vector<std::uint64_t> rev_labels;
+    for (std::uint32_t k = site.depth; k > 0; --k) {
+      bool found = false;
+      const auto& level = levels[k - 1];
+      for (std::size_t i = 0; i < level.size() && !found; i += uw) {
+        succ.clear();
+        expander->expand(&level[i], succ);
+        for (std::size_t j = 0; j < succ.labels.size(); ++j) {
+          if (std::equal(current.begin(), current.end(), succ.states.begin() + static_cast<std::ptrdiff_t>(j * uw))) {
+            rev_labels.push_back(succ.labels[j]);
+            current.assign(level.begin() + static_cast<std::ptrdiff_t>(i), level.begin() + static_cast<std::ptrdiff_t>(i + uw));
+            rev_states.push_back(current);
+            found = true;
+            break;
+          }
+        }
+      }
+      if (!found) throw std::logic_error("counterexample replay found no predecessor");
+    }
+    cx.states.assign(rev_states.rbegin(), rev_states.rend());
+    cx.labels.assign(rev_labels.rbegin(), rev_labels.rend());
+    if (site.step_label) {
+      cx.labels.push_back(*site.step_label);
+      cx.states.push_back(site.step_successor);
+      cx.ends_with_violating_step = true;
+    }
+    out.push_back(std::move(cx));
+  }
+  return out;
+}
+
+}  // namespace morphcheck::checker::detail

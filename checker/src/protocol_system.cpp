@@ -1,0 +1,47 @@
+#include "morphcheck/checker/protocol_system.hpp"
+
+namespace morphcheck::checker {
+
+namespace {
+
+class ProtocolExpander final : public Expander {
+ public:
+  explicit ProtocolExpander(const ProtocolSystem& sys) : sys_(sys) {}
+
+  Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit) override {
+    const model::AbstractModel& m = sys_.model();
+    m.decode(state, decoded_);
+    const std::uint64_t open = m.open_sites(decoded_, cache_);
+    Expansion e;
+    e.state_violations = sys_.evaluator().state_violations(decoded_, open);
+    e.final = m.complete(decoded_) || m.off_target(decoded_);
+    Forward forward{sys_.evaluator(), decoded_, open, visit};
+    m.successors(decoded_, cache_, forward);
+    return e;
+  }
+
+ private:
+  struct Forward final : model::SuccessorSink {
+    const properties::Evaluator& eval;
+    const model::Decoded& d;
+    std::uint64_t open;
+    SuccessorVisitor& visit;
+    Forward(const properties::Evaluator& e, const model::Decoded& dd, std::uint64_t o, SuccessorVisitor& v)
+        : eval(e), d(dd), open(o), visit(v) {}
+    void operator()(const std::uint64_t* words, model::Label label) override {
+      visit(words, label.pack(), eval.step_violations(d, open, label));
+    }
+  };
+
+  const ProtocolSystem& sys_;
+  model::Decoded decoded_;
+  model::GeometryCache cache_;
+};
+
+}  // namespace
+
+ProtocolSystem::ProtocolSystem(const model::AbstractModel& model) : model_(model), evaluator_(model) {}
+
+std::unique_ptr<Expander> ProtocolSystem::make_expander() const { return std::make_unique<ProtocolExpander>(*this); }
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,186 @@
+// `morphcheck check SHAPE`: explores every interleaving of the abstract
+// protocol model and decides the safety properties; the exit code is the
+// verdict (0 all hold, 1 a violation, 3 incomplete, 2 bad input).
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "atomic_write.hpp"
+#include "commands.hpp"
+#include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+#include "morphcheck/properties/property.hpp"
+#include "morphcheck/reports/check_report.hpp"
+#include "morphcheck/reports/trace_builder.hpp"
+#include "size_option.hpp"
+
+namespace morphcheck::cli {
+
+namespace {
+
+struct CheckOptions {
+  std::string shape;
+  std::string strategy = "multiple";
+  std::string variant = "paper";
+  std::string mutant = "none";
+  int free_robots = 1;
+  std::string faults = "none";
+  std::string properties = "all";
+  int threads = 0;
+  bool json = false;
+  std::string trace_file;
+  bool print_trace = false;
+  std::uint64_t max_states = 0;
+  std::string max_memory;
+  double time_limit = 0;
+  bool quiet = false;
+  bool no_socket = false;
+};
+
+model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
+  model::Instance inst;
+  inst.target = shape.tree;
+  inst.protocol.strategy = strategy;
+  const auto variant = model::parse_variant(o.variant);
+  if (!variant) throw InputError(fmt::format("unknown --variant '{}': expected paper or hardened", o.variant));
+  inst.protocol.variant = *variant;
+  const auto mutant = model::parse_mutation(o.mutant);
+  if (!mutant) {
+    std::string names;
+    for (const auto& n : model::mutation_names()) names += (names.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("unknown --mutant '{}': expected one of {}", o.mutant, names));
+  }
+  inst.protocol.mutation = *mutant;
+  inst.free_robots = o.free_robots;
+  try {
+    inst.faults = model::parse_faults(o.faults);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--faults: {}", e.what()));
+  }
+  inst.grid.socket = !o.no_socket;
+  return inst;
+}
+
+void print_progress(const checker::Progress& p) {
+  static const bool tty = isatty(fileno(stderr)) != 0;
+  const double rate = p.seconds > 0 ? static_cast<double>(p.states) / p.seconds : 0.0;
+  fmt::print(stderr, "{}{} states, {} transitions, queue {}, depth {}, {:.0f} states/s, {:.1f} MiB{}", tty ? "\r" : "",
+             p.states, p.transitions, p.queue, p.depth, rate, static_cast<double>(p.memory_bytes) / (1 << 20),
+             tty ? "   " : "\n");
+  std::fflush(stderr);
+}
+
+int run_check(const CheckOptions& o) {
+  const organisms::Shape shape = organisms::resolve_shape(o.shape);
+  std::vector<model::Strategy> strategies;
+  if (o.strategy == "both") {
+    strategies = {model::Strategy::SingleEntry, model::Strategy::MultipleEntries};
+  } else if (const auto s = model::parse_strategy(o.strategy)) {
+    strategies = {*s};
+  } else {
+    throw InputError(fmt::format("unknown --strategy '{}': expected single, multiple or both", o.strategy));
+  }
+  checker::CheckDef def = checker::default_check_def();
+  try {
+    def.properties = properties::parse_property_list(o.properties);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--property: {}", e.what()));
+  }
+  def.max_states = o.max_states;
+  def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
+  def.time_limit_seconds = o.time_limit;
+  def.threads = o.threads;
+  def.want_traces = true;
+  const bool tty = isatty(fileno(stderr)) != 0;
+  if (!o.quiet) def.on_progress = print_progress;
+
+  int code = 0;
+  std::vector<std::string> json_docs;
+  bool trace_written = false;
+  for (model::Strategy strategy : strategies) {
+    std::unique_ptr<model::AbstractModel> model;
+    try {
+      model = std::make_unique<model::AbstractModel>(make_instance(o, shape, strategy));
+    } catch (const model::ModelError& e) {
+      throw InputError(e.what());
+    }
+    const checker::ProtocolSystem system(*model);
+    const checker::CheckResult result = checker::breadth_first_search(system, def);
+    if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
+    const reports::CheckContext ctx{shape.name, result.stats.threads};
+    if (o.json) {
+      json_docs.push_back(reports::check_to_json(system, result, ctx));
+    } else {
+      std::cout << reports::check_to_text(system, result, ctx);
+    }
+    for (const auto& outcome : result.outcomes) {
+      if (!outcome.trace) continue;
+      const auto property = static_cast<properties::PropertyId>(outcome.property);
+      const reports::Trace trace = reports::build_trace(system, *outcome.trace, property, shape.name);
+      if (!o.json) fmt::print("  {}: {}\n", properties::info(property).name, trace.violation);
+      if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
+      if (!o.trace_file.empty() && !trace_written) {
+        write_file_atomically(o.trace_file, reports::trace_to_json(trace));
+        trace_written = true;
+      }
+    }
+    const int c = reports::exit_code_for(result);
+    if (c == 1 || (c == 3 && code == 0)) code = c;
+  }
+  if (o.json) {
+    if (json_docs.size() == 1) {
+      std::cout << json_docs.front();
+    } else {
+      std::cout << "[\n";
+      for (std::size_t i = 0; i < json_docs.size(); ++i) std::cout << json_docs[i] << (i + 1 < json_docs.size() ? ",\n" : "");
+      std::cout << "]\n";
+    }
+  }
+  return code;
+}
+
+}  // namespace
+
+void register_check_command(CLI::App& app) {
+  auto opts = std::make_shared<CheckOptions>();
+  CLI::App* cmd = app.add_subcommand("check", "Explore every interleaving and decide the safety properties");
+  cmd->footer(
+      "Exit status: 0 every checked property holds, 1 a property is violated, 3 a limit stopped the search\n"
+      "(incomplete: never reported as holds), 2 bad input.");
+  cmd->add_option("shape", opts->shape, "A library name, a .shape file or a symbol sequence")->required();
+  cmd->add_option("--strategy", opts->strategy, "single, multiple or both")->capture_default_str();
+  cmd->add_option("--variant", opts->variant, "Protocol variant: paper or hardened")->capture_default_str();
+  cmd->add_option("--free-robots,-k", opts->free_robots, "K, free robots roaming at once (1-8)")->capture_default_str();
+  cmd->add_option("--faults", opts->faults,
+                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail")->capture_default_str();
+  cmd->add_option("--property", opts->properties,
+                  "Comma-separated: all, no-double-docking, no-overlap, shape-correct, beacon-discipline, no-deadlock")
+      ->capture_default_str();
+  cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")->capture_default_str();
+  cmd->add_flag("--json", opts->json, "Print one JSON object (an array with --strategy both)");
+  cmd->add_option("--trace", opts->trace_file, "Write the first counterexample as JSON to this file");
+  cmd->add_flag("--print-trace", opts->print_trace, "Print each counterexample as text");
+  cmd->add_option("--max-states", opts->max_states, "Stop (incomplete) beyond this many states; 0 = no limit");
+  cmd->add_option("--max-memory", opts->max_memory, "Stop (incomplete) beyond this much memory, e.g. 512M, 4G");
+  cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit");
+  cmd->add_flag("--quiet,-q", opts->quiet, "No progress lines on stderr");
+  cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
+  cmd->add_option("--mutant", opts->mutant,
+                  "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
+                  "missing-turn-guard")->capture_default_str();
+  cmd->callback([opts] { set_exit_code(run_check(*opts)); });
+}
+
+namespace {
+const CommandRegistration registration{30, register_check_command};
+}
+
+}  // namespace morphcheck::cli

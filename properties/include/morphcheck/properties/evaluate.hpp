@@ -1,0 +1,38 @@
+#pragma once
+// The predicates behind the safety properties, evaluated on one state of the
+// abstract model (and, for no-overlap, on one step). no-deadlock is a
+// property of the transition relation and is decided by the engine.
+
+#include <string>
+
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/properties/property.hpp"
+
+namespace morphcheck::properties {
+
+/// Facts about the target that the predicates use, computed once.
+class Evaluator {
+ public:
+  explicit Evaluator(const model::AbstractModel& model);
+
+  /// Bit p set when state d violates property p; `open` is the model's
+  /// open-site mask for d.
+  PropertyMask state_violations(const model::Decoded& d, std::uint64_t open) const;
+  /// Bit p set when taking `step` in d violates p (robots only enter open sites).
+  PropertyMask step_violations(const model::Decoded& d, std::uint64_t open, const model::Label& step) const;
+  /// Why d (or the step) violates p, in one sentence for a trace.
+  std::string explain(PropertyId p, const model::Decoded& d, std::uint64_t open, const model::Label* step) const;
+
+ private:
+  std::string double_docking(const model::Decoded& d) const;
+  std::string overlap(const model::Decoded& d) const;
+  std::string shape_error(const model::Decoded& d) const;
+  std::string beacon_error(const model::Decoded& d, std::uint64_t open) const;
+
+  const model::AbstractModel& m_;
+  std::vector<bool> node_data_correct_;     // the robot at this node holds its own ID / subtree sequence
+  std::vector<std::uint32_t> same_cell_;    // per node: other target nodes on its cell
+  std::uint32_t on_socket_ = 0;             // target nodes on the socket's cell
+};
+
+}  // namespace morphcheck::properties

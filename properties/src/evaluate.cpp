@@ -1,0 +1,156 @@
+#include "morphcheck/properties/evaluate.hpp"
+
+#include <fmt/format.h>
+
+#include "morphcheck/model/describe.hpp"
+
+namespace morphcheck::properties {
+
+using model::ChildPhase;
+using model::Decoded;
+using model::FaceStatus;
+using model::FreeRobot;
+using model::SwarmState;
+using organisms::NodeId;
+
+
+Evaluator::Evaluator(const model::AbstractModel& model) : m_(model) {
+  const organisms::Tree& t = m_.instance().target;
+  const std::size_t n = t.size();
+  node_data_correct_.assign(n, true);
+  same_cell_.assign(n, 0);
+  for (NodeId c = 0; c < n; ++c) {
+    if (m_.protocol().strategy == model::Strategy::MultipleEntries) {
+      node_data_correct_[c] = m_.node_sequence(c) == t.subtree_sequence(c);
+    } else {
+      node_data_correct_[c] = m_.node_identity(c) == c;
+    }
+    for (NodeId o = 0; o < n; ++o) {
+      if (o != c && m_.layout().placement(o).cell == m_.layout().placement(c).cell) same_cell_[c] |= 1u << o;
+    }
+    if (m_.instance().grid.socket && m_.layout().placement(c).cell == organisms::kSocketCell) on_socket_ |= 1u << c;
+  }
+}
+
+namespace {
+
+struct SiteCounts {
+  std::array<int, model::kMaxSites> docking{};   // robots docking into the site, locked or not
+  std::array<int, model::kMaxSites> unlocked{};  // ... of which the lock has not closed on
+};
+
+SiteCounts count_docking(const model::AbstractModel& m, const Decoded& d) {
+  SiteCounts c;
+  for (int i = 0; i < m.free_slots(); ++i) {
+    const FreeRobot& f = m.free_robot(d.free_code[i]);
+    if (f.present && f.robot.state == SwarmState::Docking) {
+      ++c.docking[f.site];
+      if (!f.locked) ++c.unlocked[f.site];
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string Evaluator::double_docking(const Decoded& d) const {
+  const SiteCounts c = count_docking(m_, d);
+  for (std::size_t s = 0; s < m_.sites().size(); ++s) {
+    const auto& st = m_.site(d, static_cast<int>(s));
+    if (c.docking[s] >= 2) return fmt::format("{} robots are docking into {}", c.docking[s], model::site_name(m_, static_cast<int>(s)));
+    const bool occupied = st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom;
+    if (occupied && c.unlocked[s] >= 1) {
+      return fmt::format("a robot is docking into {}, where a robot is already docked", model::site_name(m_, static_cast<int>(s)));
+    }
+  }
+  return {};
+}
+
+std::string Evaluator::overlap(const Decoded& d) const {
+  const organisms::Tree& t = m_.instance().target;
+  std::uint32_t present = 0;
+  for (NodeId c = 0; c < t.size(); ++c) if (m_.node_present(d, c)) present |= 1u << c;
+  for (NodeId c = 0; c < t.size(); ++c) {
+    if (!((present >> c) & 1u)) continue;
+    if (same_cell_[c] & present) return fmt::format("robot {} shares its cell with another organism robot", t.display_name(c));
+    if ((on_socket_ >> c) & 1u) return fmt::format("robot {} sits on the power socket's cell", t.display_name(c));
+  }
+  return {};
+}
+
+std::string Evaluator::shape_error(const Decoded& d) const {
+  const organisms::Tree& t = m_.instance().target;
+  for (std::size_t s = 0; s < m_.sites().size(); ++s) {
+    const auto& st = m_.site(d, static_cast<int>(s));
+    if (st.face.status != FaceStatus::Filled) continue;
+    if (st.child == ChildPhase::Phantom) {
+      return fmt::format("the lock on {} closed on no robot, yet the organism counts one there", model::site_name(m_, static_cast<int>(s)));
+    }
+    if (m_.sites()[s].child == organisms::kNoNode) {
+      return fmt::format("a robot docked at {}, which the target shape does not have", model::site_name(m_, static_cast<int>(s)));
+    }
+  }
+  for (NodeId c = 1; c < t.size(); ++c) {
+    const int s = m_.site_of_node(c);
+    if (s < 0 || m_.site(d, s).child != ChildPhase::Informed || node_data_correct_[c]) continue;
+    if (m_.protocol().strategy == model::Strategy::MultipleEntries) {
+      return fmt::format("robot {} holds sequence '{}' but its subtree is '{}'", t.display_name(c), m_.node_sequence(c),
+                         t.subtree_sequence(c));
+    }
+    return fmt::format("the robot at node {} took ID {}", t.display_name(c), t.display_name(m_.node_identity(c)));
+  }
+  return {};
+}
+
+std::string Evaluator::beacon_error(const Decoded& d, std::uint64_t open) const {
+  const bool single = m_.protocol().strategy == model::Strategy::SingleEntry;
+  const int count = single ? m_.organism_count(d) : 0;
+  for (std::size_t s = 0; s < m_.sites().size(); ++s) {
+    const auto& st = m_.site(d, static_cast<int>(s));
+    if (!st.face.beacon) continue;
+    const model::Site& site = m_.sites()[s];
+    const std::string name = model::site_name(m_, static_cast<int>(s));
+    if (st.face.status == FaceStatus::Filled) return fmt::format("the beacon of {} is still on after the lock", name);
+    if (site.child == organisms::kNoNode) return fmt::format("the beacon of {} is on, but the target has no robot there", name);
+    if (!((open >> s) & 1u)) return fmt::format("the beacon of {} is on, but no robot can reach that site any more", name);
+    if (single) {
+      const auto& plan = m_.plan().recruitment;
+      const int index = count - 1;
+      const bool current = index >= 0 && index < static_cast<int>(plan.size()) &&
+                           plan[index].recruiter == site.recruiter && plan[index].side == site.side;
+      if (!current) return fmt::format("the beacon of {} is on out of turn", name);
+    }
+  }
+  return {};
+}
+
+PropertyMask Evaluator::state_violations(const Decoded& d, std::uint64_t open) const {
+  PropertyMask mask = 0;
+  if (!double_docking(d).empty()) mask |= bit(PropertyId::NoDoubleDocking);
+  if (!overlap(d).empty()) mask |= bit(PropertyId::NoOverlap);
+  if (!shape_error(d).empty()) mask |= bit(PropertyId::ShapeCorrect);
+  if (!beacon_error(d, open).empty()) mask |= bit(PropertyId::BeaconDiscipline);
+  return mask;
+}
+
+PropertyMask Evaluator::step_violations(const Decoded&, std::uint64_t open, const model::Label& step) const {
+  if (step.kind == model::StepKind::Align && !((open >> step.site) & 1u)) return bit(PropertyId::NoOverlap);
+  return 0;
+}
+
+std::string Evaluator::explain(PropertyId p, const Decoded& d, std::uint64_t open, const model::Label* step) const {
+  switch (p) {
+    case PropertyId::NoDoubleDocking: return double_docking(d);
+    case PropertyId::NoOverlap:
+      if (step && step_violations(d, open, *step)) {
+        return fmt::format("a robot starts docking into {}, which is not open", model::site_name(m_, step->site));
+      }
+      return overlap(d);
+    case PropertyId::ShapeCorrect: return shape_error(d);
+    case PropertyId::BeaconDiscipline: return beacon_error(d, open);
+    case PropertyId::NoDeadlock: return "no transition is enabled and the shape is not finished";
+  }
+  return {};
+}
+
+}  // namespace morphcheck::properties

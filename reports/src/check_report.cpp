@@ -1,0 +1,98 @@
+#include "morphcheck/reports/check_report.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+
+#include "morphcheck/model/faults.hpp"
+#include "morphcheck/properties/property.hpp"
+
+namespace morphcheck::reports {
+
+using checker::Verdict;
+using nlohmann::json;
+
+namespace {
+
+std::string property_name(int bit) {
+  return std::string(properties::info(static_cast<properties::PropertyId>(bit)).name);
+}
+
+json configuration(const checker::ProtocolSystem& system, const checker::CheckResult& r, const CheckContext& ctx) {
+  const model::Instance& inst = system.model().instance();
+  json props = json::array();
+  for (const auto& o : r.outcomes) props.push_back(property_name(o.property));
+  return {{"shape", ctx.shape},
+          {"sequence", inst.target.sequence()},
+          {"robots", inst.target.size()},
+          {"strategy", model::to_string(inst.protocol.strategy)},
+          {"variant", model::to_string(inst.protocol.variant)},
+          {"mutation", model::to_string(inst.protocol.mutation)},
+          {"free_robots", inst.free_robots},
+          {"faults", model::to_string(inst.faults)},
+          {"socket", inst.grid.socket},
+          {"properties", props},
+          {"threads", ctx.threads}};
+}
+
+}  // namespace
+
+int exit_code_for(const checker::CheckResult& result) {
+  bool incomplete = false;
+  for (const auto& o : result.outcomes) {
+    if (o.verdict == Verdict::Violated) return 1;
+    incomplete = incomplete || o.verdict == Verdict::Incomplete;
+  }
+  return incomplete ? 3 : 0;
+}
+
+std::string check_to_text(const checker::ProtocolSystem& system, const checker::CheckResult& r, const CheckContext& ctx) {
+  const model::Instance& inst = system.model().instance();
+  std::string out = fmt::format("{} ({} robots), {} entry, variant {}, K = {}, faults {}{}\n", ctx.shape,
+                                inst.target.size(), model::to_string(inst.protocol.strategy),
+                                model::to_string(inst.protocol.variant), inst.free_robots, model::to_string(inst.faults),
+                                inst.protocol.mutation == model::Mutation::None
+                                    ? "" : fmt::format(", mutant {}", model::to_string(inst.protocol.mutation)));
+  for (const auto& o : r.outcomes) {
+    std::string detail;
+    if (o.verdict == Verdict::Violated) {
+      detail = o.trace ? fmt::format("  (counterexample of {} steps)", o.trace->length())
+                       : fmt::format("  (at depth {})", o.depth);
+    } else if (o.verdict == Verdict::Incomplete) {
+      detail = fmt::format("  ({})", r.incomplete_reason.empty() ? "search stopped" : r.incomplete_reason);
+    }
+    out += fmt::format("  {:<20} {}{}\n", property_name(o.property), checker::to_string(o.verdict), detail);
+  }
+  const auto& s = r.stats;
+  out += fmt::format("  {} states, {} transitions, depth {}, {:.2f} s, {:.1f} bytes/state, {} thread{}\n", s.states,
+                     s.transitions, s.depth, s.seconds, s.bytes_per_state, s.threads, s.threads == 1 ? "" : "s");
+  return out;
+}
+
+std::string check_to_json(const checker::ProtocolSystem& system, const checker::CheckResult& r, const CheckContext& ctx) {
+  json verdicts = json::array();
+  for (const auto& o : r.outcomes) {
+    json v{{"property", property_name(o.property)}, {"verdict", checker::to_string(o.verdict)}};
+    v["trace_length"] = o.trace ? json(o.trace->length()) : json(nullptr);
+    v["depth"] = o.verdict == Verdict::Violated ? json(o.depth) : json(nullptr);
+    verdicts.push_back(std::move(v));
+  }
+  const auto& s = r.stats;
+  json doc{{"format", kCheckFormat},
+           {"version", kCheckVersion},
+           {"configuration", configuration(system, r, ctx)},
+           {"verdicts", verdicts},
+           {"exhausted", r.exhausted},
+           {"stats",
+            {{"states", s.states},
+             {"transitions", s.transitions},
+             {"depth", s.depth},
+             {"seconds", s.seconds},
+             {"bytes_per_state", s.bytes_per_state},
+             {"peak_memory_bytes", s.peak_memory_bytes},
+             {"state_words", s.state_words}}}};
+  doc["incomplete_reason"] = r.incomplete_reason.empty() ? json(nullptr) : json(r.incomplete_reason);
+  return doc.dump(2) + "\n";
+}
+
+}  // namespace morphcheck::reports
