@@ -15,6 +15,14 @@ option(MORPHCHECK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(MORPHCHECK_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(MORPHCHECK_BUILD_BENCH "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 
+# Release builds (the ones benchmarks use) inline across libraries: the
+# protocol core's small step functions sit on the checker's hot path.
+include(CheckIPOSupported)
+check_ipo_supported(RESULT MORPHCHECK_IPO_SUPPORTED OUTPUT _ipo_message LANGUAGES CXX)
+if(MORPHCHECK_IPO_SUPPORTED)
+  set(CMAKE_INTERPROCEDURAL_OPTIMIZATION_RELEASE ON)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MorphcheckDependencies)
 include(MorphcheckCompileOptions)

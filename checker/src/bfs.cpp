@@ -42,10 +42,6 @@ struct Hit {
 struct ChunkOut {
   std::vector<std::uint64_t> raw;          // successors in generation order
   std::vector<std::uint64_t> raw_hash;
-  std::vector<std::uint64_t> by_shard;     // the same, grouped by shard
-  std::vector<std::uint64_t> by_shard_hash;
-  std::array<std::uint32_t, StateStore::kShards + 1> offsets{};
-  std::uint64_t transitions = 0;
   std::array<Hit, kMaxProperties> hits;
   PropertyMask hit_mask = 0;
 };
@@ -79,23 +75,6 @@ class ChunkVisitor final : public SuccessorVisitor {
   std::uint64_t index_ = 0;
   std::uint64_t produced_ = 0;
 };
-
-void group_by_shard(ChunkOut& c, int words) {
-  const auto w = static_cast<std::size_t>(words);
-  std::array<std::uint32_t, StateStore::kShards + 1> count{};
-  for (std::uint64_t h : c.raw_hash) ++count[static_cast<std::size_t>(StateStore::shard_of(h)) + 1];
-  for (int j = 0; j < StateStore::kShards; ++j) count[static_cast<std::size_t>(j) + 1] += count[static_cast<std::size_t>(j)];
-  c.offsets = count;
-  c.by_shard.resize(c.raw.size());
-  c.by_shard_hash.resize(c.raw_hash.size());
-  for (std::size_t i = 0; i < c.raw_hash.size(); ++i) {
-    const auto pos = count[static_cast<std::size_t>(StateStore::shard_of(c.raw_hash[i]))]++;
-    c.by_shard_hash[pos] = c.raw_hash[i];
-    std::copy(&c.raw[i * w], &c.raw[i * w] + w, &c.by_shard[pos * w]);
-  }
-  c.raw.clear();
-  c.raw_hash.clear();
-}
 
 template <class Work>
 void run_parallel(int threads, Work&& work) {
@@ -189,7 +168,6 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
           return;
         }
         level_transitions += out.raw_hash.size();
-        group_by_shard(out, words);
         if (def.time_limit_seconds > 0 && elapsed() > def.time_limit_seconds) {
           stop("time limit reached");
         }
@@ -222,27 +200,34 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       site.step_label = best->step_label;
       site.step_successor = best->step_successor;
     }
-    if ((violated & wanted) == wanted) break;
+    if (wanted != 0 && (violated & wanted) == wanted) break;
 
-    // Insert the successors, each shard by one thread, chunks in order.
-    std::atomic<int> next_shard{0};
-    run_parallel(threads, [&](int) {
-      for (;;) {
-        const int j = next_shard.fetch_add(1);
-        if (j >= StateStore::kShards) return;
-        auto& out = next_by_shard[static_cast<std::size_t>(j)];
-        out.clear();
-        for (std::size_t c = 0; c < nchunks; ++c) {
-          const ChunkOut& ch = chunks[c];
-          for (std::uint32_t i = ch.offsets[static_cast<std::size_t>(j)]; i < ch.offsets[static_cast<std::size_t>(j) + 1]; ++i) {
-            const std::uint64_t* s = &ch.by_shard[i * w];
-            if (store.insert(j, ch.by_shard_hash[i], s)) out.insert(out.end(), s, s + w);
+    // Insert the successors. Thread t owns the shards j with j % threads ==
+    // t and reads every chunk in order, so each shard sees its states in
+    // the same order whatever the number of threads.
+    run_parallel(threads, [&](int t) {
+      for (int j = t; j < StateStore::kShards; j += threads) next_by_shard[static_cast<std::size_t>(j)].clear();
+      for (std::size_t c = 0; c < nchunks; ++c) {
+        const ChunkOut& ch = chunks[c];
+        constexpr std::size_t kAhead = 8;
+        for (std::size_t i = 0; i < ch.raw_hash.size(); ++i) {
+          if (i + kAhead < ch.raw_hash.size()) {
+            const std::uint64_t ahead = ch.raw_hash[i + kAhead];
+            if (StateStore::shard_of(ahead) % threads == t) store.prefetch(StateStore::shard_of(ahead), ahead);
+          }
+          const std::uint64_t h = ch.raw_hash[i];
+          const int j = StateStore::shard_of(h);
+          if (j % threads != t) continue;
+          const std::uint64_t* s = &ch.raw[i * w];
+          if (store.insert(j, h, s)) {
+            auto& out = next_by_shard[static_cast<std::size_t>(j)];
+            out.insert(out.end(), s, s + w);
           }
         }
       }
     });
     std::size_t buffered = 0;
-    for (std::size_t c = 0; c < nchunks; ++c) buffered += chunks[c].by_shard.capacity() * 8 + chunks[c].by_shard_hash.capacity() * 8;
+    for (std::size_t c = 0; c < nchunks; ++c) buffered += chunks[c].raw.capacity() * 8 + chunks[c].raw_hash.capacity() * 8;
     frontier.clear();
     for (const auto& part : next_by_shard) frontier.insert(frontier.end(), part.begin(), part.end());
     std::size_t next_bytes = 0;

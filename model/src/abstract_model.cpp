@@ -31,6 +31,7 @@ AbstractModel::AbstractModel(Instance instance)
   }
   build_sites();
   build_codebooks();
+  for (NodeId node = 1; node < n; ++node) target_nodes_ |= 1u << node;
   for (std::size_t s = 0; s < sites_.size(); ++s) site_fields_.push_back(codec_.add(site_book_.size() - 1));
   for (int k = 0; k < instance_.free_robots; ++k) free_fields_.push_back(codec_.add(free_book_.size() - 1));
   const bool tracks_sync = instance_.protocol.strategy == Strategy::SingleEntry &&
@@ -117,7 +118,11 @@ void AbstractModel::build_codebooks() {
   for (int beacon = 0; beacon < (instance_.protocol.mutation == Mutation::BeaconStaysOn ? 2 : 1); ++beacon) {
     for (ChildPhase p : phases) site_book_.push_back(SiteState{Face{FaceStatus::Filled, beacon != 0}, false, false, p});
   }
-  for (std::size_t i = 0; i < site_book_.size(); ++i) site_index_[site_key(site_book_[i])] = static_cast<std::uint8_t>(i);
+  site_index_.assign(1u << 9, 0xff);
+  for (std::size_t i = 0; i < site_book_.size(); ++i) {
+    site_index_[site_key(site_book_[i])] = static_cast<std::uint8_t>(i);
+    site_has_robot_.push_back(site_book_[i].face.status == FaceStatus::Filled && site_book_[i].child != ChildPhase::Phantom);
+  }
 
   // Free robots: code 0 is an empty slot, so sorting largest first puts the
   // robots before the empty slots.
@@ -134,26 +139,27 @@ void AbstractModel::build_codebooks() {
     free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Docking, !paper, false}, site, true});
     if (!paper) free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Recover, false, true}, site, false});
   }
+  free_index_.assign(1u << 16, 0xffff);
   for (std::size_t i = 0; i < free_book_.size(); ++i) free_index_[free_key(free_book_[i])] = static_cast<std::uint16_t>(i);
 }
 
 std::uint16_t AbstractModel::free_code(const FreeRobot& f) const {
   FreeRobot canonical = f;
   if (!has_site(f.robot) && !f.locked) canonical.site = 0;
-  const auto it = free_index_.find(free_key(canonical));
-  if (it == free_index_.end()) {
+  const std::uint16_t code = free_index_[free_key(canonical)];
+  if (code == 0xffff) {
     throw std::logic_error(fmt::format("free robot state '{}' is not in the model's codebook", describe_free_state(f)));
   }
-  return it->second;
+  return code;
 }
 
 std::uint8_t AbstractModel::site_code(const SiteState& s) const {
-  const auto it = site_index_.find(site_key(s));
-  if (it == site_index_.end()) {
+  const std::uint8_t code = site_index_[site_key(s)];
+  if (code == 0xff) {
     throw std::logic_error(fmt::format("site state ({}, child {}) is not in the model's codebook",
                                        to_string(s.face.status), to_string(s.child)));
   }
-  return it->second;
+  return code;
 }
 
 void AbstractModel::initial_state(std::uint64_t* out) const {
@@ -184,18 +190,29 @@ int AbstractModel::organism_count(const Decoded& d) const {
 bool AbstractModel::node_present(const Decoded& d, NodeId node) const {
   if (node == organisms::Tree::root()) return true;
   const int s = node_site_[node];
-  if (s < 0) return false;
-  const SiteState& st = site(d, s);
-  return st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom;
+  return s >= 0 && site_has_robot_[d.site_code[s]];
+}
+
+std::uint32_t AbstractModel::present_nodes(const Decoded& d) const {
+  std::uint32_t present = 1;
+  for (std::size_t s = 0; s < sites_.size(); ++s) {
+    const NodeId child = sites_[s].child;
+    if (child != organisms::kNoNode && node_site_[child] == static_cast<int>(s) && site_has_robot_[d.site_code[s]]) {
+      present |= 1u << child;
+    }
+  }
+  return present;
 }
 
 std::uint64_t AbstractModel::open_sites(const Decoded& d, GeometryCache& cache) const {
-  std::uint32_t occupied = 1;
-  for (NodeId node = 1; node < instance_.target.size(); ++node) {
-    if (node_present(d, node)) occupied |= 1u << node;
+  const std::uint32_t occupied = present_nodes(d);
+  const std::size_t way = (occupied * 2654435761u) % GeometryCache::kWays;
+  if (cache.key[way] == occupied + 1) return cache.value[way];
+  if (const auto it = cache.all.find(occupied); it != cache.all.end()) {
+    cache.key[way] = occupied + 1;
+    cache.value[way] = it->second;
+    return it->second;
   }
-  const auto it = cache.open_by_occupied.find(occupied);
-  if (it != cache.open_by_occupied.end()) return it->second;
   organisms::Occupancy grid = organisms::Occupancy::for_layout(layout_);
   for (NodeId node = 0; node < instance_.target.size(); ++node) {
     if (occupied & (1u << node)) grid.occupy(layout_.placement(node).cell);
@@ -204,7 +221,9 @@ std::uint64_t AbstractModel::open_sites(const Decoded& d, GeometryCache& cache) 
   for (std::size_t s = 0; s < sites_.size(); ++s) {
     if (grid.site_open(sites_[s].geometry)) open |= std::uint64_t{1} << s;
   }
-  cache.open_by_occupied.emplace(occupied, open);
+  cache.all.emplace(occupied, open);
+  cache.key[way] = occupied + 1;
+  cache.value[way] = open;
   return open;
 }
 
@@ -215,6 +234,8 @@ bool AbstractModel::complete(const Decoded& d) const {
   }
   return !off_target(d);
 }
+
+bool AbstractModel::finished(const Decoded& d) const { return present_nodes(d) == (target_nodes_ | 1u); }
 
 bool AbstractModel::off_target(const Decoded& d) const {
   for (std::size_t s = 0; s < sites_.size(); ++s) {

@@ -122,7 +122,7 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
       note.before = fmt::format("Recruitment ({}: {})", organisms::side_name(m.sites()[s].side), face_word(st));
       note.after = fmt::format("Recruitment ({}: paused)", organisms::side_name(m.sites()[s].side));
       note.event = "MSG-InRange received; timer T started";
-      note.messages.push_back({Message::InRange, "", me, true});
+      note.messages.push_back({Message::InRange, "a free robot", me, true});
       break;
     case StepKind::TimerExpires:
       note.before = fmt::format("Recruitment ({}: paused)", organisms::side_name(m.sites()[s].side));

@@ -96,9 +96,8 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
                         auto&& extra) {
     const NewcomerStep step = newcomer_step(def, f.robot, ev);
     if (!step.handled) return;
-    FreeRobot next{true, step.next, static_cast<std::uint8_t>(site), false};
     b.begin();
-    b.set_free(slot, next);
+    if (!step.joins_organism) b.set_free(slot, FreeRobot{true, step.next, static_cast<std::uint8_t>(site), false});
     Label label{kind, static_cast<std::uint8_t>(site), d.free_code[slot]};
     extra(step, label);
   };
@@ -188,11 +187,7 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
           robot_step(slot, f, NewcomerEvent::LockSensed, StepKind::SenseLock, s, [&](const NewcomerStep&, Label& label) {
             b.clear_free(slot);
             // Another robot joins from outside while the shape is unfinished.
-            bool finished = true;
-            for (NodeId node = 1; node < instance_.target.size() && finished; ++node) {
-              finished = node_present(d, node);
-            }
-            if (!finished) b.add_free(free_book_[flocking_code_]);
+            if (!finished(d)) b.add_free(free_book_[flocking_code_]);
             b.emit(label);
           });
           break;

@@ -34,6 +34,14 @@ Evaluator::Evaluator(const model::AbstractModel& model) : m_(model) {
 
 namespace {
 
+/// Each check returns true on a violation and, only when asked, says why:
+/// the search asks millions of times, a trace once.
+template <class Text>
+bool say(std::string* why, Text&& text) {
+  if (why) *why = text();
+  return true;
+}
+
 struct SiteCounts {
   std::array<int, model::kMaxSites> docking{};   // robots docking into the site, locked or not
   std::array<int, model::kMaxSites> unlocked{};  // ... of which the lock has not closed on
@@ -53,83 +61,83 @@ SiteCounts count_docking(const model::AbstractModel& m, const Decoded& d) {
 
 }  // namespace
 
-std::string Evaluator::double_docking(const Decoded& d) const {
+bool Evaluator::double_docking(const Decoded& d, std::string* why) const {
   const SiteCounts c = count_docking(m_, d);
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
     const auto& st = m_.site(d, static_cast<int>(s));
-    if (c.docking[s] >= 2) return fmt::format("{} robots are docking into {}", c.docking[s], model::site_name(m_, static_cast<int>(s)));
+    if (c.docking[s] >= 2) return say(why, [&] { return fmt::format("{} robots are docking into {}", c.docking[s], model::site_name(m_, static_cast<int>(s))); });
     const bool occupied = st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom;
     if (occupied && c.unlocked[s] >= 1) {
-      return fmt::format("a robot is docking into {}, where a robot is already docked", model::site_name(m_, static_cast<int>(s)));
+      return say(why, [&] { return fmt::format("a robot is docking into {}, where a robot is already docked", model::site_name(m_, static_cast<int>(s))); });
     }
   }
-  return {};
+  return false;
 }
 
-std::string Evaluator::overlap(const Decoded& d) const {
+bool Evaluator::overlap(const Decoded& d, std::string* why) const {
   const organisms::Tree& t = m_.instance().target;
   std::uint32_t present = 0;
   for (NodeId c = 0; c < t.size(); ++c) if (m_.node_present(d, c)) present |= 1u << c;
   for (NodeId c = 0; c < t.size(); ++c) {
     if (!((present >> c) & 1u)) continue;
-    if (same_cell_[c] & present) return fmt::format("robot {} shares its cell with another organism robot", t.display_name(c));
-    if ((on_socket_ >> c) & 1u) return fmt::format("robot {} sits on the power socket's cell", t.display_name(c));
+    if (same_cell_[c] & present) return say(why, [&] { return fmt::format("robot {} shares its cell with another organism robot", t.display_name(c)); });
+    if ((on_socket_ >> c) & 1u) return say(why, [&] { return fmt::format("robot {} sits on the power socket's cell", t.display_name(c)); });
   }
-  return {};
+  return false;
 }
 
-std::string Evaluator::shape_error(const Decoded& d) const {
+bool Evaluator::shape_error(const Decoded& d, std::string* why) const {
   const organisms::Tree& t = m_.instance().target;
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
     const auto& st = m_.site(d, static_cast<int>(s));
     if (st.face.status != FaceStatus::Filled) continue;
     if (st.child == ChildPhase::Phantom) {
-      return fmt::format("the lock on {} closed on no robot, yet the organism counts one there", model::site_name(m_, static_cast<int>(s)));
+      return say(why, [&] { return fmt::format("the lock on {} closed on no robot, yet the organism counts one there", model::site_name(m_, static_cast<int>(s))); });
     }
     if (m_.sites()[s].child == organisms::kNoNode) {
-      return fmt::format("a robot docked at {}, which the target shape does not have", model::site_name(m_, static_cast<int>(s)));
+      return say(why, [&] { return fmt::format("a robot docked at {}, which the target shape does not have", model::site_name(m_, static_cast<int>(s))); });
     }
   }
   for (NodeId c = 1; c < t.size(); ++c) {
     const int s = m_.site_of_node(c);
     if (s < 0 || m_.site(d, s).child != ChildPhase::Informed || node_data_correct_[c]) continue;
     if (m_.protocol().strategy == model::Strategy::MultipleEntries) {
-      return fmt::format("robot {} holds sequence '{}' but its subtree is '{}'", t.display_name(c), m_.node_sequence(c),
-                         t.subtree_sequence(c));
+      return say(why, [&] { return fmt::format("robot {} holds sequence '{}' but its subtree is '{}'", t.display_name(c), m_.node_sequence(c),
+                         t.subtree_sequence(c)); });
     }
-    return fmt::format("the robot at node {} took ID {}", t.display_name(c), t.display_name(m_.node_identity(c)));
+    return say(why, [&] { return fmt::format("the robot at node {} took ID {}", t.display_name(c), t.display_name(m_.node_identity(c))); });
   }
-  return {};
+  return false;
 }
 
-std::string Evaluator::beacon_error(const Decoded& d, std::uint64_t open) const {
+bool Evaluator::beacon_error(const Decoded& d, std::uint64_t open, std::string* why) const {
   const bool single = m_.protocol().strategy == model::Strategy::SingleEntry;
   const int count = single ? m_.organism_count(d) : 0;
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
     const auto& st = m_.site(d, static_cast<int>(s));
     if (!st.face.beacon) continue;
     const model::Site& site = m_.sites()[s];
-    const std::string name = model::site_name(m_, static_cast<int>(s));
-    if (st.face.status == FaceStatus::Filled) return fmt::format("the beacon of {} is still on after the lock", name);
-    if (site.child == organisms::kNoNode) return fmt::format("the beacon of {} is on, but the target has no robot there", name);
-    if (!((open >> s) & 1u)) return fmt::format("the beacon of {} is on, but no robot can reach that site any more", name);
+    auto name = [&] { return model::site_name(m_, static_cast<int>(s)); };
+    if (st.face.status == FaceStatus::Filled) return say(why, [&] { return fmt::format("the beacon of {} is still on after the lock", name()); });
+    if (site.child == organisms::kNoNode) return say(why, [&] { return fmt::format("the beacon of {} is on, but the target has no robot there", name()); });
+    if (!((open >> s) & 1u)) return say(why, [&] { return fmt::format("the beacon of {} is on, but no robot can reach that site any more", name()); });
     if (single) {
       const auto& plan = m_.plan().recruitment;
       const int index = count - 1;
       const bool current = index >= 0 && index < static_cast<int>(plan.size()) &&
                            plan[index].recruiter == site.recruiter && plan[index].side == site.side;
-      if (!current) return fmt::format("the beacon of {} is on out of turn", name);
+      if (!current) return say(why, [&] { return fmt::format("the beacon of {} is on out of turn", name()); });
     }
   }
-  return {};
+  return false;
 }
 
 PropertyMask Evaluator::state_violations(const Decoded& d, std::uint64_t open) const {
   PropertyMask mask = 0;
-  if (!double_docking(d).empty()) mask |= bit(PropertyId::NoDoubleDocking);
-  if (!overlap(d).empty()) mask |= bit(PropertyId::NoOverlap);
-  if (!shape_error(d).empty()) mask |= bit(PropertyId::ShapeCorrect);
-  if (!beacon_error(d, open).empty()) mask |= bit(PropertyId::BeaconDiscipline);
+  if (double_docking(d, nullptr)) mask |= bit(PropertyId::NoDoubleDocking);
+  if (overlap(d, nullptr)) mask |= bit(PropertyId::NoOverlap);
+  if (shape_error(d, nullptr)) mask |= bit(PropertyId::ShapeCorrect);
+  if (beacon_error(d, open, nullptr)) mask |= bit(PropertyId::BeaconDiscipline);
   return mask;
 }
 
@@ -139,15 +147,17 @@ PropertyMask Evaluator::step_violations(const Decoded&, std::uint64_t open, cons
 }
 
 std::string Evaluator::explain(PropertyId p, const Decoded& d, std::uint64_t open, const model::Label* step) const {
+  std::string why;
   switch (p) {
-    case PropertyId::NoDoubleDocking: return double_docking(d);
+    case PropertyId::NoDoubleDocking: double_docking(d, &why); return why;
     case PropertyId::NoOverlap:
       if (step && step_violations(d, open, *step)) {
         return fmt::format("a robot starts docking into {}, which is not open", model::site_name(m_, step->site));
       }
-      return overlap(d);
-    case PropertyId::ShapeCorrect: return shape_error(d);
-    case PropertyId::BeaconDiscipline: return beacon_error(d, open);
+      overlap(d, &why);
+      return why;
+    case PropertyId::ShapeCorrect: shape_error(d, &why); return why;
+    case PropertyId::BeaconDiscipline: beacon_error(d, open, &why); return why;
     case PropertyId::NoDeadlock: return "no transition is enabled and the shape is not finished";
   }
   return {};

@@ -24,6 +24,12 @@ class StateStore {
   /// Inserts into its shard; true if the state was new. Only one thread may
   /// insert into a given shard at a time.
   bool insert(int shard, std::uint64_t hash, const std::uint64_t* state);
+  /// Hints the cache that a state with this hash will be inserted soon: the
+  /// table is far larger than the caches and the search is bound by misses.
+  void prefetch(int shard, std::uint64_t hash) const {
+    const Shard& s = shards_[static_cast<std::size_t>(shard)];
+    __builtin_prefetch(&s.slots[slot_of(s, hash) * static_cast<std::size_t>(words_)]);
+  }
   /// Global slot index of a stored state, or -1.
   std::int64_t find(const std::uint64_t* state) const;
   /// Slots in all shards (what find's indices range over).

@@ -51,9 +51,13 @@ class SuccessorSink {
   virtual void operator()(const std::uint64_t* words, Label label) = 0;
 };
 
-/// Per-thread memo of the geometric open-site rule, keyed by occupied nodes.
+/// Per-thread memo of the geometric open-site rule, keyed by occupied nodes:
+/// a direct-mapped table in front of a map, since few occupancies recur.
 struct GeometryCache {
-  std::unordered_map<std::uint32_t, std::uint64_t> open_by_occupied;
+  static constexpr std::size_t kWays = 4096;
+  std::array<std::uint32_t, kWays> key{};   // occupied mask + 1; 0 = empty way
+  std::array<std::uint64_t, kWays> value{};
+  std::unordered_map<std::uint32_t, std::uint64_t> all;
 };
 
 class AbstractModel {
@@ -91,6 +95,10 @@ class AbstractModel {
   std::uint64_t open_sites(const Decoded& d, GeometryCache& cache) const;
   /// Target node d has a robot docked (its site filled with a real robot).
   bool node_present(const Decoded& d, NodeId node) const;
+  /// Mask of the target nodes with a robot docked (bit 0, the seed, always set).
+  std::uint32_t present_nodes(const Decoded& d) const;
+  /// Every target node has a robot docked (no more newcomers are needed).
+  bool finished(const Decoded& d) const;
   /// Every target face filled and every robot informed.
   bool complete(const Decoded& d) const;
   /// A robot locked at a face the target does not have: the model stops there.
@@ -114,9 +122,11 @@ class AbstractModel {
   std::vector<std::vector<int>> faces_of_node_;   // multiple entries: sites a node opens when informed
 
   std::vector<SiteState> site_book_;               // code -> site state
-  std::unordered_map<std::uint32_t, std::uint8_t> site_index_;
+  std::vector<std::uint8_t> site_index_;           // packed site state -> code; 0xff: not in the book
+  std::vector<bool> site_has_robot_;               // code -> filled with a real robot
   std::vector<FreeRobot> free_book_;               // code -> free robot; code 0 = empty slot
-  std::unordered_map<std::uint32_t, std::uint16_t> free_index_;
+  std::vector<std::uint16_t> free_index_;          // packed free robot -> code; 0xffff: not in the book
+  std::uint32_t target_nodes_ = 0;                 // mask of the target's non-seed nodes
 
   StateCodec codec_;
   std::vector<Field> site_fields_;

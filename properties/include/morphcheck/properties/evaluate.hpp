@@ -24,10 +24,10 @@ class Evaluator {
   std::string explain(PropertyId p, const model::Decoded& d, std::uint64_t open, const model::Label* step) const;
 
  private:
-  std::string double_docking(const model::Decoded& d) const;
-  std::string overlap(const model::Decoded& d) const;
-  std::string shape_error(const model::Decoded& d) const;
-  std::string beacon_error(const model::Decoded& d, std::uint64_t open) const;
+  bool double_docking(const model::Decoded& d, std::string* why) const;
+  bool overlap(const model::Decoded& d, std::string* why) const;
+  bool shape_error(const model::Decoded& d, std::string* why) const;
+  bool beacon_error(const model::Decoded& d, std::uint64_t open, std::string* why) const;
 
   const model::AbstractModel& m_;
   std::vector<bool> node_data_correct_;     // the robot at this node holds its own ID / subtree sequence
