@@ -1,0 +1,11 @@
+morphcheck_add_test(checker_test
+  SOURCES fault_free_test.cpp competition_test.cpp faults_test.cpp mutation_test.cpp closed_site_test.cpp
+          engine_test.cpp
+  LIBS morphcheck::checker morphcheck::reports morphcheck::organisms
+  LABELS checker)
+
+morphcheck_add_test(check_cli_test
+  SOURCES check_cli_test.cpp ../cli/run_command.cpp
+  LIBS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS cli)
+target_include_directories(check_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)

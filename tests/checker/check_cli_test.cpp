@@ -1,0 +1,116 @@
+// `morphcheck check` and `morphcheck trace` from the command line: exit
+// codes as a CI gate reads them, the JSON keys tools rely on, error texts.
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using nlohmann::json;
+
+std::filesystem::path temp_path(const std::string& name) {
+  return std::filesystem::temp_directory_path() / ("morphcheck_test_" + std::to_string(::getpid()) + "_" + name);
+}
+
+TEST(CheckCli, AllHoldExitsZero) {
+  const auto r = run_morphcheck({"check", "B0", "-q"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("no-deadlock          holds"), std::string::npos) << r.out;
+}
+
+TEST(CheckCli, ViolationExitsOne) {
+  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss", "-q"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.out.find("no-deadlock          violated  (counterexample of 4 steps)"), std::string::npos) << r.out;
+}
+
+TEST(CheckCli, LimitExitsThreeAndNeverSaysHolds) {
+  const auto r = run_morphcheck({"check", "organism2", "--max-states", "50", "-q"});
+  EXPECT_EQ(r.exit_code, 3);
+  EXPECT_EQ(r.out.find("holds"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("incomplete  (state limit reached)"), std::string::npos) << r.out;
+}
+
+TEST(CheckCli, BadInputExitsTwoWithTheReason) {
+  auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss,gremlins"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown fault 'gremlins': expected none, ir-loss, ir-loss:KIND, bus-loss, stall or dock-fail"),
+            std::string::npos) << r.err;
+  r = run_morphcheck({"check", "B0", "--property", "no-teleport"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown property 'no-teleport'"), std::string::npos) << r.err;
+  r = run_morphcheck({"check", "BB0", "-q"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unbalanced sequence"), std::string::npos) << r.err;
+  r = run_morphcheck({"check", "B0", "--max-memory", "lots"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--max-memory: 'lots' is not a size"), std::string::npos) << r.err;
+  r = run_morphcheck({"check", "B0", "--free-robots", "9"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--free-robots must be between 1 and 8, got 9"), std::string::npos) << r.err;
+}
+
+TEST(CheckCli, JsonHasTheDocumentedKeys) {
+  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "--json", "-q"});
+  ASSERT_EQ(r.exit_code, 1);
+  const json doc = json::parse(r.out);
+  EXPECT_EQ(doc["format"], "morphcheck-check");
+  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["configuration"]["faults"], "ir-loss:docking-ready");
+  EXPECT_EQ(doc["configuration"]["free_robots"], 1);
+  ASSERT_EQ(doc["verdicts"].size(), 5u);
+  for (const json& v : doc["verdicts"]) {
+    EXPECT_TRUE(v.contains("property") && v.contains("verdict") && v.contains("trace_length"));
+    if (v["property"] == "no-deadlock") {
+      EXPECT_EQ(v["verdict"], "violated");
+      EXPECT_EQ(v["trace_length"], 6);
+    } else {
+      EXPECT_EQ(v["verdict"], "holds");
+      EXPECT_TRUE(v["trace_length"].is_null());
+    }
+  }
+  for (const char* key : {"states", "transitions", "depth", "seconds", "bytes_per_state"}) {
+    EXPECT_TRUE(doc["stats"].contains(key)) << key;
+  }
+  EXPECT_EQ(doc["stats"]["states"], 15);  // the 12 fault-free states and 3 with the message lost
+}
+
+TEST(CheckCli, TraceFileIsWrittenAndPrinted) {
+  const auto file = temp_path("trace.json");
+  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "-q", "--trace", file.string()});
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  std::ifstream in(file);
+  const json doc = json::parse(in);
+  EXPECT_EQ(doc["format"], "morphcheck-trace");
+  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["configuration"]["property"], "no-deadlock");
+  EXPECT_EQ(doc["steps"].size(), 6u);
+  const auto t = run_morphcheck({"trace", file.string()});
+  EXPECT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("MSG-DockingReady f1 -> 0  (lost)"), std::string::npos) << t.out;
+  EXPECT_NE(t.out.find("violation: no transition is enabled and the shape is not finished"), std::string::npos);
+  std::filesystem::remove(file);
+}
+
+TEST(CheckCli, TraceRejectsAFileOfAnotherVersion) {
+  const auto file = temp_path("future.json");
+  std::ofstream(file) << R"({"format": "morphcheck-trace", "version": 99, "steps": []})";
+  const auto t = run_morphcheck({"trace", file.string()});
+  EXPECT_EQ(t.exit_code, 2);
+  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 1"), std::string::npos) << t.err;
+  std::ofstream(file) << "{\n  \"format\": \"morphcheck-trace\",\n  \"version\": 1,,\n}";
+  const auto bad = run_morphcheck({"trace", file.string()});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find(file.string() + ":3:"), std::string::npos) << bad.err;
+  std::filesystem::remove(file);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

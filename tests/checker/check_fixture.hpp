@@ -1,0 +1,64 @@
+#pragma once
+// Runs one check of the abstract protocol model, the way `morphcheck check`
+// does, and keeps the model alive for inspecting counterexamples.
+
+#include <memory>
+#include <string>
+
+#include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+#include "morphcheck/properties/property.hpp"
+
+namespace morphcheck::testing {
+
+struct RunSpec {
+  std::string shape = "B0";
+  model::Strategy strategy = model::Strategy::MultipleEntries;
+  model::Variant variant = model::Variant::Paper;
+  model::Mutation mutation = model::Mutation::None;
+  int free_robots = 1;
+  std::string faults = "none";
+  int threads = 1;
+  std::uint64_t max_states = 0;
+  checker::PropertyMask properties = properties::kAllSafety;
+};
+
+struct CheckRun {
+  std::unique_ptr<model::AbstractModel> model;
+  std::unique_ptr<checker::ProtocolSystem> system;
+  checker::CheckResult result;
+
+  const checker::PropertyOutcome& outcome(properties::PropertyId p) const {
+    for (const auto& o : result.outcomes) if (o.property == static_cast<int>(p)) return o;
+    throw std::logic_error("property not checked");
+  }
+  checker::Verdict verdict(properties::PropertyId p) const { return outcome(p).verdict; }
+  bool all_hold() const {
+    for (const auto& o : result.outcomes) if (o.verdict != checker::Verdict::Holds) return false;
+    return result.exhausted;
+  }
+};
+
+inline CheckRun run_check(const RunSpec& spec) {
+  model::Instance inst;
+  inst.target = organisms::resolve_shape(spec.shape).tree;
+  inst.protocol = {spec.strategy, spec.variant, spec.mutation};
+  inst.free_robots = spec.free_robots;
+  inst.faults = model::parse_faults(spec.faults);
+  CheckRun run;
+  run.model = std::make_unique<model::AbstractModel>(std::move(inst));
+  run.system = std::make_unique<checker::ProtocolSystem>(*run.model);
+  checker::CheckDef def;
+  def.properties = spec.properties;
+  def.threads = spec.threads;
+  def.max_states = spec.max_states;
+  run.result = checker::breadth_first_search(*run.system, def);
+  return run;
+}
+
+inline constexpr model::Strategy kSingle = model::Strategy::SingleEntry;
+inline constexpr model::Strategy kMultiple = model::Strategy::MultipleEntries;
+
+}  // namespace morphcheck::testing

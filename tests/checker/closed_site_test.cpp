@@ -1,0 +1,45 @@
+// A shape whose single-entry order closes a site: the robot meant for it can
+// never reach it, and the check ends in a deadlock at that very site.
+
+#include <gtest/gtest.h>
+
+#include "check_fixture.hpp"
+#include "morphcheck/organisms/sequence.hpp"
+#include "morphcheck/organisms/shape_analysis.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using checker::Verdict;
+using properties::PropertyId;
+
+TEST(ClosedSite, DeadlockTraceEndsAtTheSiteThePreAnalysisNames) {
+  // RBRR0000: the last robot's approach cell is the power socket.
+  const std::string sequence = "RBRR0000";
+  const organisms::ShapeAnalysis a = organisms::analyse_shape(organisms::parse_sequence(sequence));
+  ASSERT_TRUE(a.embeddable);
+  ASSERT_FALSE(a.single_entry_open);
+  ASSERT_TRUE(a.single_entry_closure);
+
+  const CheckRun run = run_check({.shape = sequence, .strategy = kSingle});
+  const auto& o = run.outcome(PropertyId::NoDeadlock);
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  ASSERT_TRUE(o.trace);
+
+  // In the last state the closed site's beacon is on, and the grid rule
+  // says no robot can reach it.
+  const model::AbstractModel& m = *run.model;
+  model::Decoded last;
+  m.decode(o.trace->states.back().data(), last);
+  model::GeometryCache cache;
+  const std::uint64_t open = m.open_sites(last, cache);
+  const int site = m.site_of_node(a.single_entry_closure->child);
+  ASSERT_GE(site, 0);
+  EXPECT_TRUE(m.site(last, site).face.beacon);
+  EXPECT_FALSE((open >> site) & 1u);
+  // Recruiting into a wall also breaks beacon discipline.
+  EXPECT_EQ(run.verdict(PropertyId::BeaconDiscipline), Verdict::Violated);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

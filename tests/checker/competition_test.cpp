@@ -1,0 +1,66 @@
+// With competitors (K = 2) the paper's protocol has gaps the paper itself
+// admits; the hardened variant closes them. Verdicts and shortest
+// counterexample lengths are pinned.
+
+#include <gtest/gtest.h>
+
+#include "check_fixture.hpp"
+#include "morphcheck/reports/trace_builder.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using checker::Verdict;
+using properties::PropertyId;
+
+TEST(Competition, PaperLetsASecondRobotDockWhileTheFirstIsDocking) {
+  // The beacon stays on until the lock and MSG-Expelling is only sent in
+  // Alignment, so nothing stops a second robot once the first is docking.
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    const CheckRun run = run_check({.shape = "organism2", .strategy = s, .free_robots = 2});
+    const auto& o = run.outcome(PropertyId::NoDoubleDocking);
+    ASSERT_EQ(o.verdict, Verdict::Violated);
+    ASSERT_TRUE(o.trace);
+    EXPECT_EQ(o.trace->length(), 7u);
+    const reports::Trace t = reports::build_trace(*run.system, *o.trace, PropertyId::NoDoubleDocking, "organism2");
+    EXPECT_EQ(t.violation, "2 robots are docking into robot 2's back face");
+    EXPECT_EQ(t.steps.back().robot, "f2");
+    EXPECT_EQ(t.steps.back().after, "Docking");
+  }
+}
+
+TEST(Competition, PaperLockCanCloseOnARobotThatWasJostledAway) {
+  // Two robots at one face jostle; the one that sent MSG-DockingReady may be
+  // pushed into Recover before the lock closes on the empty face.
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kMultiple, .free_robots = 2});
+  const auto& o = run.outcome(PropertyId::ShapeCorrect);
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  EXPECT_EQ(o.trace->length(), 8u);
+  EXPECT_EQ(run.verdict(PropertyId::NoOverlap), Verdict::Holds);
+  EXPECT_EQ(run.verdict(PropertyId::BeaconDiscipline), Verdict::Holds);
+}
+
+TEST(Competition, PaperSingleEntryWithTwoCompetitorsPinned) {
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2});
+  EXPECT_EQ(run.verdict(PropertyId::NoDoubleDocking), Verdict::Violated);
+  EXPECT_EQ(run.verdict(PropertyId::ShapeCorrect), Verdict::Violated);
+  EXPECT_EQ(run.verdict(PropertyId::NoDeadlock), Verdict::Violated);
+  EXPECT_EQ(run.verdict(PropertyId::NoOverlap), Verdict::Holds);
+  EXPECT_EQ(run.verdict(PropertyId::BeaconDiscipline), Verdict::Holds);
+  EXPECT_EQ(run.outcome(PropertyId::NoDeadlock).trace->length(), 10u);
+}
+
+TEST(Competition, HardenedHoldsWhereThePaperFails) {
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    const CheckRun run = run_check({.shape = "organism2", .strategy = s, .variant = model::Variant::Hardened, .free_robots = 2});
+    EXPECT_TRUE(run.all_hold()) << model::to_string(s);
+  }
+}
+
+TEST(Competition, HardenedSingleEntryWithThreeCompetitorsHolds) {
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .variant = model::Variant::Hardened, .free_robots = 3});
+  EXPECT_TRUE(run.all_hold());
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

@@ -1,0 +1,83 @@
+// Without faults and without competition (K = 1) the paper's protocol
+// assembles every shape whose sites stay open; the state counts are pinned
+// so that a change in the model's size is noticed.
+
+#include <gtest/gtest.h>
+
+#include "check_fixture.hpp"
+#include "morphcheck/organisms/enumerate.hpp"
+#include "morphcheck/organisms/shape_analysis.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using checker::Verdict;
+using properties::PropertyId;
+
+TEST(FaultFree, PaperOrganismsAssembleUnderBothStrategies) {
+  for (const char* shape : {"organism1", "organism2"}) {
+    for (model::Strategy s : {kSingle, kMultiple}) {
+      const CheckRun run = run_check({.shape = shape, .strategy = s});
+      EXPECT_TRUE(run.all_hold()) << shape << " " << model::to_string(s);
+    }
+  }
+}
+
+TEST(FaultFree, EveryOpenShapeUpToFiveRobotsHolds) {
+  int single_checked = 0;
+  int multiple_checked = 0;
+  for (std::size_t n = 1; n <= 5; ++n) {
+    organisms::for_each_tree(n, [&](const organisms::Tree& tree, std::string_view seq) {
+      const organisms::ShapeAnalysis a = organisms::analyse_shape(tree, {.explain = false});
+      const std::string sequence(seq);
+      if (a.embeddable && a.single_entry_open) {
+        ++single_checked;
+        EXPECT_TRUE(run_check({.shape = sequence, .strategy = kSingle}).all_hold()) << "single " << sequence;
+      }
+      if (a.embeddable && a.multiple_entries_open) {
+        ++multiple_checked;
+        EXPECT_TRUE(run_check({.shape = sequence, .strategy = kMultiple}).all_hold()) << "multiple " << sequence;
+      }
+      return true;
+    });
+  }
+  // As `morphcheck shapes --max-robots 5` counts them: 1 + 3 + 12 + 53 + 243.
+  EXPECT_EQ(single_checked, 312);
+  EXPECT_EQ(multiple_checked, 312);
+}
+
+struct Golden {
+  const char* shape;
+  model::Strategy strategy;
+  int k;
+  std::uint64_t states;
+  std::uint64_t transitions;
+  std::uint32_t depth;
+};
+
+TEST(FaultFree, GoldenStateCounts) {
+  const Golden cases[] = {
+      {"B0", kSingle, 1, 12, 15, 7},
+      {"B0", kMultiple, 1, 12, 15, 7},
+      {"organism2", kSingle, 1, 371, 888, 77},
+      {"organism2", kMultiple, 1, 10336, 27675, 67},
+      {"organism2", kSingle, 2, 19253, 63867, 91},
+  };
+  for (const Golden& g : cases) {
+    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k});
+    SCOPED_TRACE(std::string(g.shape) + " " + std::string(model::to_string(g.strategy)) + " K=" + std::to_string(g.k));
+    EXPECT_TRUE(run.result.exhausted);
+    EXPECT_EQ(run.result.stats.states, g.states);
+    EXPECT_EQ(run.result.stats.transitions, g.transitions);
+    EXPECT_EQ(run.result.stats.depth, g.depth);
+  }
+}
+
+TEST(FaultFree, ExploringWithNothingToDecideVisitsTheSameStates) {
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kMultiple, .properties = 0});
+  EXPECT_TRUE(run.result.exhausted);
+  EXPECT_EQ(run.result.stats.states, 10336u);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

@@ -1,0 +1,80 @@
+// The paper's one-shot messages and unacknowledged lock over lossy channels
+// (the gaps its conclusion names), against the hardened variant.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "check_fixture.hpp"
+#include "morphcheck/model/label.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using checker::Verdict;
+using properties::PropertyId;
+
+bool trace_has(const checker::Counterexample& cx, model::StepKind kind, bool delivered) {
+  return std::any_of(cx.labels.begin(), cx.labels.end(), [&](std::uint64_t bits) {
+    const model::Label l = model::Label::unpack(bits);
+    return l.kind == kind && l.delivered == delivered;
+  });
+}
+
+TEST(Faults, LostDockingReadyLeavesTheNewcomerWaitingForEver) {
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    const CheckRun run = run_check({.shape = "B0", .strategy = s, .faults = "ir-loss:docking-ready"});
+    const auto& o = run.outcome(PropertyId::NoDeadlock);
+    ASSERT_EQ(o.verdict, Verdict::Violated);
+    EXPECT_EQ(o.trace->length(), 6u);
+    EXPECT_TRUE(trace_has(*o.trace, model::StepKind::Align, false));
+  }
+}
+
+TEST(Faults, LostInRangeAloneIsHarmlessWithoutCompetitors) {
+  // MSG-InRange only pauses MSG-Recruitment; the lock does not depend on it.
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .faults = "ir-loss:in-range"});
+  EXPECT_TRUE(run.all_hold());
+}
+
+TEST(Faults, LostOrganismInfoStopsTheGrowth) {
+  const CheckRun run = run_check({.shape = "BB00", .strategy = kMultiple, .faults = "bus-loss"});
+  const auto& o = run.outcome(PropertyId::NoDeadlock);
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  EXPECT_TRUE(trace_has(*o.trace, model::StepKind::ReceiveInfo, false));
+}
+
+TEST(Faults, LostNewRobotAttachedLeavesARobotOutOfStep) {
+  // Single entry: the seed misses robot 3's arrival and never opens its left face.
+  const CheckRun run = run_check({.shape = "BB00L0", .strategy = kSingle, .faults = "bus-loss"});
+  const auto& o = run.outcome(PropertyId::NoDeadlock);
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  EXPECT_EQ(run.verdict(PropertyId::ShapeCorrect), Verdict::Holds);
+}
+
+TEST(Faults, FailedLockDeadlocksThePaperVariant) {
+  const CheckRun run = run_check({.shape = "B0", .faults = "dock-fail"});
+  EXPECT_EQ(run.verdict(PropertyId::NoDeadlock), Verdict::Violated);
+}
+
+TEST(Faults, StallAfterDockingReadyLocksAnEmptyFace) {
+  const CheckRun run = run_check({.shape = "B0", .faults = "stall"});
+  const auto& o = run.outcome(PropertyId::ShapeCorrect);
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  const model::Label last = model::Label::unpack(o.trace->labels.back());
+  EXPECT_EQ(last.kind, model::StepKind::ReceiveDockingReady);
+  EXPECT_TRUE(last.phantom);
+}
+
+TEST(Faults, HardenedToleratesEveryFaultWithACompetitor) {
+  for (const char* shape : {"B0", "organism2"}) {
+    for (model::Strategy s : {kSingle, kMultiple}) {
+      const CheckRun run = run_check({.shape = shape, .strategy = s, .variant = model::Variant::Hardened, .free_robots = 2,
+                                 .faults = "ir-loss,bus-loss,dock-fail,stall"});
+      EXPECT_TRUE(run.all_hold()) << shape << " " << model::to_string(s);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

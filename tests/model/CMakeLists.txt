@@ -1,0 +1,4 @@
+morphcheck_add_test(model_test
+  SOURCES protocol_core_test.cpp
+  LIBS morphcheck::model
+  LABELS model)
