@@ -1,1 +1,4 @@
-# filled in later
+# Benchmarks are built with the project but never run by ctest: they are
+# long, and timing belongs in docs/performance.md, not in a test verdict.
+add_executable(checker_bench checker_bench.cpp)
+target_link_libraries(checker_bench PRIVATE morphcheck::checker morphcheck::organisms benchmark::benchmark morphcheck::options)

@@ -29,6 +29,8 @@ Evaluator::Evaluator(const model::AbstractModel& model) : m_(model) {
       if (o != c && m_.layout().placement(o).cell == m_.layout().placement(c).cell) same_cell_[c] |= 1u << o;
     }
     if (m_.instance().grid.socket && m_.layout().placement(c).cell == organisms::kSocketCell) on_socket_ |= 1u << c;
+    cells_can_clash_ = cells_can_clash_ || same_cell_[c] != 0 || ((on_socket_ >> c) & 1u);
+    all_data_correct_ = all_data_correct_ && node_data_correct_[c];
   }
 }
 
@@ -42,39 +44,34 @@ bool say(std::string* why, Text&& text) {
   return true;
 }
 
-struct SiteCounts {
-  std::array<int, model::kMaxSites> docking{};   // robots docking into the site, locked or not
-  std::array<int, model::kMaxSites> unlocked{};  // ... of which the lock has not closed on
-};
-
-SiteCounts count_docking(const model::AbstractModel& m, const Decoded& d) {
-  SiteCounts c;
-  for (int i = 0; i < m.free_slots(); ++i) {
-    const FreeRobot& f = m.free_robot(d.free_code[i]);
-    if (f.present && f.robot.state == SwarmState::Docking) {
-      ++c.docking[f.site];
-      if (!f.locked) ++c.unlocked[f.site];
-    }
-  }
-  return c;
-}
-
 }  // namespace
 
 bool Evaluator::double_docking(const Decoded& d, std::string* why) const {
-  const SiteCounts c = count_docking(m_, d);
-  for (std::size_t s = 0; s < m_.sites().size(); ++s) {
-    const auto& st = m_.site(d, static_cast<int>(s));
-    if (c.docking[s] >= 2) return say(why, [&] { return fmt::format("{} robots are docking into {}", c.docking[s], model::site_name(m_, static_cast<int>(s))); });
-    const bool occupied = st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom;
-    if (occupied && c.unlocked[s] >= 1) {
-      return say(why, [&] { return fmt::format("a robot is docking into {}, where a robot is already docked", model::site_name(m_, static_cast<int>(s))); });
+  // Only a face some robot is docking into can be doubly docked, and there
+  // are at most K such robots: look at them rather than at every face.
+  const int k = m_.free_slots();
+  for (int i = 0; i < k; ++i) {
+    const FreeRobot& f = m_.free_robot(d.free_code[i]);
+    if (!f.present || f.robot.state != SwarmState::Docking) continue;
+    int docking = 0;
+    for (int j = 0; j < k; ++j) {
+      const FreeRobot& g = m_.free_robot(d.free_code[j]);
+      docking += g.present && g.robot.state == SwarmState::Docking && g.site == f.site;
+    }
+    const int s = f.site;
+    if (docking >= 2) {
+      return say(why, [&] { return fmt::format("{} robots are docking into {}", docking, model::site_name(m_, s)); });
+    }
+    const auto& st = m_.site(d, s);
+    if (!f.locked && st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom) {
+      return say(why, [&] { return fmt::format("a robot is docking into {}, where a robot is already docked", model::site_name(m_, s)); });
     }
   }
   return false;
 }
 
 bool Evaluator::overlap(const Decoded& d, std::string* why) const {
+  if (!cells_can_clash_) return false;
   const organisms::Tree& t = m_.instance().target;
   std::uint32_t present = 0;
   for (NodeId c = 0; c < t.size(); ++c) if (m_.node_present(d, c)) present |= 1u << c;
@@ -98,7 +95,7 @@ bool Evaluator::shape_error(const Decoded& d, std::string* why) const {
       return say(why, [&] { return fmt::format("a robot docked at {}, which the target shape does not have", model::site_name(m_, static_cast<int>(s))); });
     }
   }
-  for (NodeId c = 1; c < t.size(); ++c) {
+  for (NodeId c = 1; c < t.size() && !all_data_correct_; ++c) {
     const int s = m_.site_of_node(c);
     if (s < 0 || m_.site(d, s).child != ChildPhase::Informed || node_data_correct_[c]) continue;
     if (m_.protocol().strategy == model::Strategy::MultipleEntries) {

@@ -33,6 +33,8 @@ class Evaluator {
   std::vector<bool> node_data_correct_;     // the robot at this node holds its own ID / subtree sequence
   std::vector<std::uint32_t> same_cell_;    // per node: other target nodes on its cell
   std::uint32_t on_socket_ = 0;             // target nodes on the socket's cell
+  bool cells_can_clash_ = false;            // the target is not embeddable: overlap is possible
+  bool all_data_correct_ = true;            // no node's precomputed ID or sequence is wrong
 };
 
 }  // namespace morphcheck::properties

@@ -1,0 +1,55 @@
+// Exploration speed and memory of the explicit-state engine on fixed
+// instances (organism 2, K = 3, IR loss, both strategies). Reported as
+// counters: distinct states per second, transitions per second, bytes per
+// stored state. Run a release build:
+//   cmake --preset release && cmake --build --preset release
+//   build/release/bench/checker_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
+
+#include <benchmark/benchmark.h>
+
+#include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+
+namespace {
+
+using namespace morphcheck;
+
+void explore(benchmark::State& state, model::Strategy strategy, const char* shape, int k, const char* faults) {
+  model::Instance inst;
+  inst.target = organisms::resolve_shape(shape).tree;
+  inst.protocol.strategy = strategy;
+  inst.free_robots = k;
+  inst.faults = model::parse_faults(faults);
+  const model::AbstractModel model(inst);
+  const checker::ProtocolSystem system(model);
+  checker::CheckDef def;
+  def.threads = static_cast<int>(state.range(0));
+  def.want_traces = false;
+  checker::CheckResult result;
+  for (auto _ : state) {
+    result = checker::breadth_first_search(system, def);
+    benchmark::DoNotOptimize(result.stats.states);
+  }
+  const double iterations = static_cast<double>(state.iterations());
+  state.counters["states"] = static_cast<double>(result.stats.states);
+  state.counters["states_per_s"] =
+      benchmark::Counter(static_cast<double>(result.stats.states) * iterations, benchmark::Counter::kIsRate);
+  state.counters["transitions_per_s"] =
+      benchmark::Counter(static_cast<double>(result.stats.transitions) * iterations, benchmark::Counter::kIsRate);
+  state.counters["bytes_per_state"] = result.stats.bytes_per_state;
+  state.counters["state_words"] = result.stats.state_words;
+}
+
+void Organism2SingleK3IrLoss(benchmark::State& s) { explore(s, model::Strategy::SingleEntry, "organism2", 3, "ir-loss"); }
+void Organism2MultipleK3IrLoss(benchmark::State& s) { explore(s, model::Strategy::MultipleEntries, "organism2", 3, "ir-loss"); }
+void Organism2MultipleK2(benchmark::State& s) { explore(s, model::Strategy::MultipleEntries, "organism2", 2, "none"); }
+
+BENCHMARK(Organism2SingleK3IrLoss)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(Organism2MultipleK3IrLoss)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(Organism2MultipleK2)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();
