@@ -82,15 +82,31 @@ bool Occupancy::occupied(Cell cell) const {
 
 bool Occupancy::site_open(const SiteGeometry& site) const {
   if (occupied(site.cell) || occupied(site.approach)) return false;
+  return approach_escapes(site, nullptr);
+}
+
+std::vector<Cell> Occupancy::enclosure(const SiteGeometry& site) const {
+  std::vector<Cell> region;
+  if (occupied(site.cell) || occupied(site.approach)) return region;
+  if (approach_escapes(site, &region)) region.clear();
+  return region;
+}
+
+bool Occupancy::approach_escapes(const SiteGeometry& site, std::vector<Cell>* region) const {
   auto outside_box = [&](Cell c) {
     return !any_ || c.x < occ_min_.x || c.y < occ_min_.y || c.x > occ_max_.x || c.y > occ_max_.y;
   };
   if (outside_box(site.approach)) return true;
-  // Flood fill inside the bounding box from the approach cell; reaching any
-  // cell outside it means the approach is joined to the open floor.
+  // A local mark array keeps site_open const and safe to call from several
+  // threads on one Occupancy.
   std::vector<std::uint8_t> seen(cells_.size(), 0);
+  // Flood fill inside the bounding box from the approach cell; reaching any
+  // cell outside it means the approach is joined to the open floor (every
+  // cell just outside the box is free, and the one beyond it lies outside
+  // the box grown by one, as model.md words the rule).
   std::vector<Cell> stack{site.approach};
   seen[static_cast<std::size_t>(index(site.approach))] = 1;
+  if (region) region->push_back(site.approach);
   constexpr Cell kSteps[4] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
   while (!stack.empty()) {
     const Cell c = stack.back();
@@ -103,6 +119,7 @@ bool Occupancy::site_open(const SiteGeometry& site) const {
       if (seen[i]) continue;
       seen[i] = 1;
       stack.push_back(n);
+      if (region) region->push_back(n);
     }
   }
   return false;

@@ -82,10 +82,18 @@ class Occupancy {
   /// cell is joined through free 4-neighbour cells other than the site cell
   /// to outside the occupied cells' bounding box grown by one.
   bool site_open(const SiteGeometry& site) const;
+  /// When the site's cells are free but the approach cell is walled in: the
+  /// free cells reachable from it (inside the bounding box, never through the
+  /// site cell), so a caller can name the robots around them. Empty when the
+  /// site is open or when its cell or approach cell is occupied.
+  std::vector<Cell> enclosure(const SiteGeometry& site) const;
 
  private:
   int index(Cell cell) const;
   bool inside(Cell cell) const;
+  // Flood fill from the approach cell; true when it escapes the bounding box.
+  // Fills `region` (when given) with the cells it reached.
+  bool approach_escapes(const SiteGeometry& site, std::vector<Cell>* region) const;
   Cell min_;
   Cell max_;
   int width_;

@@ -1,0 +1,81 @@
+// morphcheck: a model checker for the recruitment protocols of
+// self-assembling swarm robots. This file only wires the subcommands and
+// turns errors into the documented exit codes (commands.hpp).
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include "commands.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+#include "morphcheck/organisms/sequence.hpp"
+#include "morphcheck/organisms/shape_file.hpp"
+
+namespace morphcheck::cli {
+
+namespace {
+
+std::vector<std::pair<int, RegisterCommand>>& registry() {
+  // Constructed on first use: registrations run during static
+  // initialisation, in an order C++ leaves open.
+  static std::vector<std::pair<int, RegisterCommand>> commands;
+  return commands;
+}
+
+int g_exit_code = kExitSuccess;
+
+}  // namespace
+
+CommandRegistration::CommandRegistration(int order, RegisterCommand add) { registry().emplace_back(order, add); }
+
+void register_all_commands(CLI::App& app) {
+  auto& commands = registry();
+  std::stable_sort(commands.begin(), commands.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [order, add] : commands) add(app);
+}
+
+void set_exit_code(int code) { g_exit_code = code; }
+int exit_code() { return g_exit_code; }
+
+}  // namespace morphcheck::cli
+
+int main(int argc, char** argv) {
+  using namespace morphcheck;
+  CLI::App app{"morphcheck: checks the recruitment protocols of self-assembling swarm robots (SYMBRION)"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "morphcheck " MORPHCHECK_VERSION);
+  cli::register_all_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);  // prints the message and a hint to stderr
+    return cli::kExitBadInput;
+  } catch (const organisms::ShapeFileError& e) {
+    fmt::print(stderr, "{}\n", e.what());  // already "file:line:column: error: ..."
+    return cli::kExitBadInput;
+  } catch (const organisms::ParseError& e) {
+    fmt::print(stderr, "morphcheck: error: bad sequence: {}\n", e.what());
+    return cli::kExitBadInput;
+  } catch (const organisms::ShapeNotFound& e) {
+    fmt::print(stderr, "morphcheck: error: {}\n", e.what());
+    return cli::kExitBadInput;
+  } catch (const cli::InputError& e) {
+    fmt::print(stderr, "morphcheck: error: {}\n", e.what());
+    return cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "morphcheck: failed: {}\n", e.what());
+    return cli::kExitFailure;
+  }
+  return cli::exit_code();
+}

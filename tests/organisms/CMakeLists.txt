@@ -1,0 +1,11 @@
+morphcheck_add_test(organisms_test
+  SOURCES
+    paper_values_test.cpp
+    sequence_errors_test.cpp
+    enumerate_test.cpp
+    geometry_test.cpp
+    shape_file_test.cpp
+    shape_library_test.cpp
+    drawing_test.cpp
+  LIBS morphcheck::organisms
+  LABELS organisms)

@@ -1,0 +1,65 @@
+// The ASCII and SVG pictures.
+
+#include <gtest/gtest.h>
+
+#include "morphcheck/organisms/ascii_drawing.hpp"
+#include "morphcheck/organisms/sequence.hpp"
+#include "morphcheck/organisms/svg_drawing.hpp"
+
+namespace morphcheck::organisms {
+namespace {
+
+TEST(AsciiDrawing, CrossWithSocket) {
+  const Tree tree = parse_sequence("B0L0R0");
+  AsciiOptions options;
+  options.legend = false;
+  EXPECT_EQ(draw_ascii(tree, Layout(tree), options),
+            ".  ## .\n"
+            "   |\n"
+            "2>-0^-3<\n"
+            "   |\n"
+            ".  1^ .\n");
+}
+
+TEST(AsciiDrawing, PartialOrganismAndNames) {
+  Tree tree = parse_sequence("BB00");
+  tree.set_names({"s", "m", "t"});
+  AsciiOptions options;
+  options.legend = false;
+  options.present = 0b011;  // the tail has not docked yet
+  EXPECT_EQ(draw_ascii(tree, Layout(tree), options),
+            "##\n"
+            "|\n"
+            "s^\n"
+            "|\n"
+            "m^\n");
+}
+
+TEST(AsciiDrawing, CollisionsAreMarked) {
+  const Tree tree = parse_sequence("LLL000");
+  const std::string picture = draw_ascii(tree, Layout(tree));
+  EXPECT_NE(picture.find("!!"), std::string::npos) << picture;
+}
+
+TEST(SvgDrawing, OneSquareAndFrontMarkPerRobotAndTheSocket) {
+  Tree tree = parse_sequence("B0L0R0");
+  tree.set_names({"seed", "b", "l", "r&"});
+  SvgOptions options;
+  options.title = "cross";
+  const std::string svg = draw_svg(tree, Layout(tree), options);
+  EXPECT_TRUE(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_TRUE(svg.ends_with("</svg>\n"));
+  auto count = [&](std::string_view needle) {
+    std::size_t n = 0;
+    for (std::size_t i = svg.find(needle); i != std::string::npos; i = svg.find(needle, i + 1)) ++n;
+    return n;
+  };
+  EXPECT_EQ(count("stroke=\"#c0392b\""), 4u);  // one front mark per robot
+  EXPECT_EQ(count("<line"), 4u + 4u);           // front marks + 3 joints + the socket joint
+  EXPECT_EQ(count(">socket</text>"), 1u);
+  EXPECT_NE(svg.find(">r&amp;</text>"), std::string::npos);
+  EXPECT_NE(svg.find("<title>cross</title>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace morphcheck::organisms
