@@ -43,6 +43,7 @@ struct CheckOptions {
   double time_limit = 0;
   bool quiet = false;
   bool no_socket = false;
+  bool no_jostling = false;
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
@@ -66,6 +67,7 @@ model::Instance make_instance(const CheckOptions& o, const organisms::Shape& sha
     throw InputError(fmt::format("--faults: {}", e.what()));
   }
   inst.grid.socket = !o.no_socket;
+  inst.jostling = !o.no_jostling;
   return inst;
 }
 
@@ -173,6 +175,8 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit");
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress lines on stderr");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
+  cmd->add_flag("--no-jostling", opts->no_jostling,
+                "Robots competing at one face never stall each other (only the stall fault stalls)");
   cmd->add_option("--mutant", opts->mutant,
                   "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
                   "missing-turn-guard")->capture_default_str();

@@ -52,7 +52,11 @@ class ChunkVisitor final : public SuccessorVisitor {
   void start(std::uint64_t index) { index_ = index; produced_ = 0; }
   std::uint64_t produced() const { return produced_; }
   void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask step_violations) override {
-    out_.raw.insert(out_.raw.end(), s, s + words_);
+    if (words_ == 1) {
+      out_.raw.push_back(*s);
+    } else {
+      out_.raw.insert(out_.raw.end(), s, s + words_);
+    }
     out_.raw_hash.push_back(StateStore::hash(s, words_));
     ++produced_;
     PropertyMask fresh = step_violations & wanted_;
@@ -221,7 +225,11 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
           const std::uint64_t* s = &ch.raw[i * w];
           if (store.insert(j, h, s)) {
             auto& out = next_by_shard[static_cast<std::size_t>(j)];
-            out.insert(out.end(), s, s + w);
+            if (w == 1) {
+              out.push_back(*s);
+            } else {
+              out.insert(out.end(), s, s + w);
+            }
           }
         }
       }

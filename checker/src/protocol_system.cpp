@@ -16,7 +16,7 @@ class ProtocolExpander final : public Expander {
     e.state_violations = sys_.evaluator().state_violations(decoded_, open);
     e.final = m.complete(decoded_) || m.off_target(decoded_);
     Forward forward{sys_.evaluator(), decoded_, open, visit};
-    m.successors(decoded_, cache_, forward);
+    m.successors(decoded_, open, forward);
     return e;
   }
 

@@ -121,7 +121,10 @@ void AbstractModel::build_codebooks() {
   site_index_.assign(1u << 9, 0xff);
   for (std::size_t i = 0; i < site_book_.size(); ++i) {
     site_index_[site_key(site_book_[i])] = static_cast<std::uint8_t>(i);
-    site_has_robot_.push_back(site_book_[i].face.status == FaceStatus::Filled && site_book_[i].child != ChildPhase::Phantom);
+    const SiteState& st = site_book_[i];
+    site_has_robot_.push_back(st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom);
+    site_inert_.push_back(st.face.status == FaceStatus::Closed ||
+                          (st.face.status == FaceStatus::Filled && st.child != ChildPhase::AwaitInfo));
   }
 
   // Free robots: code 0 is an empty slot, so sorting largest first puts the

@@ -20,22 +20,34 @@ class SuccessorBuilder {
     words_ = d_.words;
     free_ = d_.free_code;
     sync_ = d_.out_of_sync;
+    free_touched_ = false;
   }
   void set_site(int s, const SiteState& st) { StateCodec::set(words_.data(), m_.site_fields_[s], m_.site_code(st)); }
-  void set_free(int slot, const FreeRobot& f) { free_[slot] = m_.free_code(f); }
-  void clear_free(int slot) { free_[slot] = 0; }
+  void set_free(int slot, const FreeRobot& f) { free_[slot] = m_.free_code(f); free_touched_ = true; }
+  void clear_free(int slot) { free_[slot] = 0; free_touched_ = true; }
   void add_free(const FreeRobot& f) {
+    free_touched_ = true;
     for (int k = 0; k < m_.free_slots(); ++k) {
       if (free_[k] == 0) { free_[k] = m_.free_code(f); return; }
     }
   }
   void mark_out_of_sync(NodeId node) { sync_ |= 1u << node; }
   void emit(const Label& label) {
-    const int k = m_.free_slots();
-    std::sort(free_.begin(), free_.begin() + k, std::greater<>());
-    for (int i = 0; i < k; ++i) StateCodec::set(words_.data(), m_.free_fields_[i], free_[i]);
-    for (std::size_t i = 0; i < m_.sync_fields_.size(); ++i) {
-      StateCodec::set(words_.data(), m_.sync_fields_[i], (sync_ >> i) & 1u);
+    if (free_touched_) {
+      // Keep the multiset canonical: codes sorted, largest first.
+      const int k = m_.free_slots();
+      for (int i = 1; i < k; ++i) {  // insertion sort: K is at most 8
+        const std::uint16_t v = free_[i];
+        int j = i;
+        for (; j > 0 && free_[j - 1] < v; --j) free_[j] = free_[j - 1];
+        free_[j] = v;
+      }
+      for (int i = 0; i < k; ++i) StateCodec::set(words_.data(), m_.free_fields_[i], free_[i]);
+    }
+    if (sync_ != d_.out_of_sync) {
+      for (std::size_t i = 0; i < m_.sync_fields_.size(); ++i) {
+        StateCodec::set(words_.data(), m_.sync_fields_[i], (sync_ >> i) & 1u);
+      }
     }
     sink_(words_.data(), label);
   }
@@ -47,6 +59,7 @@ class SuccessorBuilder {
   StateWords words_{};
   std::array<std::uint16_t, kMaxFreeRobots> free_{};
   std::uint32_t sync_ = 0;
+  bool free_touched_ = false;
 };
 
 namespace {
@@ -68,12 +81,11 @@ bool on_path(const organisms::Tree& t, NodeId r, NodeId y, NodeId x) {
 
 }  // namespace
 
-void AbstractModel::successors(const Decoded& d, GeometryCache& cache, SuccessorSink& sink) const {
+void AbstractModel::successors(const Decoded& d, std::uint64_t open, SuccessorSink& sink) const {
   if (complete(d) || off_target(d)) return;
   const ProtocolDef& def = instance_.protocol;
   const bool paper = def.variant == Variant::Paper;
   const FaultSet& faults = instance_.faults;
-  const std::uint64_t open = open_sites(d, cache);
   const int nsites = static_cast<int>(sites_.size());
   const int k = free_slots();
   SuccessorBuilder b(*this, d, sink);
@@ -91,6 +103,7 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
     if (f.robot.state == SwarmState::Alignment) ++aligning[f.site];
   }
   auto is_open = [&](int s) { return ((open >> s) & 1u) != 0; };
+  auto may_stall = [&](int s) { return faults.stall || (instance_.jostling && close[s] >= 2); };
 
   auto robot_step = [&](int slot, const FreeRobot& f, NewcomerEvent ev, StepKind kind, int site,
                         auto&& extra) {
@@ -179,7 +192,7 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
             }
           });
         }
-        if (faults.stall || close[s] >= 2) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
+        if (may_stall(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
         break;
       }
       case SwarmState::Docking:
@@ -192,7 +205,7 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
           });
           break;
         }
-        if (faults.stall || close[s] >= 2) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
+        if (may_stall(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
         break;
       case SwarmState::Recover:
         if (!f.robot.releasing) {
@@ -216,6 +229,7 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
 
   // ---- recruiting faces ---------------------------------------------------
   for (int s = 0; s < nsites; ++s) {
+    if (site_inert_[d.site_code[s]]) continue;  // closed, or filled and settled: nothing can happen here
     const SiteState& st = site(d, s);
     const auto site8 = static_cast<std::uint8_t>(s);
     if (st.in_range_pending) {
@@ -240,7 +254,7 @@ void AbstractModel::successors(const Decoded& d, GeometryCache& cache, Successor
     // The lock: `paper` acts on an MSG-DockingReady in flight; `hardened` on
     // the repeated one of the robot docking on its reserved face.
     int docking_slot = -1;
-    for (int i = 0; i < k; ++i) {
+    for (int i = 0; i < k && (st.ready_pending || !paper); ++i) {
       const FreeRobot& f = free_book_[d.free_code[i]];
       if (f.present && f.robot.state == SwarmState::Docking && !f.locked && f.site == s) { docking_slot = i; break; }
     }

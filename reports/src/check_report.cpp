@@ -31,6 +31,7 @@ json configuration(const checker::ProtocolSystem& system, const checker::CheckRe
           {"free_robots", inst.free_robots},
           {"faults", model::to_string(inst.faults)},
           {"socket", inst.grid.socket},
+          {"jostling", inst.jostling},
           {"properties", props},
           {"threads", ctx.threads}};
 }

@@ -88,6 +88,7 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
   c.free_robots = m.instance().free_robots;
   c.faults = model::to_string(m.instance().faults);
   c.socket = m.instance().grid.socket;
+  c.jostling = m.instance().jostling;
   c.property = std::string(properties::info(property).name);
 
   model::Decoded d;

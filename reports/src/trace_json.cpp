@@ -47,6 +47,7 @@ std::string trace_to_json(const Trace& t) {
               {"free_robots", t.config.free_robots},
               {"faults", t.config.faults},
               {"socket", t.config.socket},
+              {"jostling", t.config.jostling},
               {"property", t.config.property}};
   json steps = json::array();
   for (const TraceStep& s : t.steps) {
@@ -97,6 +98,7 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
     t.config.free_robots = c.at("free_robots").get<int>();
     t.config.faults = c.at("faults").get<std::string>();
     t.config.socket = c.value("socket", true);
+    t.config.jostling = c.value("jostling", true);
     t.config.property = c.at("property").get<std::string>();
     t.initial_cells = cells_from(doc.value("initial_cells", json::array()));
     for (const json& s : doc.at("steps")) {

@@ -23,6 +23,7 @@ struct RunSpec {
   int threads = 1;
   std::uint64_t max_states = 0;
   checker::PropertyMask properties = properties::kAllSafety;
+  bool jostling = true;
 };
 
 struct CheckRun {
@@ -47,6 +48,7 @@ inline CheckRun run_check(const RunSpec& spec) {
   inst.protocol = {spec.strategy, spec.variant, spec.mutation};
   inst.free_robots = spec.free_robots;
   inst.faults = model::parse_faults(spec.faults);
+  inst.jostling = spec.jostling;
   CheckRun run;
   run.model = std::make_unique<model::AbstractModel>(std::move(inst));
   run.system = std::make_unique<checker::ProtocolSystem>(*run.model);

@@ -50,6 +50,37 @@ TEST(Competition, PaperSingleEntryWithTwoCompetitorsPinned) {
   EXPECT_EQ(run.outcome(PropertyId::NoDeadlock).trace->length(), 10u);
 }
 
+TEST(Competition, WithoutJostlingOnlyTheDockingRaceRemains) {
+  // The phantom lock and the deadlock need a robot pushed out of Docking;
+  // the double docking does not.
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    const CheckRun run = run_check({.shape = "organism2", .strategy = s, .free_robots = 2, .jostling = false});
+    EXPECT_EQ(run.verdict(PropertyId::NoDoubleDocking), Verdict::Violated);
+    EXPECT_EQ(run.verdict(PropertyId::ShapeCorrect), Verdict::Holds);
+    EXPECT_EQ(run.verdict(PropertyId::NoDeadlock), Verdict::Holds);
+  }
+}
+
+TEST(Competition, PaperWithThreeCompetitorsPinned) {
+  const CheckRun single = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 3});
+  EXPECT_TRUE(single.result.exhausted);
+  EXPECT_EQ(single.result.stats.states, 389274u);
+  EXPECT_EQ(single.outcome(PropertyId::NoDoubleDocking).trace->length(), 7u);
+  EXPECT_EQ(single.outcome(PropertyId::ShapeCorrect).trace->length(), 8u);
+  EXPECT_EQ(single.outcome(PropertyId::NoDeadlock).trace->length(), 10u);
+  EXPECT_EQ(single.verdict(PropertyId::NoOverlap), Verdict::Holds);
+  EXPECT_EQ(single.verdict(PropertyId::BeaconDiscipline), Verdict::Holds);
+  // Multiple entries, K = 3, stopping once the three violations are found.
+  const CheckRun multiple = run_check({.shape = "organism2", .strategy = kMultiple, .free_robots = 3,
+                                       .properties = properties::bit(PropertyId::NoDoubleDocking) |
+                                                     properties::bit(PropertyId::ShapeCorrect) |
+                                                     properties::bit(PropertyId::NoDeadlock)});
+  EXPECT_EQ(multiple.outcome(PropertyId::NoDoubleDocking).trace->length(), 7u);
+  EXPECT_EQ(multiple.outcome(PropertyId::ShapeCorrect).trace->length(), 8u);
+  EXPECT_EQ(multiple.outcome(PropertyId::NoDeadlock).trace->length(), 28u);
+  EXPECT_EQ(multiple.result.stats.states, 284665u);
+}
+
 TEST(Competition, HardenedHoldsWhereThePaperFails) {
   for (model::Strategy s : {kSingle, kMultiple}) {
     const CheckRun run = run_check({.shape = "organism2", .strategy = s, .variant = model::Variant::Hardened, .free_robots = 2});

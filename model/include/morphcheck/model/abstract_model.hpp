@@ -104,8 +104,8 @@ class AbstractModel {
   /// A robot locked at a face the target does not have: the model stops there.
   bool off_target(const Decoded& d) const;
 
-  /// Calls sink once per transition enabled in d.
-  void successors(const Decoded& d, GeometryCache& cache, SuccessorSink& sink) const;
+  /// Calls sink once per transition enabled in d; `open` is open_sites(d).
+  void successors(const Decoded& d, std::uint64_t open, SuccessorSink& sink) const;
 
  private:
   friend class SuccessorBuilder;
@@ -124,6 +124,7 @@ class AbstractModel {
   std::vector<SiteState> site_book_;               // code -> site state
   std::vector<std::uint8_t> site_index_;           // packed site state -> code; 0xff: not in the book
   std::vector<bool> site_has_robot_;               // code -> filled with a real robot
+  std::vector<bool> site_inert_;                   // code -> no face or bus step can start from it
   std::vector<FreeRobot> free_book_;               // code -> free robot; code 0 = empty slot
   std::vector<std::uint16_t> free_index_;          // packed free robot -> code; 0xffff: not in the book
   std::uint32_t target_nodes_ = 0;                 // mask of the target's non-seed nodes

@@ -17,6 +17,7 @@ struct Instance {
   int free_robots = 1;             // K: free robots roaming at once, 1..kMaxFreeRobots
   FaultSet faults;
   organisms::GridOptions grid;
+  bool jostling = true;            // two robots aligning or docking at one face may stall each other
 };
 
 }  // namespace morphcheck::model

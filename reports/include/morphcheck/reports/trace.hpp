@@ -46,6 +46,7 @@ struct TraceConfig {
   int free_robots = 1;
   std::string faults;
   bool socket = true;
+  bool jostling = true;
   std::string property;
 };
 
