@@ -8,6 +8,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 #include <string>
 
 #include "atomic_write.hpp"
@@ -41,13 +42,6 @@ json name_value(const Tree& tree, NodeId id) {
                        (name == "0" || name[0] != '0');
   if (numeric) return std::stol(name);
   return name;
-}
-
-std::string_view heading_name(Heading h) {
-  if (h == Heading{0, 1}) return "north";
-  if (h == Heading{1, 0}) return "east";
-  if (h == Heading{0, -1}) return "south";
-  return "west";
 }
 
 json closure_json(const SiteClosure& c, const Tree& tree) {
@@ -118,11 +112,10 @@ void print_text(const Shape& shape, const Layout& layout, const ShapeAnalysis& a
   const Tree& tree = shape.tree;
   const std::string sequence = tree.sequence();
   fmt::print("shape {} ({})\n", shape.name.empty() ? "\"\"" : shape.name, shape.origin);
-  if (!shape.source.empty()) {
-    std::string indented = shape.source;
-    for (std::size_t i = 0; (i = indented.find('\n', i)) != std::string::npos; i += 9) indented.insert(i + 1, "        ");
-    fmt::print("source: {}\n", indented);
-  }
+  // One source line per line, aligned under the first.
+  std::istringstream source(shape.source);
+  std::string prefix = "source: ";
+  for (std::string line; std::getline(source, line); prefix = "        ") fmt::print("{}{}\n", prefix, line);
   fmt::print("sequence: {} ({} robot{})\n\n", sequence.empty() ? "(empty: the seed alone)" : sequence, tree.size(),
              tree.size() == 1 ? "" : "s");
   fmt::print("{}\n", draw_ascii(tree, layout));

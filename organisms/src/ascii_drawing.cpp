@@ -13,6 +13,13 @@ char heading_arrow(Heading h) {
   return '<';
 }
 
+std::string_view heading_name(Heading h) {
+  if (h == Heading{0, 1}) return "north";
+  if (h == Heading{1, 0}) return "east";
+  if (h == Heading{0, -1}) return "south";
+  return "west";
+}
+
 namespace {
 
 bool drawn(const AsciiOptions& options, NodeId id) { return id >= 32 || ((options.present >> id) & 1u) != 0; }

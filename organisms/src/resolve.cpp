@@ -14,8 +14,7 @@ namespace morphcheck::organisms {
 namespace {
 
 bool looks_like_path(std::string_view a) {
-  return a.find('/') != std::string_view::npos ||
-         (a.size() > 6 && a.substr(a.size() - 6) == ".shape");
+  return a.find('/') != std::string_view::npos || a.ends_with(".shape");
 }
 
 // Sequences never contain lower-case letters; a word that has them and fails

@@ -35,6 +35,13 @@ TEST(AsciiDrawing, PartialOrganismAndNames) {
             "m^\n");
 }
 
+TEST(AsciiDrawing, HeadingMarksAndNames) {
+  EXPECT_EQ(heading_arrow(Heading{0, 1}), '^');
+  EXPECT_EQ(heading_arrow(Heading{-1, 0}), '<');
+  EXPECT_EQ(heading_name(Heading{1, 0}), "east");
+  EXPECT_EQ(heading_name(Heading{0, -1}), "south");
+}
+
 TEST(AsciiDrawing, CollisionsAreMarked) {
   const Tree tree = parse_sequence("LLL000");
   const std::string picture = draw_ascii(tree, Layout(tree));

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <string_view>
 
 #include "morphcheck/organisms/grid.hpp"
 #include "morphcheck/organisms/tree.hpp"
@@ -23,5 +24,7 @@ std::string draw_ascii(const Tree& tree, const Layout& layout, const AsciiOption
 
 /// The arrow for a heading: '^', '>', 'v' or '<'.
 char heading_arrow(Heading heading);
+/// "north", "east", "south" or "west".
+std::string_view heading_name(Heading heading);
 
 }  // namespace morphcheck::organisms
