@@ -115,6 +115,27 @@ void AbstractModel::successors(const Decoded& d, std::uint64_t open, SuccessorSi
     extra(step, label);
   };
   auto plain = [&](const NewcomerStep&, Label& label) { b.emit(label); };
+  // `paper`'s one-shot messages (MSG-InRange, MSG-DockingReady) are either in
+  // flight to the face, for a later step to receive, or lost; `hardened`
+  // repeats them, so they need no record.
+  auto send_one_shot = [&](int slot, int s, bool SiteState::*pending, Message kind) {
+    return [&, slot, s, pending, kind](const NewcomerStep& step, Label& label) {
+      const SiteState& st = site(d, s);
+      if (!paper) { b.emit(label); return; }
+      if (st.face.status != FaceStatus::Filled) {
+        SiteState ns = st;
+        ns.*pending = true;
+        b.set_site(s, ns);
+      }
+      b.emit(label);
+      if (faults.loses(kind)) {
+        b.begin();
+        b.set_free(slot, FreeRobot{true, step.next, static_cast<std::uint8_t>(s), false});
+        label.delivered = false;
+        b.emit(label);
+      }
+    };
+  };
 
   // ---- free robots --------------------------------------------------------
   for (int slot = 0; slot < k; ++slot) {
@@ -136,23 +157,8 @@ void AbstractModel::successors(const Decoded& d, std::uint64_t open, SuccessorSi
           robot_step(slot, f, NewcomerEvent::RecruitmentGone, StepKind::LeaveLocate, s, plain);
         }
         if (st.face.beacon && is_open(s)) {
-          robot_step(slot, f, NewcomerEvent::BeaconSeen, StepKind::SeeBeacon, s, [&](const NewcomerStep&, Label& label) {
-            if (!paper) { b.emit(label); return; }
-            // One-shot MSG-InRange: delivered (in flight to the face) or lost.
-            if (st.face.status != FaceStatus::Filled) {
-              SiteState ns = st;
-              ns.in_range_pending = true;
-              b.set_site(s, ns);
-            }
-            b.emit(label);
-            if (faults.loses(Message::InRange)) {
-              b.begin();
-              b.set_free(slot, FreeRobot{true, newcomer_step(def, f.robot, NewcomerEvent::BeaconSeen).next,
-                                         static_cast<std::uint8_t>(s), false});
-              label.delivered = false;
-              b.emit(label);
-            }
-          });
+          robot_step(slot, f, NewcomerEvent::BeaconSeen, StepKind::SeeBeacon, s,
+                     send_one_shot(slot, s, &SiteState::in_range_pending, Message::InRange));
         }
         if (faults.stall) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
         break;
@@ -176,21 +182,8 @@ void AbstractModel::successors(const Decoded& d, std::uint64_t open, SuccessorSi
           }
         }
         if (st.face.beacon) {
-          robot_step(slot, f, NewcomerEvent::Aligned, StepKind::Align, s, [&](const NewcomerStep& step, Label& label) {
-            if (!paper) { b.emit(label); return; }
-            if (st.face.status != FaceStatus::Filled) {
-              SiteState ns = st;
-              ns.ready_pending = true;
-              b.set_site(s, ns);
-            }
-            b.emit(label);
-            if (faults.loses(Message::DockingReady)) {
-              b.begin();
-              b.set_free(slot, FreeRobot{true, step.next, static_cast<std::uint8_t>(s), false});
-              label.delivered = false;
-              b.emit(label);
-            }
-          });
+          robot_step(slot, f, NewcomerEvent::Aligned, StepKind::Align, s,
+                     send_one_shot(slot, s, &SiteState::ready_pending, Message::DockingReady));
         }
         if (may_stall(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
         break;
