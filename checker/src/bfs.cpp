@@ -153,7 +153,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         try {
           for (std::size_t i = c * kChunkStates; i < end; ++i) {
             visitor.start(i);
-            const Expansion e = ex.expand(&frontier[i * w], visitor);
+            const Expansion e = ex.expand(&frontier[i * w], visitor, wanted & ~violated);
             PropertyMask bad = e.state_violations & wanted & ~violated;
             if (visitor.produced() == 0 && !e.final) bad |= deadlock & ~violated;
             while (bad) {

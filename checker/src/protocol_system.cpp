@@ -8,12 +8,12 @@ class ProtocolExpander final : public Expander {
  public:
   explicit ProtocolExpander(const ProtocolSystem& sys) : sys_(sys) {}
 
-  Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit) override {
+  Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit, PropertyMask undecided) override {
     const model::AbstractModel& m = sys_.model();
     m.decode(state, decoded_);
     const std::uint64_t open = m.open_sites(decoded_, cache_);
     Expansion e;
-    e.state_violations = sys_.evaluator().state_violations(decoded_, open);
+    e.state_violations = sys_.evaluator().state_violations(decoded_, open, undecided);
     e.final = m.complete(decoded_) || m.off_target(decoded_);
     Forward forward{sys_.evaluator(), decoded_, open, visit};
     m.successors(decoded_, open, forward);

@@ -1,5 +1,7 @@
 #include "morphcheck/model/strategy.hpp"
 
+#include <algorithm>
+
 #include "morphcheck/organisms/sequence.hpp"
 
 namespace morphcheck::model {
@@ -30,10 +32,12 @@ SingleEntryPlan SingleEntryPlan::of(const organisms::Tree& tree) {
   return {organisms::sorted_node_list(tree), organisms::recruitment_node_list(tree)};
 }
 
-std::vector<Side> due_faces(const ProtocolDef& def, const SingleEntryPlan& plan, NodeId id, int count) {
-  std::vector<Side> out;
+SideList due_faces(const ProtocolDef& def, const SingleEntryPlan& plan, NodeId id, int count) {
+  SideList out;
   if (def.mutation == Mutation::MissingTurnGuard) {
-    for (const auto& r : plan.recruitment) if (r.recruiter == id) out.push_back(r.side);
+    for (const auto& r : plan.recruitment) {
+      if (r.recruiter == id && std::find(out.begin(), out.end(), r.side) == out.end()) out.push_back(r.side);
+    }
     return out;
   }
   const int index = count - 1;

@@ -129,12 +129,13 @@ bool Evaluator::beacon_error(const Decoded& d, std::uint64_t open, std::string* 
   return false;
 }
 
-PropertyMask Evaluator::state_violations(const Decoded& d, std::uint64_t open) const {
+PropertyMask Evaluator::state_violations(const Decoded& d, std::uint64_t open, PropertyMask only) const {
   PropertyMask mask = 0;
-  if (double_docking(d, nullptr)) mask |= bit(PropertyId::NoDoubleDocking);
-  if (overlap(d, nullptr)) mask |= bit(PropertyId::NoOverlap);
-  if (shape_error(d, nullptr)) mask |= bit(PropertyId::ShapeCorrect);
-  if (beacon_error(d, open, nullptr)) mask |= bit(PropertyId::BeaconDiscipline);
+  auto wanted = [&](PropertyId p) { return (only & bit(p)) != 0; };
+  if (wanted(PropertyId::NoDoubleDocking) && double_docking(d, nullptr)) mask |= bit(PropertyId::NoDoubleDocking);
+  if (wanted(PropertyId::NoOverlap) && overlap(d, nullptr)) mask |= bit(PropertyId::NoOverlap);
+  if (wanted(PropertyId::ShapeCorrect) && shape_error(d, nullptr)) mask |= bit(PropertyId::ShapeCorrect);
+  if (wanted(PropertyId::BeaconDiscipline) && beacon_error(d, open, nullptr)) mask |= bit(PropertyId::BeaconDiscipline);
   return mask;
 }
 

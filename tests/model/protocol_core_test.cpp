@@ -78,7 +78,9 @@ TEST(Strategy, SingleEntryTurnsFollowRecruitmentNodeList) {
   const organisms::Tree t = organisms::parse_sequence("BBBLB00RB00000LB00RB00");
   const SingleEntryPlan plan = SingleEntryPlan::of(t);
   const ProtocolDef single{Strategy::SingleEntry, Variant::Paper, Mutation::None};
-  EXPECT_EQ(due_faces(single, plan, 0, 1), std::vector<Side>{Side::Back});
+  const SideList due = due_faces(single, plan, 0, 1);
+  ASSERT_EQ(due.count, 1);
+  EXPECT_EQ(due.side[0], Side::Back);
   EXPECT_TRUE(due_faces(single, plan, 0, 2).empty());
   EXPECT_EQ(id_from_info(single, plan, info_for_child(2)), 1);
   const ProtocolDef off{Strategy::SingleEntry, Variant::Paper, Mutation::IdOffByOne};

@@ -28,7 +28,10 @@ struct Expansion {
 class Expander {
  public:
   virtual ~Expander() = default;
-  virtual Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit) = 0;
+  /// Reports the successors of `state` and the properties in `undecided`
+  /// that it violates; properties outside `undecided` need not be checked.
+  virtual Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit,
+                           PropertyMask undecided = ~PropertyMask{0}) = 0;
 };
 
 class TransitionSystem {

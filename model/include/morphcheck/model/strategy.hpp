@@ -2,6 +2,9 @@
 // The organism-level rules of the two recruitment strategies: which faces a
 // robot opens and what it hands a newly docked child (paper Algorithms 2, 4).
 
+#include <algorithm>
+#include <array>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -39,9 +42,23 @@ struct OrganismInfo {
   int count = 0;        // robots in the organism, the child included
 };
 
+/// At most one face per side, without a heap allocation: the checker asks
+/// for every robot in every state.
+struct SideList {
+  std::array<Side, organisms::kSideCount> side{};
+  std::uint8_t count = 0;
+  void push_back(Side s) { side[count++] = s; }
+  const Side* begin() const { return side.data(); }
+  const Side* end() const { return side.data() + count; }
+  bool empty() const { return count == 0; }
+  friend bool operator==(const SideList& a, const SideList& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end());
+  }
+};
+
 /// The faces robot `id` must open when it counts `count` robots in the
 /// organism (Algorithm 2, line 5): entry count - 1 of recruitmentNodeList.
-std::vector<Side> due_faces(const ProtocolDef& def, const SingleEntryPlan& plan, NodeId id, int count);
+SideList due_faces(const ProtocolDef& def, const SingleEntryPlan& plan, NodeId id, int count);
 /// The info a recruiter sends after the lock, its own count already raised.
 OrganismInfo info_for_child(int count_after_lock);
 /// The ID a newcomer takes from the info it received.

@@ -16,8 +16,8 @@ class Evaluator {
   explicit Evaluator(const model::AbstractModel& model);
 
   /// Bit p set when state d violates property p; `open` is the model's
-  /// open-site mask for d.
-  PropertyMask state_violations(const model::Decoded& d, std::uint64_t open) const;
+  /// open-site mask for d. Properties outside `only` are not evaluated.
+  PropertyMask state_violations(const model::Decoded& d, std::uint64_t open, PropertyMask only = kAllSafety) const;
   /// Bit p set when taking `step` in d violates p (robots only enter open sites).
   PropertyMask step_violations(const model::Decoded& d, std::uint64_t open, const model::Label& step) const;
   /// Why d (or the step) violates p, in one sentence for a trace.
