@@ -39,25 +39,45 @@ struct Hit {
   std::vector<std::uint64_t> step_successor;
 };
 
+constexpr int kMaxThreads = 64;
+
+/// One chunk's successors, split by the thread that will insert them (the
+/// owner of their shard), each part in generation order.
 struct ChunkOut {
-  std::vector<std::uint64_t> raw;          // successors in generation order
-  std::vector<std::uint64_t> raw_hash;
+  struct Part {
+    std::vector<std::uint64_t> states;
+    std::vector<std::uint64_t> hashes;
+  };
+  std::vector<Part> parts;
   std::array<Hit, kMaxProperties> hits;
   PropertyMask hit_mask = 0;
+  std::size_t successors() const {
+    std::size_t n = 0;
+    for (const Part& p : parts) n += p.hashes.size();
+    return n;
+  }
+  std::size_t bytes() const {
+    std::size_t n = 0;
+    for (const Part& p : parts) n += (p.states.capacity() + p.hashes.capacity()) * sizeof(std::uint64_t);
+    return n;
+  }
 };
 
 class ChunkVisitor final : public SuccessorVisitor {
  public:
-  ChunkVisitor(ChunkOut& out, int words, PropertyMask wanted) : out_(out), words_(words), wanted_(wanted) {}
+  ChunkVisitor(ChunkOut& out, int words, int threads, PropertyMask wanted)
+      : out_(out), words_(words), threads_(threads), wanted_(wanted) {}
   void start(std::uint64_t index) { index_ = index; produced_ = 0; }
   std::uint64_t produced() const { return produced_; }
   void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask step_violations) override {
+    const std::uint64_t h = StateStore::hash(s, words_);
+    ChunkOut::Part& part = out_.parts[static_cast<std::size_t>(StateStore::shard_of(h) % threads_)];
     if (words_ == 1) {
-      out_.raw.push_back(*s);
+      part.states.push_back(*s);
     } else {
-      out_.raw.insert(out_.raw.end(), s, s + words_);
+      part.states.insert(part.states.end(), s, s + words_);
     }
-    out_.raw_hash.push_back(StateStore::hash(s, words_));
+    part.hashes.push_back(h);
     ++produced_;
     PropertyMask fresh = step_violations & wanted_;
     while (fresh) {
@@ -75,6 +95,7 @@ class ChunkVisitor final : public SuccessorVisitor {
  private:
   ChunkOut& out_;
   int words_;
+  int threads_;
   PropertyMask wanted_;
   std::uint64_t index_ = 0;
   std::uint64_t produced_ = 0;
@@ -94,7 +115,8 @@ void run_parallel(int threads, Work&& work) {
 CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef& def) {
   const int words = system.words();
   const auto w = static_cast<std::size_t>(words);
-  const int threads = def.threads > 0 ? def.threads : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int threads = std::min(kMaxThreads, def.threads > 0 ? def.threads
+                                                             : std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   const PropertyMask wanted = def.properties & system.properties();
   const PropertyMask deadlock = system.deadlock_property() & wanted;
   const auto start = Clock::now();
@@ -144,11 +166,14 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         const std::size_t c = next_chunk.fetch_add(1);
         if (c >= nchunks || abort.load(std::memory_order_relaxed)) return;
         ChunkOut& out = chunks[c];
-        out.raw.clear();
-        out.raw_hash.clear();
+        out.parts.resize(static_cast<std::size_t>(threads));
+        for (auto& part : out.parts) {
+          part.states.clear();
+          part.hashes.clear();
+        }
         out.hit_mask = 0;
         for (Hit& h : out.hits) h.key = ~std::uint64_t{0};
-        ChunkVisitor visitor(out, words, wanted & ~violated);
+        ChunkVisitor visitor(out, words, threads, wanted & ~violated);
         const std::size_t end = std::min(frontier_states, (c + 1) * kChunkStates);
         try {
           for (std::size_t i = c * kChunkStates; i < end; ++i) {
@@ -171,7 +196,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
           stop(e.what());
           return;
         }
-        level_transitions += out.raw_hash.size();
+        level_transitions += out.successors();
         if (def.time_limit_seconds > 0 && elapsed() > def.time_limit_seconds) {
           stop("time limit reached");
         }
@@ -207,22 +232,22 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     if (wanted != 0 && (violated & wanted) == wanted) break;
 
     // Insert the successors. Thread t owns the shards j with j % threads ==
-    // t and reads every chunk in order, so each shard sees its states in
-    // the same order whatever the number of threads.
+    // t and reads its part of every chunk in order, so each shard sees its
+    // states in the same order whatever the number of threads.
     run_parallel(threads, [&](int t) {
       for (int j = t; j < StateStore::kShards; j += threads) next_by_shard[static_cast<std::size_t>(j)].clear();
       for (std::size_t c = 0; c < nchunks; ++c) {
-        const ChunkOut& ch = chunks[c];
+        const ChunkOut::Part& part = chunks[c].parts[static_cast<std::size_t>(t)];
+        const std::size_t n = part.hashes.size();
         constexpr std::size_t kAhead = 8;
-        for (std::size_t i = 0; i < ch.raw_hash.size(); ++i) {
-          if (i + kAhead < ch.raw_hash.size()) {
-            const std::uint64_t ahead = ch.raw_hash[i + kAhead];
-            if (StateStore::shard_of(ahead) % threads == t) store.prefetch(StateStore::shard_of(ahead), ahead);
+        for (std::size_t i = 0; i < n; ++i) {
+          if (i + kAhead < n) {
+            const std::uint64_t ahead = part.hashes[i + kAhead];
+            store.prefetch(StateStore::shard_of(ahead), ahead);
           }
-          const std::uint64_t h = ch.raw_hash[i];
+          const std::uint64_t h = part.hashes[i];
           const int j = StateStore::shard_of(h);
-          if (j % threads != t) continue;
-          const std::uint64_t* s = &ch.raw[i * w];
+          const std::uint64_t* s = &part.states[i * w];
           if (store.insert(j, h, s)) {
             auto& out = next_by_shard[static_cast<std::size_t>(j)];
             if (w == 1) {
@@ -235,7 +260,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       }
     });
     std::size_t buffered = 0;
-    for (std::size_t c = 0; c < nchunks; ++c) buffered += chunks[c].raw.capacity() * 8 + chunks[c].raw_hash.capacity() * 8;
+    for (std::size_t c = 0; c < nchunks; ++c) buffered += chunks[c].bytes();
     frontier.clear();
     for (const auto& part : next_by_shard) frontier.insert(frontier.end(), part.begin(), part.end());
     std::size_t next_bytes = 0;
