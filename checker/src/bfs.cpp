@@ -84,9 +84,9 @@ class ChunkVisitor final : public SuccessorVisitor {
       const int p = std::countr_zero(fresh);
       fresh &= fresh - 1;
       const std::uint64_t key = (index_ << 20) | std::min<std::uint64_t>(produced_, (1u << 20) - 1);
-      Hit& h = out_.hits[static_cast<std::size_t>(p)];
-      if (key < h.key) {
-        h = Hit{key, index_, label, std::vector<std::uint64_t>(s, s + words_)};
+      Hit& hit = out_.hits[static_cast<std::size_t>(p)];
+      if (key < hit.key) {
+        hit = Hit{key, index_, label, std::vector<std::uint64_t>(s, s + words_)};
         out_.hit_mask |= PropertyMask{1} << p;
       }
     }
