@@ -3,9 +3,6 @@
 // decides which events the environment can offer in a state (physics, IR
 // reach, message loss) and writes the outcome back into a state vector.
 
-#include <algorithm>
-#include <functional>
-
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/model/model_limitation.hpp"
 
