@@ -10,6 +10,8 @@ add_library(morphcheck_model
   src/state_codec.cpp
   src/abstract_model.cpp
   src/successors.cpp
+  src/free_robot_steps.cpp
+  src/face_steps.cpp
   src/describe.cpp
 )
 add_library(morphcheck::model ALIAS morphcheck_model)

@@ -60,6 +60,8 @@ struct GeometryCache {
   std::unordered_map<std::uint32_t, std::uint64_t> all;
 };
 
+struct StepContext;
+
 class AbstractModel {
  public:
   explicit AbstractModel(Instance instance);
@@ -109,6 +111,10 @@ class AbstractModel {
 
  private:
   friend class SuccessorBuilder;
+  // The step generators, one file each (model/src/).
+  void free_robot_steps(StepContext& c) const;
+  void face_steps(StepContext& c) const;
+  void recruitment_starts(StepContext& c) const;
   void build_sites();
   void build_codebooks();
 
