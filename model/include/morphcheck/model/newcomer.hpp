@@ -1,6 +1,6 @@
 #pragma once
 // The free robot's controller (swarm mode of Fig. 4): one deterministic step
-// per event. Both the abstract model and the Box2D controller call this.
+// per event. The abstract model calls it, and so will the Box2D controller.
 
 #include <cstdint>
 #include <string_view>
