@@ -26,6 +26,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(MorphcheckDependencies)
 include(MorphcheckCompileOptions)
+include(MorphcheckLibrary)
 
 # Layering, bottom to top; each library may use only those listed before it.
 #   organisms -> model -> properties -> checker -> reports -> cli

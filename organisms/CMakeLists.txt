@@ -9,21 +9,18 @@ add_custom_command(
   COMMENT "Embedding the shape library"
   VERBATIM)
 
-add_library(morphcheck_organisms
-  src/tree.cpp
-  src/sequence.cpp
-  src/node_lists.cpp
-  src/grid.cpp
-  src/enumerate.cpp
-  src/shape_analysis.cpp
-  src/shape_file.cpp
-  src/shape_library.cpp
-  src/resolve.cpp
-  src/ascii_drawing.cpp
-  src/svg_drawing.cpp
-  ${MORPHCHECK_SHAPE_DATA}
-)
-add_library(morphcheck::organisms ALIAS morphcheck_organisms)
-target_include_directories(morphcheck_organisms PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(morphcheck_organisms PUBLIC fmt::fmt PRIVATE morphcheck::options)
+morphcheck_add_library(organisms
+  SOURCES
+    src/tree.cpp
+    src/sequence.cpp
+    src/node_lists.cpp
+    src/grid.cpp
+    src/enumerate.cpp
+    src/shape_analysis.cpp
+    src/shape_file.cpp
+    src/shape_library.cpp
+    src/resolve.cpp
+    src/ascii_drawing.cpp
+    src/svg_drawing.cpp
+    ${MORPHCHECK_SHAPE_DATA}
+  PUBLIC fmt::fmt)
