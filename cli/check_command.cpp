@@ -166,13 +166,15 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--property", opts->properties,
                   "Comma-separated: all, no-double-docking, no-overlap, shape-correct, beacon-discipline, no-deadlock")
       ->capture_default_str();
-  cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")->capture_default_str();
+  cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")
+      ->check(CLI::Range(0, 64))->capture_default_str();
   cmd->add_flag("--json", opts->json, "Print one JSON object (an array with --strategy both)");
   cmd->add_option("--trace", opts->trace_file, "Write the first counterexample as JSON to this file");
   cmd->add_flag("--print-trace", opts->print_trace, "Print each counterexample as text");
   cmd->add_option("--max-states", opts->max_states, "Stop (incomplete) beyond this many states; 0 = no limit");
   cmd->add_option("--max-memory", opts->max_memory, "Stop (incomplete) beyond this much memory, e.g. 512M, 4G");
-  cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit");
+  cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit")
+      ->check(CLI::Range(0.0, 1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress lines on stderr");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
   cmd->add_flag("--no-jostling", opts->no_jostling,
