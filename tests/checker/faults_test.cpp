@@ -7,6 +7,8 @@
 
 #include "check_fixture.hpp"
 #include "morphcheck/model/label.hpp"
+#include "morphcheck/organisms/enumerate.hpp"
+#include "morphcheck/organisms/shape_analysis.hpp"
 
 namespace morphcheck::testing {
 namespace {
@@ -74,6 +76,26 @@ TEST(Faults, HardenedToleratesEveryFaultWithACompetitor) {
       EXPECT_TRUE(run.all_hold()) << shape << " " << model::to_string(s);
     }
   }
+}
+
+TEST(Faults, HardenedHoldsForEveryOpenShapeUpToFiveRobotsUnderEveryFault) {
+  int checked = 0;
+  for (std::size_t n = 1; n <= 5; ++n) {
+    organisms::for_each_tree(n, [&](const organisms::Tree& tree, std::string_view seq) {
+      const organisms::ShapeAnalysis a = organisms::analyse_shape(tree, {.explain = false});
+      if (!a.embeddable || !a.single_entry_open || !a.multiple_entries_open) return true;
+      for (model::Strategy s : {kSingle, kMultiple}) {
+        for (int k : {2, 3}) {
+          ++checked;
+          const CheckRun run = run_check({.shape = std::string(seq), .strategy = s, .variant = model::Variant::Hardened,
+                                          .free_robots = k, .faults = "ir-loss,bus-loss,dock-fail,stall"});
+          EXPECT_TRUE(run.all_hold()) << seq << " " << model::to_string(s) << " K=" << k;
+        }
+      }
+      return true;
+    });
+  }
+  EXPECT_EQ(checked, 4 * 312);
 }
 
 }  // namespace
