@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "check_fixture.hpp"
+#include "morphcheck/model/label.hpp"
 #include "morphcheck/organisms/sequence.hpp"
 #include "morphcheck/organisms/shape_analysis.hpp"
 
@@ -39,6 +40,32 @@ TEST(ClosedSite, DeadlockTraceEndsAtTheSiteThePreAnalysisNames) {
   EXPECT_FALSE((open >> site) & 1u);
   // Recruiting into a wall also breaks beacon discipline.
   EXPECT_EQ(run.verdict(PropertyId::BeaconDiscipline), Verdict::Violated);
+}
+
+TEST(ClosedSite, ParallelDockingWallsInARobotThatIsAligning) {
+  // BBLL0000L0: robot 4 docks on robot 3's left face, and robot 5 on the
+  // seed's left face next to robot 4's approach. The single-entry order is
+  // safe; multiple entries let robot 5 dock while robot 4 is aligning.
+  const std::string sequence = "BBLL0000L0";
+  const organisms::ShapeAnalysis a = organisms::analyse_shape(organisms::parse_sequence(sequence));
+  ASSERT_TRUE(a.single_entry_open);
+  ASSERT_FALSE(a.multiple_entries_open);
+  EXPECT_TRUE(run_check({.shape = sequence, .strategy = kSingle}).all_hold());
+  // One free robot cannot align at one face while another docks elsewhere.
+  EXPECT_EQ(run_check({.shape = sequence, .strategy = kMultiple}).verdict(PropertyId::NoOverlap), Verdict::Holds);
+
+  const CheckRun run = run_check({.shape = sequence, .strategy = kMultiple, .free_robots = 2,
+                                  .properties = properties::bit(PropertyId::NoOverlap)});
+  const auto& o = run.outcome(PropertyId::NoOverlap);
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  ASSERT_TRUE(o.trace);
+  EXPECT_TRUE(o.trace->ends_with_violating_step);
+  EXPECT_EQ(o.trace->length(), 26u);
+  const model::Label last = model::Label::unpack(o.trace->labels.back());
+  EXPECT_EQ(last.kind, model::StepKind::Align);
+  const model::Site& site = run.model->sites()[last.site];
+  EXPECT_EQ(run.model->instance().target.display_name(site.recruiter), "3");
+  EXPECT_EQ(site.side, organisms::Side::Left);
 }
 
 }  // namespace
