@@ -132,6 +132,7 @@ int run_check(const CheckOptions& o) {
       if (!o.trace_file.empty() && !trace_written) {
         write_file_atomically(o.trace_file, reports::trace_to_json(trace));
         trace_written = true;
+        if (!o.json) fmt::print("  counterexample to {} written to {}\n", properties::info(property).name, o.trace_file);
       }
     }
     const int c = reports::exit_code_for(result);
