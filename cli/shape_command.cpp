@@ -65,6 +65,8 @@ json shape_json(const Shape& shape, const Layout& layout, const ShapeAnalysis& a
   const Tree& tree = shape.tree;
   const std::string sequence = tree.sequence();
   json out;
+  out["format"] = "morphcheck-shape-report";  // versioned like every output format
+  out["version"] = 1;
   out["name"] = shape.name;
   out["origin"] = shape.origin;
   out["source"] = shape.source;

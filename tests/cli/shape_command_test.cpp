@@ -40,6 +40,8 @@ TEST(ShapeCommand, JsonHasTheDocumentedKeys) {
             json::parse("[[2,0],[5,0],[6,0],[7,1],[10,0],[7,2],[9,0],[2,1],[3,0],[2,2],[1,0]]"));
   EXPECT_EQ(j["branches"], json::parse(R"({"back":"BBBLB00RB00000","left":"LB00","right":"RB00"})"));
   EXPECT_EQ(j["cells"].size(), 12u);
+  EXPECT_EQ(j["format"], "morphcheck-shape-report");
+  EXPECT_EQ(j["version"], 1);
   EXPECT_EQ(j["cells"][0], json::parse(R"({"robot":2,"x":0,"y":0,"heading":"north"})"));
   EXPECT_EQ(j["embeddable"], true);
   EXPECT_EQ(j["single_entry_open"], true);
