@@ -31,6 +31,8 @@ std::string face_word(const SiteState& st) {
 
 }  // namespace
 
+bool taken_by_free_robot(StepKind kind) { return newcomer_event(kind).has_value(); }
+
 std::string site_name(const AbstractModel& m, int s) {
   const Site& site = m.sites()[s];
   return fmt::format("robot {}'s {} face", m.instance().target.display_name(site.recruiter), organisms::side_name(site.side));

@@ -105,7 +105,7 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
     step.index = static_cast<int>(i);
     std::string actor;
     std::size_t slot = 0;
-    if (model::describe_step(m, d, label, "").by_free_robot) {
+    if (model::taken_by_free_robot(label.kind)) {
       slot = roster.pick(label.actor);
       actor = roster.name(slot);
     }

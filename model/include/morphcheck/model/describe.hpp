@@ -28,6 +28,8 @@ struct StepNote {
   std::vector<MessageNote> messages;
 };
 
+/// Whether a step of this kind is taken by a free robot (else by the organism).
+bool taken_by_free_robot(StepKind kind);
 /// "robot 2's back face"-style name of a site.
 std::string site_name(const AbstractModel& m, int s);
 /// The organism-mode state of a robot, as Fig. 4 names it.
