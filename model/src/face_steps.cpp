@@ -26,19 +26,13 @@ bool on_path(const organisms::Tree& t, NodeId r, NodeId y, NodeId x) {
 }  // namespace
 
 void AbstractModel::face_steps(StepContext& c) const {
-  const Decoded& d = c.d;
-  const ProtocolDef& def = c.def;
-  const FaultSet& faults = c.faults;
-  const bool paper = c.paper;
-  const int nsites = static_cast<int>(sites_.size());
-  const int k = free_slots();
   // ---- recruiting faces ---------------------------------------------------
-  for (int s = 0; s < nsites; ++s) {
-    if (site_inert_[d.site_code[s]]) continue;  // closed, or filled and settled: nothing can happen here
-    const SiteState& st = site(d, s);
+  for (int s = 0; s < c.sites; ++s) {
+    if (site_inert_[c.d.site_code[s]]) continue;  // closed, or filled and settled: nothing can happen here
+    const SiteState& st = site(c.d, s);
     const auto site8 = static_cast<std::uint8_t>(s);
     if (st.in_range_pending) {
-      const FaceStep fs = face_step(def, st.face, FaceEvent::InRangeReceived);
+      const FaceStep fs = face_step(c.def, st.face, FaceEvent::InRangeReceived);
       SiteState ns = st;
       ns.in_range_pending = false;
       if (fs.handled) ns.face = fs.next;
@@ -46,8 +40,8 @@ void AbstractModel::face_steps(StepContext& c) const {
       c.b.set_site(s, ns);
       c.b.emit(Label{StepKind::ReceiveInRange, site8, sites_[s].recruiter});
     }
-    if (paper) {
-      const FaceStep fs = face_step(def, st.face, FaceEvent::TimerExpired);
+    if (c.paper) {
+      const FaceStep fs = face_step(c.def, st.face, FaceEvent::TimerExpired);
       if (fs.handled) {
         SiteState ns = st;
         ns.face = fs.next;
@@ -59,24 +53,24 @@ void AbstractModel::face_steps(StepContext& c) const {
     // The lock: `paper` acts on an MSG-DockingReady in flight; `hardened` on
     // the repeated one of the robot docking on its reserved face.
     int docking_slot = -1;
-    for (int i = 0; i < k && (st.ready_pending || !paper); ++i) {
-      const FreeRobot& f = free_book_[d.free_code[i]];
+    for (int i = 0; i < c.slots && (st.ready_pending || !c.paper); ++i) {
+      const FreeRobot& f = free_book_[c.d.free_code[i]];
       if (f.present && f.robot.state == SwarmState::Docking && !f.locked && f.site == s) { docking_slot = i; break; }
     }
-    const bool ready_heard = paper ? st.ready_pending : docking_slot >= 0;
+    const bool ready_heard = c.paper ? st.ready_pending : docking_slot >= 0;
     if (ready_heard) {
-      const FaceStep fs = face_step(def, st.face, FaceEvent::DockingReadyReceived);
+      const FaceStep fs = face_step(c.def, st.face, FaceEvent::DockingReadyReceived);
       if (fs.handled && fs.try_lock) {
-        const FaceStep closed = face_step(def, st.face, FaceEvent::LockClosed);
+        const FaceStep closed = face_step(c.def, st.face, FaceEvent::LockClosed);
         SiteState ns{closed.next, false, false, docking_slot >= 0 ? ChildPhase::AwaitInfo : ChildPhase::Phantom};
         Label label{StepKind::ReceiveDockingReady, site8, sites_[s].recruiter};
         label.phantom = docking_slot < 0;
-        if (def.strategy == Strategy::SingleEntry && sites_[s].child != organisms::kNoNode) {
+        if (c.def.strategy == Strategy::SingleEntry && sites_[s].child != organisms::kNoNode) {
           // The newcomer's ID is a fixed function of its node in this model;
           // a run that would hand it another ID is beyond what it represents.
-          const int count_after = organism_count(d) + 1;
-          const NodeId id = id_from_info(def, plan_, info_for_child(count_after));
-          if ((d.out_of_sync >> sites_[s].recruiter) & 1u || id != node_identity_[sites_[s].child]) {
+          const int count_after = organism_count(c.d) + 1;
+          const NodeId id = id_from_info(c.def, plan_, info_for_child(count_after));
+          if ((c.d.out_of_sync >> sites_[s].recruiter) & 1u || id != node_identity_[sites_[s].child]) {
             throw ModelLimitation("a newcomer would take an ID that differs from the one its node gets in the "
                                   "fault-free order; the abstract model does not represent such runs");
           }
@@ -85,14 +79,14 @@ void AbstractModel::face_steps(StepContext& c) const {
           c.b.begin();
           c.b.set_site(s, ns);
           if (docking_slot >= 0) {
-            FreeRobot locked = free_book_[d.free_code[docking_slot]];
+            FreeRobot locked = free_book_[c.d.free_code[docking_slot]];
             locked.locked = true;
             c.b.set_free(docking_slot, locked);
           }
           if (lost_link != 0) {
             const organisms::Tree& t = instance_.target;
             for (NodeId y = 0; y < t.size(); ++y) {
-              if (y != sites_[s].recruiter && node_present(d, y) && on_path(t, sites_[s].recruiter, y, cut_from)) {
+              if (y != sites_[s].recruiter && node_present(c.d, y) && on_path(t, sites_[s].recruiter, y, cut_from)) {
                 c.b.mark_out_of_sync(y);
               }
             }
@@ -105,10 +99,10 @@ void AbstractModel::face_steps(StepContext& c) const {
         if (!sync_fields_.empty()) {
           // MSG-NewRobotAttached lost on the link into node x cuts off x's side.
           for (NodeId x = 0; x < instance_.target.size(); ++x) {
-            if (x != sites_[s].recruiter && node_present(d, x)) emit_lock(static_cast<std::uint8_t>(x + 1), x);
+            if (x != sites_[s].recruiter && node_present(c.d, x)) emit_lock(static_cast<std::uint8_t>(x + 1), x);
           }
         }
-        if (faults.dock_fail && paper) {
+        if (c.faults.dock_fail && c.paper) {
           // The lock does not close: `paper` has used up its MSG-DockingReady.
           SiteState failed = st;
           failed.ready_pending = false;
@@ -125,8 +119,8 @@ void AbstractModel::face_steps(StepContext& c) const {
     // The organism info handed over the bus, once the newcomer is in.
     if (st.face.status == FaceStatus::Filled && st.child == ChildPhase::AwaitInfo) {
       bool joined = true;
-      for (int i = 0; i < k; ++i) {
-        const FreeRobot& f = free_book_[d.free_code[i]];
+      for (int i = 0; i < c.slots; ++i) {
+        const FreeRobot& f = free_book_[c.d.free_code[i]];
         if (f.present && f.locked && f.site == s) joined = false;
       }
       const NodeId child = sites_[s].child;
@@ -135,15 +129,15 @@ void AbstractModel::face_steps(StepContext& c) const {
         SiteState ns = st;
         ns.child = ChildPhase::Informed;
         c.b.set_site(s, ns);
-        if (def.strategy == Strategy::MultipleEntries) {
+        if (c.def.strategy == Strategy::MultipleEntries) {
           // Algorithm 4 lines 1-8: with its sequence the robot opens its faces.
           for (int t : faces_of_node_[child]) {
-            const FaceStep fs = face_step(def, site(d, t).face, FaceEvent::Open);
+            const FaceStep fs = face_step(c.def, site(c.d, t).face, FaceEvent::Open);
             if (fs.handled) c.b.set_site(t, SiteState{fs.next, false, false, ChildPhase::None});
           }
         }
         c.b.emit(Label{StepKind::ReceiveInfo, static_cast<std::uint8_t>(s), child});
-        if (paper && faults.bus_loss) {
+        if (c.paper && c.faults.bus_loss) {
           c.b.begin();
           SiteState lost = st;
           lost.child = ChildPhase::InfoLost;
@@ -159,30 +153,28 @@ void AbstractModel::face_steps(StepContext& c) const {
 }
 
 void AbstractModel::recruitment_starts(StepContext& c) const {
-  const Decoded& d = c.d;
-  const ProtocolDef& def = c.def;
   // ---- organism robots starting recruitment --------------------------------
-  if (def.strategy == Strategy::MultipleEntries) {
+  if (c.def.strategy == Strategy::MultipleEntries) {
     // The seed holds the whole sequence from the start (model.md §6, step 0).
     const auto& faces = faces_of_node_[0];
     bool all_closed = !faces.empty();
-    for (int t : faces) all_closed = all_closed && site(d, t).face.status == FaceStatus::Closed;
+    for (int t : faces) all_closed = all_closed && site(c.d, t).face.status == FaceStatus::Closed;
     if (all_closed) {
       c.b.begin();
-      for (int t : faces) c.b.set_site(t, SiteState{face_step(def, site(d, t).face, FaceEvent::Open).next, false, false, ChildPhase::None});
+      for (int t : faces) c.b.set_site(t, SiteState{face_step(c.def, site(c.d, t).face, FaceEvent::Open).next, false, false, ChildPhase::None});
       c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(faces.front()), 0});
     }
   } else {
-    const int count = organism_count(d);
+    const int count = organism_count(c.d);
     for (NodeId robot = 0; robot < instance_.target.size(); ++robot) {
-      const bool informed = robot == 0 || (node_site_[robot] >= 0 && site(d, node_site_[robot]).child == ChildPhase::Informed);
-      if (!informed || ((d.out_of_sync >> robot) & 1u)) continue;
+      const bool informed = robot == 0 || (node_site_[robot] >= 0 && site(c.d, node_site_[robot]).child == ChildPhase::Informed);
+      if (!informed || ((c.d.out_of_sync >> robot) & 1u)) continue;
       bool any = false;
       int first = 0;
-      for (Side side : due_faces(def, plan_, node_identity_[robot], count)) {
+      for (Side side : due_faces(c.def, plan_, node_identity_[robot], count)) {
         const int t = find_site(robot, side);
         if (t < 0) continue;
-        const FaceStep fs = face_step(def, site(d, t).face, FaceEvent::Open);
+        const FaceStep fs = face_step(c.def, site(c.d, t).face, FaceEvent::Open);
         if (!fs.handled) continue;
         if (!any) { c.b.begin(); first = t; }
         any = true;

@@ -72,6 +72,8 @@ struct StepContext {
   const ProtocolDef& def;
   const FaultSet& faults;
   bool paper;
+  int sites;   // candidate sites
+  int slots;   // free-robot slots (K)
   std::array<int, kMaxSites> heading{};
   std::array<int, kMaxSites> close{};
   std::array<int, kMaxSites> aligning{};

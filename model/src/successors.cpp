@@ -10,7 +10,8 @@ namespace morphcheck::model {
 
 StepContext::StepContext(const AbstractModel& model, const Decoded& decoded, std::uint64_t open_sites, SuccessorSink& sink)
     : m(model), d(decoded), open(open_sites), b(model, decoded, sink), def(model.protocol()),
-      faults(model.instance().faults), paper(def.variant == Variant::Paper) {
+      faults(model.instance().faults), paper(def.variant == Variant::Paper),
+      sites(static_cast<int>(model.sites().size())), slots(model.free_slots()) {
   for (int i = 0; i < m.free_slots(); ++i) {
     const FreeRobot& f = m.free_robot(d.free_code[i]);
     if (!f.present || !has_site(f.robot) || f.locked || f.robot.state == SwarmState::Recover) continue;

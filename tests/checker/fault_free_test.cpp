@@ -73,6 +73,20 @@ TEST(FaultFree, GoldenStateCounts) {
   }
 }
 
+TEST(FaultFree, BenchmarkInstancesPackIntoOneWord) {
+  // docs/model-semantics.md and docs/performance.md rely on this.
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    model::Instance inst;
+    inst.target = organisms::resolve_shape("organism2").tree;
+    inst.protocol.strategy = s;
+    inst.free_robots = 3;
+    inst.faults = model::parse_faults("ir-loss");
+    const model::AbstractModel m(inst);
+    EXPECT_EQ(m.words(), 1);
+    EXPECT_EQ(m.bits_used(), 62);
+  }
+}
+
 TEST(FaultFree, ExploringWithNothingToDecideVisitsTheSameStates) {
   const CheckRun run = run_check({.shape = "organism2", .strategy = kMultiple, .properties = 0});
   EXPECT_TRUE(run.result.exhausted);
