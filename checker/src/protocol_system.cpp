@@ -14,9 +14,11 @@ class ProtocolExpander final : public Expander {
     const std::uint64_t open = m.open_sites(decoded_, cache_);
     Expansion e;
     e.state_violations = sys_.evaluator().state_violations(decoded_, open, undecided);
-    e.final = m.complete(decoded_) || m.off_target(decoded_);
     Forward forward{sys_.evaluator(), decoded_, open, visit};
     m.successors(decoded_, open, forward);
+    // Only a state without successors needs to know whether the run may end
+    // there (the model generates none from a final state anyway).
+    e.final = forward.count == 0 && (m.complete(decoded_) || m.off_target(decoded_));
     return e;
   }
 
@@ -28,7 +30,9 @@ class ProtocolExpander final : public Expander {
     SuccessorVisitor& visit;
     Forward(const properties::Evaluator& e, const model::Decoded& dd, std::uint64_t o, SuccessorVisitor& v)
         : eval(e), d(dd), open(o), visit(v) {}
+    std::size_t count = 0;
     void operator()(const std::uint64_t* words, model::Label label) override {
+      ++count;
       visit(words, label.pack(), eval.step_violations(d, open, label));
     }
   };

@@ -22,6 +22,7 @@ class SuccessorVisitor {
 struct Expansion {
   PropertyMask state_violations = 0;  // properties the expanded state violates
   bool final = false;                 // the run may end here: no deadlock if nothing follows
+                                      // (only meaningful when there are no successors)
 };
 
 /// Per-thread working memory of a system (caches, decoded buffers).
