@@ -32,6 +32,7 @@ include(MorphcheckLibrary)
 #   organisms -> model -> properties -> checker -> reports -> cli
 add_subdirectory(organisms)
 add_subdirectory(model)
+add_subdirectory(sim)
 add_subdirectory(properties)
 add_subdirectory(checker)
 add_subdirectory(reports)

@@ -1,0 +1,21 @@
+# The physical world of the simulation (Box2D): bodies, drive, sensors, the IR
+# channel, docking, motion skills, snapshots and animations. It sits beside
+# the checker, above the protocol core, and holds no rule of the protocol.
+morphcheck_add_library(sim
+  SOURCES
+    src/sim_def.cpp
+    src/faces_pose.cpp
+    src/robot_shape.cpp
+    src/drive.cpp
+    src/line_of_sight.cpp
+    src/sensors.cpp
+    src/ir_channel.cpp
+    src/docking.cpp
+    src/rule_faults.cpp
+    src/trajectory_hash.cpp
+    src/world.cpp
+  PUBLIC morphcheck::organisms box2d::box2d fmt::fmt
+  PRIVATE PkgConfig::XXHASH)
+# Same seed, same trajectory: no fused multiply-adds that one build contracts
+# and another does not.
+target_compile_options(morphcheck_sim PRIVATE -ffp-contract=off)

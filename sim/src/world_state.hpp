@@ -1,0 +1,69 @@
+#pragma once
+// The world's insides, shared by the files that each do one part of a step
+// (drive, sensors, IR channel, docking). Not a public header.
+#include <box2d/box2d.h>
+#include <xxhash.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "morphcheck/sim/controller.hpp"
+#include "morphcheck/sim/fault_injector.hpp"
+#include "morphcheck/sim/sensor_readings.hpp"
+#include "morphcheck/sim/sim_def.hpp"
+
+namespace morphcheck::sim {
+
+/// Per-body record. Box2D bodies carry BodyId + 1 in their user data; the
+/// walls carry 0.
+struct BodyRecord {
+  b2Body* body = nullptr;
+  bool socket = false;
+  float half_side = 0.0f;              // units: the true half side (flush faces)
+  std::unique_ptr<RobotController> controller;
+  std::mt19937_64 rng;
+
+  WheelSpeeds wheels;
+  FaceMask beacons = 0;
+  std::string state;
+  bool dead = false;
+  bool stalled = false;
+
+  std::array<FaceLink, kFaceCount> links{};
+  std::array<b2Joint*, kFaceCount> joints{};
+  std::array<int, kFaceCount> latch_steps_left{};
+
+  SensorReadings readings;             // last given to the controller
+  std::vector<HeardMessage> inbox;     // heard during the last step
+  std::unordered_map<std::uint32_t, std::uint64_t> sends;  // (kind, face) -> count
+};
+
+struct QueuedMessage {
+  IrMessage message;
+};
+
+struct WorldState {
+  SimDef def;
+  std::uint64_t seed = 0;
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  b2Body* ground = nullptr;
+  std::vector<BodyRecord> bodies;
+  BodyId socket = kNoBody;
+  FaultInjector* faults = nullptr;
+  FaultInjector no_faults;
+  std::vector<QueuedMessage> outbox;
+  std::uint64_t steps = 0;
+  XXH3_state_t* hash = nullptr;
+
+  FaultInjector& fault() { return faults != nullptr ? *faults : no_faults; }
+};
+
+/// The BodyId a fixture belongs to, kNoBody for a wall.
+BodyId body_of(const b2Fixture* fixture);
+
+}  // namespace morphcheck::sim
