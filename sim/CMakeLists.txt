@@ -14,6 +14,7 @@ morphcheck_add_library(sim
     src/rule_faults.cpp
     src/trajectory_hash.cpp
     src/world.cpp
+    src/skills.cpp
   PUBLIC morphcheck::organisms box2d::box2d fmt::fmt
   PRIVATE PkgConfig::XXHASH)
 # Same seed, same trajectory: no fused multiply-adds that one build contracts

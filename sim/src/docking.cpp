@@ -63,9 +63,12 @@ Alignment measure_alignment(const WorldState& w, BodyId newcomer, BodyId body, F
   const double want = static_cast<double>(a.body->GetAngle()) + face_angle(face) + kPi;
   al.angle = wrap_angle(static_cast<double>(n.body->GetAngle()) - want);
   const SimDef& d = w.def;
-  al.within_tolerance = std::abs(al.lateral_m) <= d.dock_lateral_tolerance_m &&
-                        al.gap_m >= -0.005 && al.gap_m <= d.dock_gap_tolerance_m &&
-                        std::abs(al.angle) <= d.dock_angle_tolerance_deg * kPi / 180.0;
+  const double angle_tolerance = d.dock_angle_tolerance_deg * kPi / 180.0;
+  const bool facing = al.gap_m >= -0.005;  // not already past the face
+  al.within_tolerance = facing && std::abs(al.lateral_m) <= d.dock_lateral_tolerance_m &&
+                        al.gap_m <= d.dock_gap_tolerance_m && std::abs(al.angle) <= angle_tolerance;
+  al.within_capture = facing && std::abs(al.lateral_m) <= 2 * d.dock_lateral_tolerance_m &&
+                      al.gap_m <= d.dock_capture_gap_m && std::abs(al.angle) <= 2 * angle_tolerance;
   return al;
 }
 
@@ -88,13 +91,13 @@ void request_latch(WorldState& w, BodyId body, const LatchRequest& request) {
     BodyRecord& o = w.bodies[other];
     if (face == Face::front) {  // this robot docks onto a face of `other`
       for (Face g : kFaces) {
-        if (face_free(o, g) && measure_alignment(w, body, other, g).within_tolerance) {
+        if (face_free(o, g) && measure_alignment(w, body, other, g).within_capture) {
           start_closing(w, other, g, body);
           return;
         }
       }
     } else if (!o.socket && face_free(o, Face::front) &&
-               measure_alignment(w, other, body, face).within_tolerance) {
+               measure_alignment(w, other, body, face).within_capture) {
       start_closing(w, body, face, other);
       return;
     }

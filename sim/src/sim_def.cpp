@@ -44,6 +44,10 @@ SimDef default_sim_def() {
   d.dock_lateral_tolerance_m = 0.01;   // ours: "the docking units can handle misalignment" (paper s. 2)
   d.dock_angle_tolerance_deg = 10.0;   // ours, same source
   d.dock_gap_tolerance_m = 0.015;      // ours: connectors (0.5 cm proud) within 1 cm of engaging
+  // Ours: a lock starts closing on a robot this close (and within twice the
+  // lateral and angle tolerances), which keeps creeping in while it closes;
+  // the lock holds only if the robot is within tolerance when it has closed.
+  d.dock_capture_gap_m = 0.03;
   d.docking_steps = 20;            // Stage 2012: docking 20 steps
   d.undocking_steps = 30;          // Stage 2012: undocking 30 steps
 

@@ -25,7 +25,9 @@ namespace {
 void build_walls(WorldState& w) {
   b2BodyDef def;
   w.ground = w.world.CreateBody(&def);
-  const float half = to_units(w.def.arena_side_m) * 0.5f;
+  // Walls stand back by the skin compensation, as robots shrink by it
+  // (robot_shape.cpp): a robot pressed against a wall sits flush with it.
+  const float half = to_units(w.def.arena_side_m) * 0.5f + skin_compensation();
   const float t = to_units(w.def.wall_thickness_m) * 0.5f;
   b2PolygonShape wall;
   wall.SetAsBox(half + 2 * t, t, b2Vec2(0.0f, half + t), 0.0f);

@@ -50,6 +50,7 @@ struct SimDef {
   double dock_lateral_tolerance_m = 0.0;  // misalignment the docking unit absorbs
   double dock_angle_tolerance_deg = 0.0;
   double dock_gap_tolerance_m = 0.0;      // face-to-face gap still counted as "in position"
+  double dock_capture_gap_m = 0.0;        // gap within which a lock starts closing on a robot
   int docking_steps = 0;           // control steps for the lock to close
   int undocking_steps = 0;         // control steps for the lock to open
 

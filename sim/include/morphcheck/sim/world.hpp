@@ -26,7 +26,8 @@ struct Alignment {
   double lateral_m = 0.0;      // along the face, + towards the face's left
   double gap_m = 0.0;          // between the two faces, + when apart
   double angle = 0.0;          // radians, heading error against face to face
-  bool within_tolerance = false;
+  bool within_tolerance = false;  // a lock closing now would hold it
+  bool within_capture = false;    // close enough for a lock to start closing on it
 };
 
 /// Two bodies joined by a closed lock.

@@ -1,0 +1,9 @@
+morphcheck_add_test(sim_test
+  SOURCES
+    sensor_geometry_test.cpp
+    ir_channel_test.cpp
+    docking_test.cpp
+    scenario_test.cpp
+    animation_test.cpp
+  LIBS morphcheck::sim
+  LABELS sim)
