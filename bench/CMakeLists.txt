@@ -2,3 +2,5 @@
 # long, and timing belongs in docs/performance.md, not in a test verdict.
 add_executable(checker_bench checker_bench.cpp)
 target_link_libraries(checker_bench PRIVATE morphcheck::checker morphcheck::organisms benchmark::benchmark morphcheck::options)
+add_executable(sim_bench sim_bench.cpp)
+target_link_libraries(sim_bench PRIVATE morphcheck::sim benchmark::benchmark morphcheck::options)

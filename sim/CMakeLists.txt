@@ -13,6 +13,7 @@ morphcheck_add_library(sim
     src/docking.cpp
     src/rule_faults.cpp
     src/trajectory_hash.cpp
+    src/spatial_grid.cpp
     src/world.cpp
     src/skills.cpp
   PUBLIC morphcheck::organisms box2d::box2d fmt::fmt

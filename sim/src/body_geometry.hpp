@@ -9,10 +9,17 @@
 
 namespace morphcheck::sim {
 
-/// The face's outward unit normal in world coordinates.
+/// The face's outward unit normal in world coordinates: the body's rotation
+/// turned by a quarter turn per face (no trigonometry: sensors ask often).
 inline b2Vec2 face_normal(const b2Body* body, Face face) {
-  const float a = body->GetAngle() + static_cast<float>(face_angle(face));
-  return b2Vec2(std::cos(a), std::sin(a));
+  const b2Rot& q = body->GetTransform().q;
+  switch (face) {
+    case Face::front: return b2Vec2(q.c, q.s);
+    case Face::left: return b2Vec2(-q.s, q.c);
+    case Face::back: return b2Vec2(-q.c, -q.s);
+    case Face::right: return b2Vec2(q.s, -q.c);
+  }
+  return b2Vec2(q.c, q.s);
 }
 
 /// The centre of the face, on the body's true (flush) outline.

@@ -16,19 +16,6 @@
 namespace morphcheck::sim {
 namespace {
 
-class NearbyRobots final : public b2QueryCallback {
- public:
-  explicit NearbyRobots(std::vector<BodyId>& out) : out_(out) {}
-  bool ReportFixture(b2Fixture* fixture) override {
-    const BodyId id = body_of(fixture);
-    if (id != kNoBody) out_.push_back(id);  // one fixture per body: no duplicates
-    return true;
-  }
-
- private:
-  std::vector<BodyId>& out_;
-};
-
 std::uint32_t send_key(const IrMessage& m) { return (static_cast<std::uint32_t>(m.kind) << 2) | static_cast<std::uint32_t>(index(m.face)); }
 
 }  // namespace
@@ -66,11 +53,7 @@ void deliver_messages(WorldState& w) {
     const b2Vec2 from = face_centre(sender, m.face);
     const b2Vec2 normal = face_normal(sender.body, m.face);
     candidates.clear();
-    b2AABB box;
-    box.lowerBound = from - b2Vec2(range, range);
-    box.upperBound = from + b2Vec2(range, range);
-    NearbyRobots query(candidates);
-    w.world.QueryAABB(&query, box);
+    w.grid.for_each_near(from, range, [&](BodyId id) { candidates.push_back(id); });
     for (BodyId id : candidates) {
       BodyRecord& receiver = w.bodies[id];
       if (id == m.sender || receiver.socket || receiver.dead) continue;
@@ -78,7 +61,7 @@ void deliver_messages(WorldState& w) {
       b2Vec2 dir = c - from;
       const float dist = dir.Normalize();
       if (dist > range || b2Dot(dir, normal) < cos_emitter) continue;
-      if (!clear_line(w.world, from, c, m.sender, id)) continue;
+      if (!clear_line(w, from, c, m.sender, id)) continue;
       if (w.fault().drop(m, id, occurrence)) continue;
       const double bearing =
           wrap_angle(std::atan2(static_cast<double>(-dir.y), static_cast<double>(-dir.x)) -

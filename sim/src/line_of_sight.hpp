@@ -5,8 +5,8 @@
 
 namespace morphcheck::sim {
 
-/// True when nothing but bodies a and b (either may be kNoBody) lies on the
-/// segment from p to q: robots, the socket and the walls occlude IR.
-bool clear_line(const b2World& world, b2Vec2 p, b2Vec2 q, BodyId a, BodyId b);
+/// True when no body but a and b (either may be kNoBody) lies on the segment
+/// from p to q: robots and the socket occlude IR. Uses w.grid.
+bool clear_line(const WorldState& w, b2Vec2 p, b2Vec2 q, BodyId a, BodyId b);
 
 }  // namespace morphcheck::sim

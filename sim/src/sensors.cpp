@@ -1,8 +1,9 @@
 // Cost matters here: every robot reads 16 sensors every control step. Each
-// proximity read first asks Box2D's tree for the fixtures near the robot (one
-// AABB query); a robot with nothing within range, the usual case in a sparse
-// swarm, casts no ray at all, and the rays that are cast are tested against
-// those few fixtures only. Beacons are few, so each robot tests each active
+// proximity read first collects the bodies near the robot from the spatial
+// grid (and the walls, when the robot is near one); a robot with nothing
+// within range, the usual case in a sparse swarm, casts no ray at all, and
+// the rays that are cast are tested against those few fixtures only, never
+// through Box2D's tree. Beacons are few, so each robot tests each active
 // beacon by distance before any geometry.
 #include "sensors.hpp"
 
@@ -16,20 +17,6 @@
 
 namespace morphcheck::sim {
 namespace {
-
-/// Collects the fixtures whose AABB overlaps a box, except the robot's own.
-class NearbyFixtures final : public b2QueryCallback {
- public:
-  NearbyFixtures(const b2Body* self, std::vector<b2Fixture*>& out) : self_(self), out_(out) {}
-  bool ReportFixture(b2Fixture* fixture) override {
-    if (fixture->GetBody() != self_) out_.push_back(fixture);
-    return true;
-  }
-
- private:
-  const b2Body* self_;
-  std::vector<b2Fixture*>& out_;
-};
 
 // Rays across each proximity field: its two edges and its axis.
 constexpr int kRaysPerProximitySensor = 3;
@@ -45,6 +32,24 @@ float nearest_hit(const std::vector<b2Fixture*>& fixtures, b2Vec2 from, b2Vec2 t
     if (f->RayCast(&out, in, 0) && out.fraction < best) best = out.fraction;
   }
   return best;
+}
+
+/// The nearby fixtures that can be in front of one face: a body entirely
+/// behind the face's plane cannot be seen by its sensors.
+void in_front_of(const std::vector<b2Fixture*>& nearby, b2Vec2 face_point, b2Vec2 normal,
+                 std::vector<b2Fixture*>& out) {
+  out.clear();
+  for (b2Fixture* f : nearby) {
+    const b2Body* b = f->GetBody();
+    const BodyId id = body_of(f);
+    // Walls are long: test them by their AABB's extent along the normal.
+    const b2AABB& box = f->GetAABB(0);
+    const b2Vec2 half = 0.5f * (box.upperBound - box.lowerBound);
+    const float extent = id == kNoBody ? std::abs(half.x * normal.x) + std::abs(half.y * normal.y)
+                                       : half.Length();
+    const b2Vec2 centre = id == kNoBody ? box.GetCenter() : b->GetPosition();
+    if (b2Dot(centre - face_point, normal) > -extent) out.push_back(f);
+  }
 }
 
 }  // namespace
@@ -69,26 +74,35 @@ void read_proximity(WorldState& w, BodyId robot, SensorReadings& readings) {
   thread_local std::vector<b2Fixture*> nearby;
   nearby.clear();
   const float range = to_units(def.range_m);
-  const float reach = r.half_side * 1.4143f + range;  // corner sensors point outwards
+  const float reach = bounding_radius(r) + range;  // corner sensors point outwards
   const b2Vec2 c = r.body->GetPosition();
-  b2AABB box;
-  box.lowerBound = c - b2Vec2(reach, reach);
-  box.upperBound = c + b2Vec2(reach, reach);
-  NearbyFixtures query(r.body, nearby);
-  w.world.QueryAABB(&query, box);
+  w.grid.for_each_near(c, reach + w.max_body_radius, [&](BodyId id) {
+    if (id == robot) return;
+    const BodyRecord& o = w.bodies[id];
+    const float d = reach + bounding_radius(o);
+    if (b2DistanceSquared(o.body->GetPosition(), c) > d * d) return;
+    for (b2Fixture* f = o.body->GetFixtureList(); f != nullptr; f = f->GetNext()) nearby.push_back(f);
+  });
+  const float inner = to_units(w.def.arena_side_m) * 0.5f - reach;
+  if (std::abs(c.x) > inner || std::abs(c.y) > inner) {
+    for (b2Fixture* f = w.ground->GetFixtureList(); f != nullptr; f = f->GetNext()) nearby.push_back(f);
+  }
   if (nearby.empty()) return;
 
   const float lateral = to_units(def.lateral_m);
-  const float half_field = static_cast<float>(def.field_deg * 0.5 * 3.14159265358979323846 / 180.0);
+  // The field's edge rays: the face normal turned by +- half the field.
+  const double half_field = def.field_deg * 0.5 * 3.14159265358979323846 / 180.0;
+  const b2Rot edge(static_cast<float>(half_field));
+  thread_local std::vector<b2Fixture*> facing;
   for (Face f : kFaces) {
-    const float axis = r.body->GetAngle() + static_cast<float>(face_angle(f));
+    const b2Vec2 axis = face_normal(r.body, f);
+    in_front_of(nearby, face_centre(r, f), axis, facing);
+    if (facing.empty()) continue;
+    const b2Vec2 rays[kRaysPerProximitySensor] = {b2MulT(edge, axis), axis, b2Mul(edge, axis)};
     for (int side = 0; side < kSensorsPerFace; ++side) {
       const b2Vec2 p = sensor_point(r, f, side, lateral);
       float best = 1.0f;
-      for (int k = 0; k < kRaysPerProximitySensor; ++k) {
-        const float a = axis + half_field * static_cast<float>(k - 1);
-        best = std::min(best, nearest_hit(nearby, p, p + range * b2Vec2(std::cos(a), std::sin(a))));
-      }
+      for (const b2Vec2& ray : rays) best = std::min(best, nearest_hit(facing, p, p + range * ray));
       if (best >= 1.0f) continue;  // nothing seen: the reading stays at range, without noise
       const double d = static_cast<double>(best) * def.range_m + def.noise_sd * standard_normal(r.rng);
       readings.proximity[static_cast<std::size_t>(sensor_index(f, side))] = std::clamp(d, 0.0, def.range_m);
@@ -103,7 +117,7 @@ void read_beacons(WorldState& w, BodyId robot, const std::vector<BeaconEmitter>&
   const SensorDef& def = w.def.beacon;
   BodyRecord& r = w.bodies[robot];
   const float range = to_units(def.range_m);
-  const float reach = range + r.half_side * 1.4143f;
+  const float reach = range + bounding_radius(r);
   const float cos_detector = cos_half_angle(def.field_deg);
   const float cos_emitter = cos_half_angle(w.def.beacon_emission_deg);
   const float lateral = to_units(def.lateral_m);
@@ -125,7 +139,7 @@ void read_beacons(WorldState& w, BodyId robot, const std::vector<BeaconEmitter>&
         const bool touching = dist < 1e-4f;
         if (!touching && (cos_d < cos_detector || cos_e < cos_emitter)) continue;
         if (!sight_checked) {  // one line of sight per emitter and robot
-          in_sight = clear_line(w.world, e.point, c, e.body, robot);
+          in_sight = clear_line(w, e.point, c, e.body, robot);
           sight_checked = true;
         }
         if (!in_sight) break;

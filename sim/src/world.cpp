@@ -1,5 +1,6 @@
 #include "morphcheck/sim/world.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,7 +21,17 @@ BodyId body_of(const b2Fixture* fixture) {
   return tag == 0 ? kNoBody : static_cast<BodyId>(tag - 1);
 }
 
+void index_bodies(WorldState& w) {
+  w.centres.resize(w.bodies.size());
+  for (std::size_t i = 0; i < w.bodies.size(); ++i) w.centres[i] = w.bodies[i].body->GetPosition();
+  w.grid.rebuild(w.centres);
+}
+
 namespace {
+
+// Grid cells of 25 cm: more than a proximity sensor's reach from a robot's
+// centre, so a proximity read looks at 3 x 3 cells.
+constexpr double kGridCellM = 0.25;
 
 void build_walls(WorldState& w) {
   b2BodyDef def;
@@ -52,6 +63,7 @@ BodyId add_body(WorldState& w, const Pose& pose, bool socket) {
   r.socket = socket;
   const double side = socket ? w.def.socket_side_m : w.def.robot_side_m;
   r.half_side = to_units(side) * 0.5f;
+  w.max_body_radius = std::max(w.max_body_radius, bounding_radius(r));
   attach_box(r.body, to_units(side), socket ? 0.0f : static_cast<float>(w.def.robot_mass_kg));
   r.rng.seed(splitmix64(w.seed ^ splitmix64(id)));
   r.state = socket ? "Socket" : "";
@@ -69,6 +81,7 @@ World::World(const SimDef& def, std::uint64_t seed) : state_(std::make_unique<Wo
   state_->hash = XXH3_createState();
   XXH3_64bits_reset_withSeed(state_->hash, seed);
   build_walls(*state_);
+  state_->grid.reset(to_units(kGridCellM), to_units(def.arena_side_m) * 0.5f);
 }
 
 World::~World() { XXH3_freeState(state_->hash); }
@@ -95,6 +108,9 @@ void World::set_fault_injector(FaultInjector* faults) { state_->faults = faults;
 void World::step() {
   WorldState& w = *state_;
   const std::uint64_t step = w.steps;
+  index_bodies(w);
+  // What was sent during the last step (or by send() since) is heard now.
+  deliver_messages(w);
   const std::vector<BeaconEmitter> emitters = active_beacons(w);
   for (BodyId id = 0; id < w.bodies.size(); ++id) {
     BodyRecord& r = w.bodies[id];
@@ -128,7 +144,6 @@ void World::step() {
     w.world.Step(dt, w.def.velocity_iterations, w.def.position_iterations);
   }
   advance_latches(w);
-  deliver_messages(w);
   ++w.steps;
   hash_step(w);
 }
@@ -171,6 +186,7 @@ const SensorReadings& World::last_readings(BodyId robot) const { return state_->
 
 SensorReadings World::sense(BodyId robot) {
   SensorReadings s;
+  index_bodies(*state_);
   read_proximity(*state_, robot, s);
   read_beacons(*state_, robot, active_beacons(*state_), s);
   s.links = state_->bodies.at(robot).links;

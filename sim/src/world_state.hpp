@@ -16,6 +16,7 @@
 #include "morphcheck/sim/fault_injector.hpp"
 #include "morphcheck/sim/sensor_readings.hpp"
 #include "morphcheck/sim/sim_def.hpp"
+#include "spatial_grid.hpp"
 
 namespace morphcheck::sim {
 
@@ -59,11 +60,20 @@ struct WorldState {
   std::vector<QueuedMessage> outbox;
   std::uint64_t steps = 0;
   XXH3_state_t* hash = nullptr;
+  SpatialGrid grid;                    // body centres, rebuilt at the start of each step
+  std::vector<b2Vec2> centres;
+  float max_body_radius = 0.0f;        // the largest bounding_radius of any body
 
   FaultInjector& fault() { return faults != nullptr ? *faults : no_faults; }
 };
 
 /// The BodyId a fixture belongs to, kNoBody for a wall.
 BodyId body_of(const b2Fixture* fixture);
+
+/// Rebuilds w.grid from the bodies' current positions.
+void index_bodies(WorldState& w);
+
+/// A radius around a body's centre that holds all of it.
+inline float bounding_radius(const BodyRecord& r) { return r.half_side * 1.4143f; }
 
 }  // namespace morphcheck::sim

@@ -13,8 +13,7 @@ constexpr MessageKind kHello = 7;
 /// Sends one message from `sender`'s faces and returns what `receiver` heard.
 std::vector<HeardMessage> heard(World& world, BodyId sender, FaceMask faces, BodyId receiver) {
   world.send(sender, kHello, faces);
-  world.step();
-  world.step();  // the readings of the step after delivery carry the messages
+  world.step();  // delivered, then read
   return world.last_readings(receiver).messages;
 }
 
@@ -49,7 +48,6 @@ TEST(IrChannel, NotHeardBeyond150cmOrOutsideTheLedCone) {
   const BodyId far = world.add_robot(Pose{1.6, 0.0, 0.0});
   const BodyId behind = world.add_robot(Pose{-0.5, 0.0, 0.0});
   world.send(sender, kHello, bit(Face::front));
-  world.step();
   world.step();
   EXPECT_TRUE(world.last_readings(far).messages.empty());
   EXPECT_TRUE(world.last_readings(behind).messages.empty());

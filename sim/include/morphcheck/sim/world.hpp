@@ -54,7 +54,8 @@ class World {
   void set_fault_injector(FaultInjector* faults);
 
   // --- running
-  /// One control period: sense, control, physics, locks, IR delivery.
+  /// One control period: IR delivery (of what was sent since the last
+  /// step), sensing, control, physics, locks.
   void step();
   void run_for(double seconds);
 
@@ -82,7 +83,7 @@ class World {
   // --- acting directly (scenario set-up, tests, robots without a controller)
   void set_wheels(BodyId robot, WheelSpeeds wheels);
   void set_beacons(BodyId robot, FaceMask faces);
-  /// Sends now; heard at the next step.
+  /// Queues a message; robots hear it in the readings of the next step.
   void send(BodyId sender, MessageKind kind, FaceMask faces);
   /// Locks newcomer's front to body's face at once, moving the newcomer to
   /// the exact docked pose. False if either face is already in use.

@@ -1,0 +1,84 @@
+// How fast the Box2D world runs: robots random-walking in the 8 m arena with
+// every sensor read at the control rate (16 side sensors each, the beacons of
+// one robot in eight, and an IR message from each robot every 10 steps, as a
+// recruiting face sends MSG-Recruitment). The figure that matters is
+// simulated seconds per wall second (sim_s/s); docs/performance.md records it.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#include "morphcheck/sim/noise.hpp"
+#include "morphcheck/sim/skills.hpp"
+#include "morphcheck/sim/world.hpp"
+
+namespace {
+
+using namespace morphcheck::sim;
+
+class Wanderer final : public RobotController {
+ public:
+  explicit Wanderer(bool beacon) : beacon_(beacon) {}
+  ControlOutput control(const ControlInput& in) override {
+    ControlOutput out;
+    if (recovering_) {
+      out.wheels = recover_.step(in.def);
+      recovering_ = !recover_.done();
+      out.state = "Recover";
+    } else {
+      out.wheels = walk_.step(in.sensors, in.def, in.rng);
+      out.state = "Flocking";
+      if (stall_.update(out.wheels, in.sensors)) {
+        recover_.start(in.def, in.rng);
+        recovering_ = true;
+      }
+    }
+    if (beacon_) out.beacons = bit(Face::back);
+    if ((in.step + in.self) % 10 == 0) out.messages.push_back({1, bit(Face::front)});
+    return out;
+  }
+
+ private:
+  bool beacon_;
+  RandomWalk walk_;
+  StallDetector stall_;
+  Recover recover_;
+  bool recovering_ = false;
+};
+
+/// n robots at distinct random cells of a 20 cm grid, random headings.
+void populate(World& world, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::pair<int, int>> cells;
+  for (int i = -18; i <= 18; ++i) {
+    for (int j = -18; j <= 18; ++j) cells.emplace_back(i, j);
+  }
+  for (std::size_t i = cells.size() - 1; i > 0; --i) {
+    std::swap(cells[i], cells[static_cast<std::size_t>(uniform01(rng) * static_cast<double>(i + 1))]);
+  }
+  for (int k = 0; k < n; ++k) {
+    const auto [i, j] = cells[static_cast<std::size_t>(k)];
+    world.add_robot(Pose{0.2 * i, 0.2 * j, uniform(rng, -3.14159, 3.14159)}, std::make_unique<Wanderer>(k % 8 == 0));
+  }
+}
+
+void BM_RandomWalk(benchmark::State& state) {
+  SimDef def = default_sim_def();
+  def.physics_substeps = static_cast<int>(state.range(1));
+  World world(def, 1);
+  populate(world, static_cast<int>(state.range(0)), 7);
+  world.run_for(10.0);  // let the swarm spread out of its starting grid
+  for (auto _ : state) world.step();
+  state.counters["sim_s/s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * def.control_period_s, benchmark::Counter::kIsRate);
+}
+
+}  // namespace
+
+// Args: robots, physics steps per 100 ms control step (2 is the default,
+// 10 gives 10 ms physics steps).
+BENCHMARK(BM_RandomWalk)->Args({40, 2})->Args({400, 2})->Args({40, 10})->Args({400, 10})
+    ->Unit(benchmark::kMicrosecond)->MinTime(3.0);
+BENCHMARK_MAIN();
