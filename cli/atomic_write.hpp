@@ -1,13 +1,16 @@
 #pragma once
 // Writing an output file so that it is either complete or absent: the text
-// goes to a temporary file beside the target, which is then renamed over it.
+// goes to a temporary file created exclusively beside the target, which is
+// then renamed over it. A target that exists and is not a regular file (a
+// FIFO, /dev/null, a terminal) is written directly, since renaming over it
+// would replace the device with a file; "-" means standard output.
 
 #include <filesystem>
 #include <string_view>
 
 namespace morphcheck::cli {
 
-/// Throws std::runtime_error (with the path and the reason) when the file
+/// Throws std::runtime_error ("cannot write PATH: reason") when the file
 /// cannot be written; the temporary file is removed then.
 void write_file_atomically(const std::filesystem::path& path, std::string_view content);
 

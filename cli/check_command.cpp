@@ -5,14 +5,18 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "atomic_write.hpp"
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
@@ -20,6 +24,7 @@
 #include "morphcheck/properties/property.hpp"
 #include "morphcheck/reports/check_report.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
+#include "option_checks.hpp"
 #include "size_option.hpp"
 
 namespace morphcheck::cli {
@@ -98,16 +103,29 @@ int run_check(const CheckOptions& o) {
   }
   def.max_states = o.max_states;
   def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
-  def.time_limit_seconds = o.time_limit;
   def.threads = o.threads;
   def.want_traces = true;
   const bool tty = isatty(fileno(stderr)) != 0;
   if (!o.quiet) def.on_progress = print_progress;
 
+  // Ctrl-C stops the search like a limit (interrupt.hpp).
+  const InterruptGuard interrupt;
+  def.stop = InterruptGuard::flag();
+  // One deadline for the whole run: --strategy both shares it.
+  const auto run_start = std::chrono::steady_clock::now();
+
   int code = 0;
   std::vector<std::string> json_docs;
-  bool trace_written = false;
+  // The trace is written after every report is printed, so that a file that
+  // cannot be written never costs the verdicts (issue 10, item 2).
+  std::optional<std::string> trace_json;
+  std::string trace_property;
   for (model::Strategy strategy : strategies) {
+    if (o.time_limit > 0) {
+      const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+      // Never 0, which would mean no limit: an exhausted budget stops at the first chunk.
+      def.time_limit_seconds = std::max(o.time_limit - used, 1e-9);
+    }
     std::unique_ptr<model::AbstractModel> model;
     try {
       model = std::make_unique<model::AbstractModel>(make_instance(o, shape, strategy));
@@ -129,10 +147,9 @@ int run_check(const CheckOptions& o) {
       const reports::Trace trace = reports::build_trace(system, *outcome.trace, property, shape.name);
       if (!o.json) fmt::print("  {}: {}\n", properties::info(property).name, trace.violation);
       if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
-      if (!o.trace_file.empty() && !trace_written) {
-        write_file_atomically(o.trace_file, reports::trace_to_json(trace));
-        trace_written = true;
-        if (!o.json) fmt::print("  counterexample to {} written to {}\n", properties::info(property).name, o.trace_file);
+      if (!o.trace_file.empty() && !trace_json) {
+        trace_json = reports::trace_to_json(trace);
+        trace_property = properties::info(property).name;
       }
     }
     const int c = reports::exit_code_for(result);
@@ -145,6 +162,18 @@ int run_check(const CheckOptions& o) {
       std::cout << "[\n";
       for (std::size_t i = 0; i < json_docs.size(); ++i) std::cout << json_docs[i] << (i + 1 < json_docs.size() ? ",\n" : "");
       std::cout << "]\n";
+    }
+  }
+  if (trace_json) {
+    std::cout.flush();
+    try {
+      write_file_atomically(o.trace_file, *trace_json);
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "morphcheck: error: {}\n", e.what());
+      return kExitBadInput;
+    }
+    if (!o.json && o.trace_file != "-") {
+      fmt::print("  counterexample to {} written to {}\n", trace_property, o.trace_file);
     }
   }
   return code;
@@ -170,12 +199,15 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")
       ->check(CLI::Range(0, 64))->capture_default_str();
   cmd->add_flag("--json", opts->json, "Print one JSON object (an array with --strategy both)");
-  cmd->add_option("--trace", opts->trace_file, "Write the first counterexample as JSON to this file");
+  cmd->add_option("--trace", opts->trace_file, "Write the first counterexample as JSON to this file ('-': stdout)")
+      ->check(non_empty());
   cmd->add_flag("--print-trace", opts->print_trace, "Print each counterexample as text");
-  cmd->add_option("--max-states", opts->max_states, "Stop (incomplete) beyond this many states; 0 = no limit");
-  cmd->add_option("--max-memory", opts->max_memory, "Stop (incomplete) beyond this much memory, e.g. 512M, 4G");
+  cmd->add_option("--max-states", opts->max_states, "Stop (incomplete) beyond this many states; 0 = no limit")
+      ->check(unsigned_integer(0, UINT64_MAX));
+  cmd->add_option("--max-memory", opts->max_memory, "Stop (incomplete) beyond this much memory, e.g. 512M, 4G")
+      ->check(size_value("--max-memory"));
   cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit")
-      ->check(CLI::Range(0.0, 1.0e7));
+      ->check(seconds(1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress lines on stderr");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
   cmd->add_flag("--no-jostling", opts->no_jostling,
@@ -183,6 +215,9 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--mutant", opts->mutant,
                   "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
                   "missing-turn-guard")->capture_default_str();
+  // ",,," is no list of faults or properties: refused, not read as "none".
+  cmd->get_option("--faults")->check(comma_list());
+  cmd->get_option("--property")->check(comma_list());
   cmd->callback([opts] { set_exit_code(run_check(*opts)); });
 }
 

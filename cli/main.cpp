@@ -14,6 +14,7 @@
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/organisms/sequence.hpp"
 #include "morphcheck/organisms/shape_file.hpp"
+#include "text_escape.hpp"
 
 namespace morphcheck::cli {
 
@@ -49,6 +50,11 @@ int main(int argc, char** argv) {
   CLI::App app{"morphcheck: checks the recruitment protocols of self-assembling swarm robots (SYMBRION)"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "morphcheck " MORPHCHECK_VERSION);
+  // Option values come from the user and are echoed in messages: escape
+  // them like every other message (text_escape.hpp).
+  app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+    return cli::escape_text(CLI::FailureMessage::simple(a, e), true);
+  });
   cli::register_all_commands(app);
   try {
     app.parse(argc, argv);
@@ -62,19 +68,19 @@ int main(int argc, char** argv) {
     app.exit(e);  // prints the message and a hint to stderr
     return cli::kExitBadInput;
   } catch (const organisms::ShapeFileError& e) {
-    fmt::print(stderr, "{}\n", e.what());  // already "file:line:column: error: ..."
+    fmt::print(stderr, "{}\n", cli::escape_text(e.what(), true));  // already "file:line:column: error: ..."
     return cli::kExitBadInput;
   } catch (const organisms::ParseError& e) {
-    fmt::print(stderr, "morphcheck: error: bad sequence: {}\n", e.what());
+    fmt::print(stderr, "morphcheck: error: bad sequence: {}\n", cli::escape_text(e.what(), true));
     return cli::kExitBadInput;
   } catch (const organisms::ShapeNotFound& e) {
-    fmt::print(stderr, "morphcheck: error: {}\n", e.what());
+    fmt::print(stderr, "morphcheck: error: {}\n", cli::escape_text(e.what(), true));
     return cli::kExitBadInput;
   } catch (const cli::InputError& e) {
-    fmt::print(stderr, "morphcheck: error: {}\n", e.what());
+    fmt::print(stderr, "morphcheck: error: {}\n", cli::escape_text(e.what(), true));
     return cli::kExitBadInput;
   } catch (const std::exception& e) {
-    fmt::print(stderr, "morphcheck: failed: {}\n", e.what());
+    fmt::print(stderr, "morphcheck: failed: {}\n", cli::escape_text(e.what(), true));
     return cli::kExitFailure;
   }
   return cli::exit_code();

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 
 #include "atomic_write.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "morphcheck/organisms/ascii_drawing.hpp"
 #include "morphcheck/organisms/node_lists.hpp"
 #include "morphcheck/organisms/resolve.hpp"
@@ -157,16 +159,24 @@ void run(const ShapeOptions& options) {
   analysis_options.grid.socket = !options.no_socket;
   const Layout layout(shape.tree, analysis_options.grid);
   const ShapeAnalysis analysis = analyse_shape(shape.tree, analysis_options);
-  if (!options.svg.empty()) {
-    SvgOptions svg;
-    svg.title = fmt::format("{} ({})", shape.name, shape.tree.sequence());
-    write_file_atomically(options.svg, draw_svg(shape.tree, layout, svg));
-  }
   if (options.json) {
     std::cout << shape_json(shape, layout, analysis).dump(2) << '\n';
   } else {
     print_text(shape, layout, analysis);
-    if (!options.svg.empty()) fmt::print("\npicture written to {}\n", options.svg);
+  }
+  // The picture comes after the report, so that a file that cannot be
+  // written costs an exit 2 but not what was printed (as check --trace).
+  if (!options.svg.empty()) {
+    SvgOptions svg;
+    svg.title = fmt::format("{} ({})", shape.name, shape.tree.sequence());
+    std::cout.flush();
+    std::fflush(stdout);
+    try {
+      write_file_atomically(options.svg, draw_svg(shape.tree, layout, svg));
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
+    if (!options.json && options.svg != "-") fmt::print("\npicture written to {}\n", options.svg);
   }
 }
 
@@ -181,7 +191,8 @@ void register_shape_command(CLI::App& app) {
                   "A library name (e.g. organism2), a .shape file, or a symbol sequence such as BB0R00")
       ->required();
   cmd->add_flag("--json", options->json, "Print one JSON object instead of text");
-  cmd->add_option("--svg", options->svg, "Also write an SVG picture of the shape to this file");
+  cmd->add_option("--svg", options->svg, "Also write an SVG picture of the shape to this file ('-': stdout)")
+      ->check(non_empty());
   cmd->add_flag("--no-socket", options->no_socket, "Leave out the power socket in front of the seed");
   cmd->callback([options] { run(*options); });
 }

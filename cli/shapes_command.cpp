@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "option_checks.hpp"
 #include "morphcheck/organisms/enumerate.hpp"
 #include "morphcheck/organisms/shape_analysis.hpp"
 #include "progress.hpp"
@@ -134,7 +135,8 @@ void register_shapes_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "shapes", "Geometric verdicts over every tree of 1..N robots: how many are embeddable and open in each order");
   cmd->add_option("--max-robots,-n", options->max_robots, fmt::format("Largest organism size (1..{})", kMaxSweepRobots))
-      ->required();
+      ->required()
+      ->check(digits_only(fmt::format("a whole number from 1 to {}", kMaxSweepRobots)));  // CLI11 alone reads "-1" as 2^64 - 1
   cmd->add_flag("--json", options->json, "Print a JSON array, one object per size");
   cmd->add_flag("--list", options->list, "Also list every shape with its verdicts (tab-separated, or in the JSON)");
   cmd->add_flag("--no-socket", options->no_socket, "Leave out the power socket in front of the seed");

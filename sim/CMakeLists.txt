@@ -15,6 +15,8 @@ morphcheck_add_library(sim
     src/trajectory_hash.cpp
     src/spatial_grid.cpp
     src/world.cpp
+    src/snapshot.cpp
+    src/animation.cpp
     src/skills.cpp
   PUBLIC morphcheck::organisms box2d::box2d fmt::fmt
   PRIVATE PkgConfig::XXHASH)

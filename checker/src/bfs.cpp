@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "counterexample.hpp"
+#include "memory_budget.hpp"
 #include "morphcheck/checker/state_store.hpp"
 
 namespace morphcheck::checker {
@@ -121,12 +122,15 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   const PropertyMask deadlock = system.deadlock_property() & wanted;
   const auto start = Clock::now();
   auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - start).count(); };
+  auto stop_requested = [&] { return def.stop != nullptr && def.stop->load(std::memory_order_relaxed); };
 
   CheckResult result;
   result.stats.threads = threads;
   result.stats.state_words = words;
 
+  detail::MemoryBudget budget(def.max_memory_bytes);
   StateStore store(words);
+  budget.add(store.bytes());
   std::vector<std::uint64_t> frontier(w);
   system.initial_state(frontier.data());
   store.insert(StateStore::shard_of(StateStore::hash(frontier.data(), words)),
@@ -144,11 +148,14 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   std::atomic<bool> abort{false};
   std::string abort_reason;
   std::mutex abort_mutex;
-  std::size_t peak = 0;
   auto stop = [&](std::string why) {
     std::lock_guard lock(abort_mutex);
     if (!abort.exchange(true)) abort_reason = std::move(why);
   };
+  constexpr const char* kMemoryLimit = "memory limit reached";
+  // The largest successor buffer a chunk has needed: what the next chunk is
+  // assumed to need, with room for a vector doubling in flight.
+  std::atomic<std::size_t> chunk_estimate{0};
   auto last_progress = Clock::now();
 
   for (;;) {
@@ -165,12 +172,16 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       for (;;) {
         const std::size_t c = next_chunk.fetch_add(1);
         if (c >= nchunks || abort.load(std::memory_order_relaxed)) return;
+        if (stop_requested()) { stop("interrupted"); return; }
+        const std::size_t estimate = chunk_estimate.load() + chunk_estimate.load() / 2;
+        if (!budget.reserve(estimate)) { stop(kMemoryLimit); return; }
         ChunkOut& out = chunks[c];
         out.parts.resize(static_cast<std::size_t>(threads));
         for (auto& part : out.parts) {
           part.states.clear();
           part.hashes.clear();
         }
+        const std::size_t bytes_before = out.bytes();
         out.hit_mask = 0;
         for (Hit& h : out.hits) h.key = ~std::uint64_t{0};
         ChunkVisitor visitor(out, words, threads, wanted & ~violated);
@@ -193,9 +204,16 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
             }
           }
         } catch (const std::exception& e) {
+          budget.release(estimate);
           stop(e.what());
           return;
         }
+        // Replace the estimate by what the chunk really holds now.
+        const std::size_t grown = out.bytes() - std::min(out.bytes(), bytes_before);
+        budget.release(estimate);
+        budget.add(grown);
+        for (std::size_t e = chunk_estimate.load(); grown > e && !chunk_estimate.compare_exchange_weak(e, grown);) {}
+        if (budget.exhausted()) stop(kMemoryLimit);
         level_transitions += out.successors();
         if (def.time_limit_seconds > 0 && elapsed() > def.time_limit_seconds) {
           stop("time limit reached");
@@ -203,7 +221,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         if (t == 0 && def.on_progress && Clock::now() - last_progress >= std::chrono::duration<double>(def.progress_interval_seconds)) {
           last_progress = Clock::now();
           Progress p{stored, transitions + level_transitions.load(), frontier_states - std::min(frontier_states, end),
-                     depth, elapsed(), store.bytes() + frontier.capacity() * 8};
+                     depth, elapsed(), budget.used()};
           def.on_progress(p);
         }
       }
@@ -231,9 +249,15 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     }
     if (wanted != 0 && (violated & wanted) == wanted) break;
 
+    // The level is expanded: its states are no longer needed, and freeing
+    // them before the visited set grows lowers the peak.
+    budget.release(frontier.capacity() * sizeof(std::uint64_t));
+    std::vector<std::uint64_t>().swap(frontier);
+
     // Insert the successors. Thread t owns the shards j with j % threads ==
     // t and reads its part of every chunk in order, so each shard sees its
-    // states in the same order whatever the number of threads.
+    // states in the same order whatever the number of threads. Every table
+    // growth and queue growth is accounted before it happens.
     run_parallel(threads, [&](int t) {
       for (int j = t; j < StateStore::kShards; j += threads) next_by_shard[static_cast<std::size_t>(j)].clear();
       for (std::size_t c = 0; c < nchunks; ++c) {
@@ -248,8 +272,19 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
           const std::uint64_t h = part.hashes[i];
           const int j = StateStore::shard_of(h);
           const std::uint64_t* s = &part.states[i * w];
-          if (store.insert(j, h, s)) {
+          const std::size_t growth = store.growth_bytes(j);
+          const std::size_t old_table = growth ? store.shard_bytes(j) : 0;
+          if (growth && !budget.reserve(growth)) { stop(kMemoryLimit); return; }
+          const bool fresh = store.insert(j, h, s);
+          budget.release(old_table);
+          if (fresh) {
             auto& out = next_by_shard[static_cast<std::size_t>(j)];
+            if (out.size() + w > out.capacity()) {
+              const std::size_t want = std::max<std::size_t>(out.capacity() * 2, 256 * w);
+              if (!budget.reserve(want * sizeof(std::uint64_t))) { stop(kMemoryLimit); return; }
+              budget.release(out.capacity() * sizeof(std::uint64_t));
+              out.reserve(want);
+            }
             if (w == 1) {
               out.push_back(*s);
             } else {
@@ -259,21 +294,32 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         }
       }
     });
-    std::size_t buffered = 0;
-    for (std::size_t c = 0; c < nchunks; ++c) buffered += chunks[c].bytes();
-    frontier.clear();
-    for (const auto& part : next_by_shard) frontier.insert(frontier.end(), part.begin(), part.end());
-    std::size_t next_bytes = 0;
-    for (const auto& part : next_by_shard) next_bytes += part.capacity() * 8;
-    peak = std::max(peak, store.bytes() + frontier.capacity() * 8 + buffered + next_bytes);
+    // The successor buffers are freed level by level, so that their memory
+    // goes back for the visited set rather than waiting for a level as big.
+    for (std::size_t c = 0; c < nchunks; ++c) {
+      budget.release(chunks[c].bytes());
+      chunks[c].parts = {};
+    }
+    if (abort) break;
+    std::size_t next_words = 0;
+    for (const auto& part : next_by_shard) next_words += part.size();
+    if (!budget.reserve(next_words * sizeof(std::uint64_t))) { stop(kMemoryLimit); break; }
+    frontier.reserve(next_words);
+    for (auto& part : next_by_shard) {
+      frontier.insert(frontier.end(), part.begin(), part.end());
+      budget.release(part.capacity() * sizeof(std::uint64_t));
+      std::vector<std::uint64_t>().swap(part);
+    }
+    budget.recalibrate();
     if (frontier.empty()) {
       result.exhausted = true;
       break;
     }
     ++depth;
     if (def.max_states && store.size() > def.max_states) { stop("state limit reached"); break; }
-    if (def.max_memory_bytes && peak > def.max_memory_bytes) { stop("memory limit reached"); break; }
+    if (budget.exhausted()) { stop(kMemoryLimit); break; }
     if (def.time_limit_seconds > 0 && elapsed() > def.time_limit_seconds) { stop("time limit reached"); break; }
+    if (stop_requested()) { stop("interrupted"); break; }
   }
 
   result.incomplete_reason = abort ? abort_reason : std::string{};
@@ -281,7 +327,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   result.stats.transitions = transitions;
   result.stats.depth = depth;
   result.stats.bytes_per_state = static_cast<double>(store.bytes()) / static_cast<double>(std::max<std::size_t>(1, store.size()));
-  result.stats.peak_memory_bytes = std::max(peak, store.bytes());
+  result.stats.peak_memory_bytes = std::max(budget.peak(), store.bytes());
 
   std::vector<detail::ViolationSite> sites;
   std::vector<int> site_property;

@@ -37,9 +37,22 @@ bool StateStore::equal(const std::uint64_t* slot, const std::uint64_t* state) co
   return slot[words_ - 1] == (state[words_ - 1] | marker_);
 }
 
+namespace {
+bool full(std::size_t count, std::size_t capacity) {
+  return static_cast<double>(count + 1) > kMaxLoad * static_cast<double>(capacity);
+}
+std::size_t grown(std::size_t capacity) { return capacity + capacity / 2; }
+}  // namespace
+
+std::size_t StateStore::growth_bytes(int shard) const {
+  const Shard& s = shards_[static_cast<std::size_t>(shard)];
+  if (!full(s.count, s.capacity)) return 0;
+  return grown(s.capacity) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t);
+}
+
 bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* state) {
   Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (static_cast<double>(s.count + 1) > kMaxLoad * static_cast<double>(s.capacity)) grow(s);
+  if (full(s.count, s.capacity)) grow(s);
   const auto w = static_cast<std::size_t>(words_);
   std::size_t i = slot_of(s, hash);
   for (;;) {
@@ -57,7 +70,7 @@ bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* stat
 
 void StateStore::grow(Shard& s) {
   Shard bigger;
-  bigger.capacity = s.capacity + s.capacity / 2;
+  bigger.capacity = grown(s.capacity);
   const auto w = static_cast<std::size_t>(words_);
   bigger.slots.assign(bigger.capacity * w, 0);
   std::vector<std::uint64_t> plain(w);

@@ -1,6 +1,11 @@
 #include "morphcheck/organisms/shape_file.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 
 #include <array>
 #include <fstream>
@@ -11,12 +16,56 @@
 
 namespace morphcheck::organisms {
 
+namespace {
+
+/// Control bytes as \xNN: a message quotes the file, and a NUL would cut
+/// what() short, an ESC or CR would drive the terminal.
+std::string escaped(std::string_view text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c < 0x20 || c == 0x7F) {
+      out += fmt::format("\\x{:02x}", c);
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
+/// Length of the valid UTF-8 sequence at text[i] (1 for ASCII), or 0.
+std::size_t utf8_sequence(std::string_view text, std::size_t i) {
+  const auto c = static_cast<unsigned char>(text[i]);
+  if (c < 0x80) return 1;
+  std::size_t n = 0;
+  char32_t cp = 0;
+  if (c >= 0xC2 && c <= 0xDF) { n = 2; cp = c & 0x1F; }
+  else if (c >= 0xE0 && c <= 0xEF) { n = 3; cp = c & 0x0F; }
+  else if (c >= 0xF0 && c <= 0xF4) { n = 4; cp = c & 0x07; }
+  else return 0;
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    const auto b = static_cast<unsigned char>(text[i + k]);
+    if ((b & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (b & 0x3F);
+  }
+  // Overlong forms, surrogates and code points beyond U+10FFFF.
+  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+  return n;
+}
+
+}  // namespace
+
 ShapeFileError::ShapeFileError(std::string file, std::size_t line, std::size_t column, std::string message)
-    : std::runtime_error(line == 0 ? fmt::format("{}: error: {}", file, message)
-                                   : fmt::format("{}:{}:{}: error: {}", file, line, column, message)),
-      file_(std::move(file)), line_(line), column_(column), message_(std::move(message)) {}
+    : std::runtime_error(line == 0 ? fmt::format("{}: error: {}", escaped(file), escaped(message))
+                                   : fmt::format("{}:{}:{}: error: {}", escaped(file), line, column, escaped(message))),
+      file_(std::move(file)), line_(line), column_(column), message_(escaped(message)) {}
 
 namespace {
+
+// Shape files are a few hundred bytes; this only keeps /dev/zero-like
+// inputs from eating the memory.
+constexpr std::size_t kMaxShapeFileBytes = std::size_t{16} << 20;
 
 constexpr std::array<std::string_view, 4> kKeys{"name", "sequence", "names", "source"};
 
@@ -40,6 +89,7 @@ class Parser {
       : text_(text), file_(file), max_robots_(max_robots) {}
 
   Shape parse() {
+    check_utf8();
     std::size_t line_no = 0;
     bool header_seen = false;
     std::size_t pos = 0;
@@ -67,6 +117,27 @@ class Parser {
  private:
   [[noreturn]] void fail(std::size_t line, std::size_t column, const std::string& message) const {
     throw ShapeFileError(std::string(file_), line, column, message);
+  }
+
+  // The text is UTF-8 (docs/shape-format.md): a shape's source line ends
+  // up in JSON, which holds nothing else.
+  void check_utf8() const {
+    std::size_t line = 1;
+    std::size_t column = 1;
+    for (std::size_t i = 0; i < text_.size();) {
+      const std::size_t n = utf8_sequence(text_, i);
+      if (n == 0) {
+        fail(line, column, fmt::format("the text is not UTF-8: byte 0x{:02x}",
+                                       static_cast<unsigned char>(text_[i])));
+      }
+      if (text_[i] == '\n') {
+        ++line;
+        column = 1;
+      } else {
+        column += n;  // columns count bytes, as everywhere in this file
+      }
+      i += n;
+    }
   }
 
   // The first line must name the format and its version, so a future
@@ -199,11 +270,35 @@ Shape parse_shape_text(std::string_view text, std::string_view file, std::size_t
 }
 
 Shape read_shape_file(const std::filesystem::path& path, std::size_t max_robots) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ShapeFileError(path.string(), 0, 0, "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_shape_text(text.str(), path.string(), max_robots);
+  // Only a regular file, and only so much of it: /dev/zero or a FIFO would
+  // never end, and a directory is no shape.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) throw ShapeFileError(path.string(), 0, 0, "cannot open the file");
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+    const bool dir = S_ISDIR(st.st_mode);
+    ::close(fd);
+    throw ShapeFileError(path.string(), 0, 0, dir ? "cannot read the file: it is a directory"
+                                                  : "cannot read the file: not a regular file");
+  }
+  std::string text;
+  std::array<char, 65536> buffer{};
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer.data(), buffer.size());
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ::close(fd);
+      if (n < 0) throw ShapeFileError(path.string(), 0, 0, "cannot read the file");
+      break;
+    }
+    if (text.size() + static_cast<std::size_t>(n) > kMaxShapeFileBytes) {
+      ::close(fd);
+      throw ShapeFileError(path.string(), 0, 0,
+                           fmt::format("cannot read the file: larger than {} MiB", kMaxShapeFileBytes >> 20));
+    }
+    text.append(buffer.data(), static_cast<std::size_t>(n));
+  }
+  return parse_shape_text(text, path.string(), max_robots);
 }
 
 std::string format_shape_text(const Shape& shape) {

@@ -1,32 +1,105 @@
+// A trace as text a person follows. Everything printed comes from a file
+// that may have been edited by hand, so strings are escaped (no control
+// byte reaches the terminal) and drawings are bounded (no crafted
+// coordinate can make one huge).
+
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <map>
 
 #include "morphcheck/reports/trace.hpp"
 
 namespace morphcheck::reports {
 
+namespace {
+
+// A connected organism of n robots spans at most n squares each way, plus
+// one for the socket; none has more than organisms::kMaxRobots = 32 robots.
+constexpr std::int64_t kMaxSpan = 2 * 32 + 3;
+// Robot names are node names, a few characters long.
+constexpr std::size_t kMaxLabel = 12;
+
+/// Length of the valid UTF-8 sequence at text[i] that is printable (not a
+/// C1 control), or 0. The same rule as cli/text_escape.cpp, which this
+/// library cannot use (the cli sits above it).
+std::size_t printable_sequence(std::string_view text, std::size_t i) {
+  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
+  const unsigned char c = b(i);
+  std::size_t n = 0;
+  char32_t cp = 0;
+  if (c >= 0xC2 && c <= 0xDF) { n = 2; cp = c & 0x1F; }
+  else if (c >= 0xE0 && c <= 0xEF) { n = 3; cp = c & 0x0F; }
+  else if (c >= 0xF0 && c <= 0xF4) { n = 4; cp = c & 0x07; }
+  else return 0;
+  if (i + n > text.size()) return 0;
+  for (std::size_t k = 1; k < n; ++k) {
+    if ((b(i + k) & 0xC0) != 0x80) return 0;
+    cp = (cp << 6) | (b(i + k) & 0x3F);
+  }
+  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) || (cp >= 0xD800 && cp <= 0xDFFF) ||
+      cp < 0xA0) {
+    return 0;
+  }
+  return n;
+}
+
+/// Control bytes and bytes that are not UTF-8 as \xNN (ESC as \x1b).
+std::string esc(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size();) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    if (c >= 0x20 && c < 0x7F) {
+      out += static_cast<char>(c);
+      ++i;
+    } else if (const std::size_t n = c >= 0x80 ? printable_sequence(text, i) : 0; n > 0) {
+      out.append(text.substr(i, n));
+      i += n;
+    } else {
+      out += fmt::format("\\x{:02x}", c);
+      ++i;
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
 std::string draw_cells(const std::vector<TraceCell>& cells, bool socket) {
   if (cells.empty()) return {};
-  int min_x = 0, max_x = 0, min_y = socket ? 1 : 0, max_y = socket ? 1 : 0;
+  // 64-bit bounds: a cell at x = 2^31 - 1 must not wrap the loop below.
+  std::int64_t min_x = 0, max_x = 0, min_y = socket ? 1 : 0, max_y = socket ? 1 : 0;
   std::size_t width = 2;
-  std::map<std::pair<int, int>, std::string> at;
   for (const TraceCell& c : cells) {
-    min_x = std::min(min_x, c.x);
-    max_x = std::max(max_x, c.x);
-    min_y = std::min(min_y, c.y);
-    max_y = std::max(max_y, c.y);
+    min_x = std::min<std::int64_t>(min_x, c.x);
+    max_x = std::max<std::int64_t>(max_x, c.x);
+    min_y = std::min<std::int64_t>(min_y, c.y);
+    max_y = std::max<std::int64_t>(max_y, c.y);
+    width = std::max(width, esc(c.robot).size() + 1);
+  }
+  const std::int64_t span_x = max_x - min_x + 1;
+  const std::int64_t span_y = max_y - min_y + 1;
+  const std::int64_t most = std::min<std::int64_t>(kMaxSpan, static_cast<std::int64_t>(cells.size()) + 2);
+  if (span_x > most || span_y > most) {
+    return fmt::format("    (not drawn: the cells span {} x {} squares; {} robot{} cover at most {} x {})\n", span_x,
+                       span_y, cells.size(), cells.size() == 1 ? "" : "s", most, most);
+  }
+  if (width > kMaxLabel + 1) {
+    return fmt::format("    (not drawn: a robot name is longer than {} characters)\n", kMaxLabel);
+  }
+  std::map<std::pair<std::int64_t, std::int64_t>, std::string> at;
+  for (const TraceCell& c : cells) {
     // A robot is drawn as its name followed by an arrow for its heading.
     const char* arrow = c.heading == "N" ? "^" : c.heading == "S" ? "v" : c.heading == "E" ? ">" : "<";
-    at[{c.x, c.y}] = c.robot + arrow;
-    width = std::max(width, at[{c.x, c.y}].size());
+    at[{c.x, c.y}] = esc(c.robot) + arrow;
   }
   if (socket && !at.count({0, 1})) at[{0, 1}] = "##";
   std::string out;
-  for (int y = max_y; y >= min_y; --y) {
+  for (std::int64_t y = max_y; y >= min_y; --y) {
     std::string row = "    ";
-    for (int x = min_x; x <= max_x; ++x) {
+    for (std::int64_t x = min_x; x <= max_x; ++x) {
       const auto it = at.find({x, y});
       const std::string cell = it == at.end() ? "." : it->second;
       row += fmt::format("{:>{}} ", cell, width);
@@ -40,22 +113,22 @@ std::string draw_cells(const std::vector<TraceCell>& cells, bool socket) {
 std::string trace_to_text(const Trace& t) {
   std::string out;
   const TraceConfig& c = t.config;
-  out += fmt::format("counterexample to {}: shape {} ({}), {} entry, variant {}, K = {}, faults {}{}\n", c.property,
-                     c.shape, c.sequence.empty() ? "seed only" : c.sequence, c.strategy, c.variant, c.free_robots,
-                     c.faults, c.mutation == "none" ? "" : ", mutant " + c.mutation);
+  out += fmt::format("counterexample to {}: shape {} ({}), {} entry, variant {}, K = {}, faults {}{}\n", esc(c.property),
+                     esc(c.shape), c.sequence.empty() ? "seed only" : esc(c.sequence), esc(c.strategy), esc(c.variant),
+                     c.free_robots, esc(c.faults), c.mutation == "none" ? "" : ", mutant " + esc(c.mutation));
   out += fmt::format("{} step{}\n", t.steps.size(), t.steps.size() == 1 ? "" : "s");
   out += draw_cells(t.initial_cells, c.socket);
   for (const TraceStep& s : t.steps) {
     if (t.loop_start && s.index == *t.loop_start) out += "  -- the cycle starts here --\n";
-    const std::string change = s.before == s.after ? s.before : s.before + " -> " + s.after;
-    out += fmt::format("{:>4}  {:<6} {}: {}\n", s.index, s.robot, change, s.event);
+    const std::string change = s.before == s.after ? esc(s.before) : esc(s.before) + " -> " + esc(s.after);
+    out += fmt::format("{:>4}  {:<6} {}: {}\n", s.index, esc(s.robot), change, esc(s.event));
     for (const TraceMessage& m : s.messages) {
-      out += fmt::format("{:>12}{} {} -> {}{}\n", "", m.kind, m.sender.empty() ? "?" : m.sender, m.receiver,
-                         m.delivered ? "" : "  (lost)");
+      out += fmt::format("{:>12}{} {} -> {}{}\n", "", esc(m.kind), m.sender.empty() ? "?" : esc(m.sender),
+                         esc(m.receiver), m.delivered ? "" : "  (lost)");
     }
     if (s.cells) out += draw_cells(*s.cells, c.socket);
   }
-  if (!t.violation.empty()) out += fmt::format("violation: {}\n", t.violation);
+  if (!t.violation.empty()) out += fmt::format("violation: {}\n", esc(t.violation));
   return out;
 }
 

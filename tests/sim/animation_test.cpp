@@ -1,1 +1,90 @@
+// Snapshots and the animation page. The page is opened in a real headless
+// browser (Debian's chromium), and the test reads back what the page's own
+// script computed: the number of frames it parsed and the bodies it drew.
 #include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <regex>
+#include <string>
+
+#include "morphcheck/sim/animation.hpp"
+#include "morphcheck/sim/snapshot.hpp"
+#include "scripted_docking.hpp"
+
+namespace morphcheck::sim {
+namespace {
+
+std::size_t count(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (std::size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+  return n;
+}
+
+TEST(Snapshot, DrawsTheArenaTheBodiesAndTheJoints) {
+  scripted::DockingScene scene(42);
+  const std::string before = svg_snapshot(take_snapshot(scene.world));
+  EXPECT_EQ(before.rfind("<svg", 0), 0u);
+  EXPECT_EQ(count(before, "<rect"), 1u + 3u);        // the floor, the socket, two robots
+  EXPECT_EQ(count(before, "stroke=\"#1a237e\""), 1u);  // the seed's joint with the socket
+  ASSERT_TRUE(scene.run(120.0));
+  scene.world.step();  // the controllers see the closed lock
+  const std::string after = svg_snapshot(take_snapshot(scene.world));
+  EXPECT_EQ(count(after, "stroke=\"#1a237e\""), 2u);
+  EXPECT_NE(after.find(state_colour("InOrganism")), std::string::npos);
+}
+
+/// Runs a command, returns its standard output.
+std::string run(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  pclose(pipe);
+  return out;
+}
+
+std::string find_chromium() {
+  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
+    if (std::filesystem::exists(candidate)) return candidate;
+  }
+  return "";
+}
+
+TEST(Animation, APageThatAHeadlessBrowserPlays) {
+  scripted::DockingScene scene(42);
+  AnimationRecorder recorder(10);
+  recorder.capture(scene.world);
+  for (int i = 0; i < 400; ++i) {
+    scene.world.step();
+    recorder.capture(scene.world);
+  }
+  ASSERT_EQ(recorder.frames(), 41u);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "morphcheck_sim_animation_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path page = dir / "run.html";
+  recorder.write_html(page.string(), "docking scenario");
+
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "no chromium found (apt-get install chromium; scripts/setup.sh installs it): "
+                    "the page was written to " << page << " but not opened in a browser";
+  }
+  const std::string dom = run("timeout 120 " + chromium +
+                              " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
+                              (dir / "profile").string() + " --dump-dom file://" + page.string() + " 2>/dev/null");
+  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(<span id="frame-count">(\d+)</span>)re"))) << dom.substr(0, 2000);
+  EXPECT_EQ(m[1].str(), "41");
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(data-rendered="(\d+)")re")));
+  EXPECT_EQ(m[1].str(), "3");
+  // The script drew the last state's clock for frame 1 and filled the legend.
+  EXPECT_NE(dom.find("frame 1 of 41"), std::string::npos);
+  EXPECT_NE(dom.find("Recruitment"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace morphcheck::sim

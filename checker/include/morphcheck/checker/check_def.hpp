@@ -2,6 +2,7 @@
 // How to run a search: limits, threads and progress, each with a visible
 // default (the Box2D `Def` habit).
 
+#include <atomic>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -24,8 +25,12 @@ struct Progress {
 struct CheckDef {
   PropertyMask properties = ~PropertyMask{0};  // which properties to decide
   std::uint64_t max_states = 0;                // 0: no limit; reaching it gives incomplete
-  std::size_t max_memory_bytes = 0;            // 0: no limit; counts the visited set and queues
+  std::size_t max_memory_bytes = 0;            // 0: no limit; the process's resident memory, predicted
+                                               // before each large allocation (docs/checker.md)
   double time_limit_seconds = 0;               // 0: no limit
+  /// Set (e.g. by a signal handler) to stop the search like a limit:
+  /// "interrupted". Read every chunk of states; may be null.
+  const std::atomic<bool>* stop = nullptr;
   int threads = 1;                             // 0: one per hardware thread
   bool want_traces = true;                     // reconstruct counterexamples
   std::function<void(const Progress&)> on_progress;  // called about once a second, if set

@@ -37,6 +37,14 @@ class StateStore {
 
   std::size_t size() const;
   std::size_t bytes() const;
+  /// Bytes of one shard's table.
+  std::size_t shard_bytes(int shard) const {
+    return shards_[static_cast<std::size_t>(shard)].slots.capacity() * sizeof(std::uint64_t);
+  }
+  /// Bytes of the table the next insert into this shard would allocate (it
+  /// grows by half when three quarters full), or 0 when it fits: the search
+  /// asks before inserting, to stay within a memory limit.
+  std::size_t growth_bytes(int shard) const;
 
  private:
   struct Shard {

@@ -1,0 +1,157 @@
+// Limits and signals on a long check (issue 10, items 10 to 12): the memory
+// limit holds the process's peak resident memory, the time limit covers the
+// whole run, and the first SIGINT or SIGTERM stops the search like a limit.
+
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "test_files.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+// Organism 2, multiple entries, three competitors and lossy IR: far more
+// states than any test waits for.
+const std::vector<std::string> kLong{"check", "organism2", "--strategy", "multiple", "-k", "3", "--faults", "ir-loss",
+                                     "-q"};
+
+struct Child {
+  pid_t pid = -1;
+  std::filesystem::path out;
+  std::filesystem::path err;
+};
+
+Child spawn(const std::vector<std::string>& args, const std::string& name) {
+  Child c{-1, scratch(name + ".out"), scratch(name + ".err")};
+  std::vector<std::string> argv_strings{MORPHCHECK_BINARY};
+  argv_strings.insert(argv_strings.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : argv_strings) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  c.pid = ::fork();
+  if (c.pid == 0) {
+    const int out = ::open(c.out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    const int err = ::open(c.err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    ::dup2(out, STDOUT_FILENO);
+    ::dup2(err, STDERR_FILENO);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  return c;
+}
+
+struct Ended {
+  int status = 0;
+  long max_rss_kib = 0;
+  double seconds = 0;
+  std::string out;
+  std::string err;
+};
+
+Ended wait_for(const Child& c, std::chrono::steady_clock::time_point started) {
+  Ended e;
+  rusage usage{};
+  ::wait4(c.pid, &e.status, 0, &usage);
+  e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  e.max_rss_kib = usage.ru_maxrss;
+  e.out = read_text(c.out);
+  e.err = read_text(c.err);
+  return e;
+}
+
+Ended run(const std::vector<std::string>& args, const std::string& name) {
+  const auto started = std::chrono::steady_clock::now();
+  return wait_for(spawn(args, name), started);
+}
+
+int exit_code(const Ended& e) { return WIFEXITED(e.status) ? WEXITSTATUS(e.status) : -1; }
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+/// Waits until the child has printed nothing yet but runs (a fixed pause
+/// is enough: the instance takes minutes).
+void settle() { std::this_thread::sleep_for(std::chrono::milliseconds(1500)); }
+
+TEST(Limits, MemoryLimitHoldsPeakResidentMemory) {
+  for (const long mib : {48L, 64L}) {
+    const Ended e = run(with(kLong, {"--max-memory", std::to_string(mib) + "M"}), "mem");
+    EXPECT_EQ(exit_code(e), 1) << e.err;  // violations are found before the limit
+    EXPECT_NE(e.out.find("incomplete  (memory limit reached)"), std::string::npos) << e.out;
+    // Within 10% of the limit (issue 10 saw +23%).
+    EXPECT_LE(e.max_rss_kib, mib * 1024 * 110 / 100) << "peak RSS " << e.max_rss_kib << " KiB for " << mib << " MiB";
+  }
+}
+
+TEST(Limits, TimeLimitCoversBothStrategies) {
+  const Ended e = run({"check", "organism2", "--strategy", "both", "-k", "3", "--faults", "ir-loss", "-q",
+                       "--time-limit", "2"},
+                      "time");
+  EXPECT_EQ(exit_code(e), 1) << e.err;
+  EXPECT_LT(e.seconds, 3.5);  // one budget of 2 s, plus start-up and the reports
+  EXPECT_NE(e.out.find("single entry"), std::string::npos) << e.out;
+  EXPECT_NE(e.out.find("multiple entry"), std::string::npos) << e.out;
+}
+
+TEST(Signals, FirstSignalStopsLikeALimitWithStatisticsAndTrace) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const auto trace = scratch("sig.json");
+    std::filesystem::remove(trace);
+    const auto started = std::chrono::steady_clock::now();
+    const Child c = spawn(with(kLong, {"--trace", trace.string()}), "sig");
+    settle();
+    ::kill(c.pid, sig);
+    const Ended e = wait_for(c, started);
+    ASSERT_TRUE(WIFEXITED(e.status)) << "killed by the first signal";
+    EXPECT_EQ(exit_code(e), 1) << e.err;  // violations were already found
+    EXPECT_NE(e.out.find("incomplete  (interrupted)"), std::string::npos) << e.out;
+    EXPECT_EQ(e.out.find("holds"), std::string::npos) << e.out;
+    EXPECT_NE(e.out.find(" states, "), std::string::npos) << e.out;
+    EXPECT_NE(e.out.find("written to " + trace.string()), std::string::npos) << e.out;
+    EXPECT_TRUE(std::filesystem::is_regular_file(trace));
+    EXPECT_NE(e.err.find("morphcheck: interrupted: stopping the search (a second signal ends at once)"),
+              std::string::npos) << e.err;
+  }
+}
+
+TEST(Signals, InterruptedWithoutViolationExitsThree) {
+  const auto started = std::chrono::steady_clock::now();
+  const Child c = spawn({"check", "organism2", "-k", "3", "--faults", "ir-loss", "-q", "--property", "no-overlap"}, "sig3");
+  settle();
+  ::kill(c.pid, SIGINT);
+  const Ended e = wait_for(c, started);
+  EXPECT_EQ(exit_code(e), 3) << e.err;
+  EXPECT_NE(e.out.find("no-overlap           incomplete  (interrupted)"), std::string::npos) << e.out;
+}
+
+TEST(Signals, SecondSignalEndsAtOnce) {
+  // After the first signal the check prints its report and then blocks
+  // opening a FIFO nobody reads (the trace): only the second signal, with
+  // its default action, can end it then.
+  const auto fifo = scratch("never_read.fifo");
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto started = std::chrono::steady_clock::now();
+  const Child c = spawn(with(kLong, {"--trace", fifo.string()}), "sig2");
+  settle();
+  ::kill(c.pid, SIGTERM);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  int status = 0;
+  ASSERT_EQ(::waitpid(c.pid, &status, WNOHANG), 0) << "ended before the second signal";
+  ::kill(c.pid, SIGTERM);
+  const Ended e = wait_for(c, started);
+  ASSERT_TRUE(WIFSIGNALED(e.status)) << e.out;
+  EXPECT_EQ(WTERMSIG(e.status), SIGTERM);
+  EXPECT_NE(e.out.find("incomplete  (interrupted)"), std::string::npos) << e.out;  // printed before the trace
+}
+
+}  // namespace
+}  // namespace morphcheck::testing
