@@ -5,5 +5,6 @@ morphcheck_add_test(sim_test
     docking_test.cpp
     scenario_test.cpp
     animation_test.cpp
+    body_faults_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
