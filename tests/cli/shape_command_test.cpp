@@ -72,7 +72,7 @@ TEST(ShapeCommand, SvgIsWrittenWhole) {
   // Only the picture: no temporary file left beside it.
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1);
   const CommandResult bad = run_morphcheck({"shape", "cross", "--svg", (dir / "no/such/dir.svg").string()});
-  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_EQ(bad.exit_code, 2);  // as check --trace: printed first, then exit 2 naming the file
   EXPECT_NE(bad.err.find("cannot write"), std::string::npos) << bad.err;
   std::filesystem::remove_all(dir);
 }
