@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# Builds the libFuzzer harnesses with clang (ASan + UBSan) and fuzzes each
+# reader for a while. Not part of .ci/run (whose build uses g++): CI or a
+# person runs it on its own.
+#
+#   tests/fuzz/run.sh              # 15 s per reader (under a minute)
+#   tests/fuzz/run.sh 600          # a longer campaign: 10 min per reader
+#   FUZZ_JOBS=2 tests/fuzz/run.sh  # parallel workers per reader
+#
+# Exits non-zero on the first crash, leak, hang (> 10 s) or sanitizer
+# report; the input that caused it is left in build/fuzz/.
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+seconds=${1:-15}
+jobs=${FUZZ_JOBS:-1}
+out=build/fuzz
+mkdir -p "$out"
+cxx=${CXX_FUZZ:-clang++}
+if ! command -v "$cxx" >/dev/null; then
+  echo "tests/fuzz/run.sh: $cxx not found (apt-get install clang)" >&2
+  exit 77
+fi
+flags=(-std=c++20 -O2 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
+       -Iorganisms/include -Ireports/include -Ichecker/include -Imodel/include -Iproperties/include)
+organisms=(organisms/src/sequence.cpp organisms/src/tree.cpp organisms/src/shape_file.cpp)
+build() {  # name sources...
+  local name=$1; shift
+  if [[ ! -x $out/fuzz_$name || -n $(find tests/fuzz "$@" -newer "$out/fuzz_$name" -name '*.[ch]pp' | head -1) ]]; then
+    "$cxx" "${flags[@]}" "$@" -lfmt -o "$out/fuzz_$name"
+  fi
+}
+build sequence tests/fuzz/fuzz_sequence.cpp "${organisms[@]}"
+build shape_file tests/fuzz/fuzz_shape_file.cpp "${organisms[@]}"
+build trace tests/fuzz/fuzz_trace.cpp reports/src/trace_json.cpp reports/src/trace_text.cpp
+
+for name in sequence shape_file trace; do
+  corpus=$out/corpus_$name
+  mkdir -p "$corpus"
+  echo "== fuzz_$name: ${seconds}s"
+  # The seeds in the tree stay read-only; new inputs go to build/fuzz.
+  (cd "$out" && ./fuzz_$name -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -jobs="$jobs" -workers="$jobs" -print_final_stats=1 \
+      "corpus_$name" "../../tests/fuzz/seeds/$name" 2>&1 | tail -n 20)
+done
