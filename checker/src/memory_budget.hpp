@@ -33,16 +33,21 @@ class MemoryBudget {
   explicit MemoryBudget(std::size_t limit) : limit_(limit), baseline_(limit ? resident_bytes() : 0) {}
 
   bool limited() const { return limit_ != 0; }
-  bool exhausted() const { return limit_ != 0 && baseline_ + used_.load() > limit_; }
+  /// The process is past the limit already (an estimate first, then, near
+  /// the limit, the resident memory itself).
+  bool exhausted() const {
+    return limit_ != 0 && baseline_ + used_.load() > limit_ && resident_bytes() > limit_;
+  }
 
   /// Accounts `bytes` about to be allocated; false, and nothing accounted,
-  /// when that would pass the limit.
+  /// when that would pass the limit. The accounting is an upper bound (it
+  /// counts capacity not yet touched, and memory the allocator keeps after
+  /// a free is counted again when reused), so only when it says no is the
+  /// resident memory read: that costs a read of /proc, and only near the
+  /// limit.
   bool reserve(std::size_t bytes) {
-    std::size_t current = used_.load();
-    do {
-      if (limit_ != 0 && baseline_ + current + bytes > limit_) return false;
-    } while (!used_.compare_exchange_weak(current, current + bytes));
-    note_peak(current + bytes);
+    if (limit_ != 0 && baseline_ + used_.load() + bytes > limit_ && resident_bytes() + bytes > limit_) return false;
+    note_peak(used_.fetch_add(bytes) + bytes);
     return true;
   }
   /// Accounts memory that is already allocated (never refused).
