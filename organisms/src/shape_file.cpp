@@ -130,6 +130,13 @@ class Parser {
         fail(line, column, fmt::format("the text is not UTF-8: byte 0x{:02x}",
                                        static_cast<unsigned char>(text_[i])));
       }
+      // Text is printed back (source:, names): no byte in it may drive a
+      // terminal. A CR is allowed only as part of a CRLF line break.
+      const auto c = static_cast<unsigned char>(text_[i]);
+      const bool line_break = c == '\n' || (c == '\r' && (i + 1 == text_.size() || text_[i + 1] == '\n'));
+      if ((c < 0x20 && c != '\t' && !line_break) || c == 0x7F) {
+        fail(line, column, fmt::format("control byte 0x{:02x}: only tabs and line breaks may appear in a shape file", c));
+      }
       if (text_[i] == '\n') {
         ++line;
         column = 1;

@@ -31,12 +31,20 @@ TEST(InputFiles, ShapeTextMustBeUtf8) {
   EXPECT_EQ(run_morphcheck({"shape", file.string()}).err, file.string() + ":2:9: error: the text is not UTF-8: byte 0xed\n");
 }
 
-TEST(InputFiles, ControlBytesInShapeFilesAreEscapedInMessages) {
+TEST(InputFiles, ControlBytesInShapeFilesAreRefusedWithTheirPosition) {
   const auto file = scratch("nul.shape");
   write_text(file, kHeader + std::string("na\0me\x1b[2J: x\n", 12));
   const CommandResult r = run_morphcheck({"shape", file.string()});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_EQ(r.err, file.string() + ":2:1: error: unknown key 'na\\x00me\\x1b[2J': expected name, sequence, names or source\n");
+  EXPECT_EQ(r.err, file.string() + ":2:3: error: control byte 0x00: only tabs and line breaks may appear in a shape file\n");
+  write_text(file, kHeader + "name: x\nsequence: B0\nsource: \x1b]0;title\x07\n");
+  EXPECT_EQ(run_morphcheck({"shape", file.string()}).err,
+            file.string() + ":4:9: error: control byte 0x1b: only tabs and line breaks may appear in a shape file\n");
+  write_text(file, kHeader + "name: x\r\nsequence: B0\rsource: x\n");
+  EXPECT_EQ(run_morphcheck({"shape", file.string()}).err,
+            file.string() + ":3:13: error: control byte 0x0d: only tabs and line breaks may appear in a shape file\n");
+  write_text(file, kHeader + "name: x\r\nsequence:\tB0\r\n");
+  EXPECT_EQ(run_morphcheck({"shape", file.string()}).exit_code, 0);
 }
 
 TEST(InputFiles, NotARegularFileIsRefused) {
