@@ -78,7 +78,8 @@ void BM_RandomWalk(benchmark::State& state) {
 }  // namespace
 
 // Args: robots, physics steps per 100 ms control step (2 is the default,
+// 1 the Stage simulator's own 100 ms interval,
 // 10 gives 10 ms physics steps).
-BENCHMARK(BM_RandomWalk)->Args({40, 2})->Args({400, 2})->Args({40, 10})->Args({400, 10})
+BENCHMARK(BM_RandomWalk)->Args({40, 2})->Args({400, 2})->Args({40, 10})->Args({400, 10})->Args({40, 1})
     ->Unit(benchmark::kMicrosecond)->MinTime(3.0);
 BENCHMARK_MAIN();

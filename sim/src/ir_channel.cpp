@@ -44,7 +44,7 @@ double bearing_of_channels(FaceMask channels) {
 void deliver_messages(WorldState& w) {
   if (w.outbox.empty()) return;
   const float range = to_units(w.def.ir_comm.range_m);
-  const float cos_emitter = cos_half_angle(w.def.ir_emission_deg);
+  const float cos_emitter = w.cos_ir_emitter;
   thread_local std::vector<BodyId> candidates;
   for (const QueuedMessage& q : w.outbox) {
     const IrMessage& m = q.message;

@@ -91,8 +91,7 @@ void read_proximity(WorldState& w, BodyId robot, SensorReadings& readings) {
 
   const float lateral = to_units(def.lateral_m);
   // The field's edge rays: the face normal turned by +- half the field.
-  const double half_field = def.field_deg * 0.5 * 3.14159265358979323846 / 180.0;
-  const b2Rot edge(static_cast<float>(half_field));
+  const b2Rot& edge = w.proximity_edge;
   thread_local std::vector<b2Fixture*> facing;
   for (Face f : kFaces) {
     const b2Vec2 axis = face_normal(r.body, f);
@@ -118,8 +117,8 @@ void read_beacons(WorldState& w, BodyId robot, const std::vector<BeaconEmitter>&
   BodyRecord& r = w.bodies[robot];
   const float range = to_units(def.range_m);
   const float reach = range + bounding_radius(r);
-  const float cos_detector = cos_half_angle(def.field_deg);
-  const float cos_emitter = cos_half_angle(w.def.beacon_emission_deg);
+  const float cos_detector = w.cos_beacon_detector;
+  const float cos_emitter = w.cos_beacon_emitter;
   const float lateral = to_units(def.lateral_m);
   const b2Vec2 c = r.body->GetPosition();
   for (const BeaconEmitter& e : emitters) {

@@ -82,6 +82,10 @@ World::World(const SimDef& def, std::uint64_t seed) : state_(std::make_unique<Wo
   XXH3_64bits_reset_withSeed(state_->hash, seed);
   build_walls(*state_);
   state_->grid.reset(to_units(kGridCellM), to_units(def.arena_side_m) * 0.5f);
+  state_->cos_beacon_detector = cos_half_angle(def.beacon.field_deg);
+  state_->cos_beacon_emitter = cos_half_angle(def.beacon_emission_deg);
+  state_->cos_ir_emitter = cos_half_angle(def.ir_emission_deg);
+  state_->proximity_edge = b2Rot(static_cast<float>(def.proximity.field_deg * 0.5 * 3.14159265358979323846 / 180.0));
 }
 
 World::~World() { XXH3_freeState(state_->hash); }

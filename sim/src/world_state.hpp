@@ -63,6 +63,12 @@ struct WorldState {
   SpatialGrid grid;                    // body centres, rebuilt at the start of each step
   std::vector<b2Vec2> centres;
   float max_body_radius = 0.0f;        // the largest bounding_radius of any body
+  // Sensor geometry that follows from def, computed once (trigonometry is a
+  // measurable part of a step when done per robot).
+  float cos_beacon_detector = 0.0f;    // cos of half the beacon detectors' field
+  float cos_beacon_emitter = 0.0f;     // cos of half the beacon LEDs' cone
+  float cos_ir_emitter = 0.0f;         // cos of half the IR LED's cone
+  b2Rot proximity_edge;                // half the proximity field, as a rotation
 
   FaultInjector& fault() { return faults != nullptr ? *faults : no_faults; }
 };
