@@ -34,12 +34,13 @@ void set_link(BodyRecord& r, Face f, LatchState s, BodyId partner, Face partner_
   r.links[index(f)] = FaceLink{s, partner, partner_face};
 }
 
-/// Bodies whose centre is within two robot sides of p.
+/// Bodies whose centre is within `reach` of p (the grid is current: locks
+/// are requested during the control phase, after it was rebuilt).
 std::vector<BodyId> bodies_near(const WorldState& w, b2Vec2 p, float reach) {
   std::vector<BodyId> out;
-  for (BodyId id = 0; id < w.bodies.size(); ++id) {
+  w.grid.for_each_near(p, reach, [&](BodyId id) {
     if (b2DistanceSquared(w.bodies[id].body->GetPosition(), p) <= reach * reach) out.push_back(id);
-  }
+  });
   return out;
 }
 
@@ -85,7 +86,7 @@ void request_latch(WorldState& w, BodyId body, const LatchRequest& request) {
     return;
   }
   if (link.latch != LatchState::open) return;
-  const float reach = 2.5f * r.half_side * 2.0f;
+  const float reach = 2.5f * 2.0f * w.max_body_radius;  // a capture-zone partner is well within
   for (BodyId other : bodies_near(w, r.body->GetPosition(), reach)) {
     if (other == body) continue;
     BodyRecord& o = w.bodies[other];

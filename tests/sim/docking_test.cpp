@@ -137,3 +137,23 @@ TEST(Touching, ARobotPressedAgainstAWallStopsFlushWithIt) {
 
 }  // namespace
 }  // namespace morphcheck::sim
+
+namespace morphcheck::sim {
+namespace {
+
+TEST(Latch, ARobotDocksOntoTheSocketByLockingItsFront) {
+  const SimDef def = default_sim_def();
+  World world(def, 1);
+  const BodyId socket = world.add_socket(Pose{0.0, 0.0, 0.0});
+  // In front of the socket's front face (+x), facing it, 1 cm away.
+  const BodyId seed = world.add_robot(Pose{0.09, 0.004, kPi + 0.03});
+  world.set_controller(seed, std::make_unique<LatchAt>(0, LatchRequest{Face::front, LatchRequest::Action::lock}));
+  world.run_for(def.control_period_s * def.docking_steps);
+  ASSERT_EQ(world.link(socket, Face::front).latch, LatchState::closed);
+  EXPECT_EQ(world.link(seed, Face::front).partner, socket);
+  EXPECT_NEAR(world.pose(seed).x, 0.08, 1e-5);
+  EXPECT_NEAR(world.pose(seed).y, 0.0, 1e-5);
+}
+
+}  // namespace
+}  // namespace morphcheck::sim
