@@ -11,42 +11,12 @@
 #include <vector>
 
 #include "morphcheck/sim/noise.hpp"
-#include "morphcheck/sim/skills.hpp"
+#include "morphcheck/sim/wanderer.hpp"
 #include "morphcheck/sim/world.hpp"
 
 namespace {
 
 using namespace morphcheck::sim;
-
-class Wanderer final : public RobotController {
- public:
-  explicit Wanderer(bool beacon) : beacon_(beacon) {}
-  ControlOutput control(const ControlInput& in) override {
-    ControlOutput out;
-    if (recovering_) {
-      out.wheels = recover_.step(in.def);
-      recovering_ = !recover_.done();
-      out.state = "Recover";
-    } else {
-      out.wheels = walk_.step(in.sensors, in.def, in.rng);
-      out.state = "Flocking";
-      if (stall_.update(out.wheels, in.sensors)) {
-        recover_.start(in.def, in.rng);
-        recovering_ = true;
-      }
-    }
-    if (beacon_) out.beacons = bit(Face::back);
-    if ((in.step + in.self) % 10 == 0) out.messages.push_back({1, bit(Face::front)});
-    return out;
-  }
-
- private:
-  bool beacon_;
-  RandomWalk walk_;
-  StallDetector stall_;
-  Recover recover_;
-  bool recovering_ = false;
-};
 
 /// n robots at distinct random cells of a 20 cm grid, random headings.
 void populate(World& world, int n, std::uint64_t seed) {
@@ -60,7 +30,11 @@ void populate(World& world, int n, std::uint64_t seed) {
   }
   for (int k = 0; k < n; ++k) {
     const auto [i, j] = cells[static_cast<std::size_t>(k)];
-    world.add_robot(Pose{0.2 * i, 0.2 * j, uniform(rng, -3.14159, 3.14159)}, std::make_unique<Wanderer>(k % 8 == 0));
+    Wanderer::Options options;
+    options.beacons = k % 8 == 0 ? bit(Face::back) : FaceMask{0};
+    options.message = 1;
+    options.message_period = 10;
+    world.add_robot(Pose{0.2 * i, 0.2 * j, uniform(rng, -3.14159, 3.14159)}, std::make_unique<Wanderer>(options));
   }
 }
 

@@ -18,6 +18,7 @@ morphcheck_add_library(sim
     src/snapshot.cpp
     src/animation.cpp
     src/skills.cpp
+    src/wanderer.cpp
   PUBLIC morphcheck::organisms box2d::box2d fmt::fmt
   PRIVATE PkgConfig::XXHASH)
 # Same seed, same trajectory: no fused multiply-adds that one build contracts

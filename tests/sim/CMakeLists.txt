@@ -6,5 +6,6 @@ morphcheck_add_test(sim_test
     scenario_test.cpp
     animation_test.cpp
     body_faults_test.cpp
+    swarm_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
