@@ -12,6 +12,39 @@
 namespace morphcheck::sim {
 namespace {
 
+/// A JSON string literal. '<' is escaped too, so that no state name can
+/// close the <script> element the data sits in.
+std::string json_string(const std::string& text) {
+  std::string out = "\"";
+  for (char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || c == '<') {
+      out += fmt::format("\\u{:04x}", static_cast<unsigned>(u));
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+/// Text for HTML content.
+std::string html_text(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '&': out += "&amp;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
 /// The frames as JSON: states are interned, poses in cm with 2 decimals.
 std::string frames_json(const std::vector<WorldSnapshot>& frames) {
   std::map<std::string, int> state_ids;
@@ -36,8 +69,8 @@ std::string frames_json(const std::vector<WorldSnapshot>& frames) {
   }
   std::string names, colours;
   for (const std::string& st : states) {
-    names += fmt::format("{}\"{}\"", names.empty() ? "" : ",", st);
-    colours += fmt::format("{}\"{}\"", colours.empty() ? "" : ",", state_colour(st));
+    names += fmt::format("{}{}", names.empty() ? "" : ",", json_string(st));
+    colours += fmt::format("{}{}", colours.empty() ? "" : ",", json_string(state_colour(st)));
   }
   std::string shapes;
   if (!frames.empty()) {
@@ -100,9 +133,11 @@ constexpr const char* kScript = R"JS(
   const legend = document.getElementById('legend');
   slider.max = Math.max(0, data.frames.length - 1);
   data.states.forEach(function (s, i) {
-    const item = document.createElement('span');
-    item.innerHTML = '<b style="color:' + data.colours[i] + '">&#9632;</b> ' + (s || '(none)') + ' ';
-    legend.appendChild(item);
+    const swatch = document.createElement('b');
+    swatch.style.color = data.colours[i];
+    swatch.textContent = '\u25a0 ';
+    legend.appendChild(swatch);
+    legend.appendChild(document.createTextNode((s || '(none)') + '  '));
   });
   function draw(k) {
     const f = data.frames[k];
@@ -150,10 +185,10 @@ void AnimationRecorder::capture(const World& world) {
 
 std::string AnimationRecorder::html(const std::string& title) const {
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  page += fmt::format("<title>{}</title>\n", title);
+  page += fmt::format("<title>{}</title>\n", html_text(title));
   page += "<style>body{font-family:sans-serif;margin:1em}#arena{width:min(90vw,85vh);height:min(90vw,85vh);"
           "border:1px solid #ccc}#time{width:min(90vw,85vh)}</style>\n</head>\n<body>\n";
-  page += fmt::format("<h1>{}</h1>\n", title);
+  page += fmt::format("<h1>{}</h1>\n", html_text(title));
   page += "<p><button id=\"play\">Play</button> <span id=\"clock\"></span> &middot; "
           "<span id=\"frame-count\">0</span> frames</p>\n"
           "<p><input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"></p>\n"

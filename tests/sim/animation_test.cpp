@@ -35,6 +35,27 @@ TEST(Snapshot, DrawsTheArenaTheBodiesAndTheJoints) {
   EXPECT_NE(after.find(state_colour("InOrganism")), std::string::npos);
 }
 
+class OddlyNamed final : public RobotController {
+ public:
+  ControlOutput control(const ControlInput&) override {
+    ControlOutput out;
+    out.state = "<b>\"odd\"</script>\\";
+    return out;
+  }
+};
+
+TEST(Animation, StateNamesCannotBreakThePage) {
+  World world(default_sim_def(), 1);
+  world.add_robot(Pose{}, std::make_unique<OddlyNamed>());
+  AnimationRecorder recorder(1);
+  world.step();
+  recorder.capture(world);
+  const std::string page = recorder.html("a <title> & more");
+  EXPECT_EQ(count(page, "</script>"), 2u);  // the data's and the player's own
+  EXPECT_NE(page.find("<title>a &lt;title&gt; &amp; more</title>"), std::string::npos);
+  EXPECT_NE(page.find(R"("\u003cb>\"odd\"\u003c/script>\\")"), std::string::npos);
+}
+
 /// Runs a command, returns its standard output.
 std::string run(const std::string& command) {
   std::string out;
