@@ -4,5 +4,11 @@ morphcheck_add_library(checker
     src/bfs.cpp
     src/counterexample.cpp
     src/protocol_system.cpp
+    src/protocol_system_liveness.cpp
+    src/graph.cpp
+    src/graph_scc.cpp
+    src/liveness.cpp
+    src/liveness_fair.cpp
+    src/liveness_metrics.cpp
   PUBLIC morphcheck::model morphcheck::properties
-  PRIVATE PkgConfig::XXHASH Threads::Threads)
+  PRIVATE PkgConfig::XXHASH Threads::Threads Boost::graph fmt::fmt)

@@ -4,5 +4,6 @@ morphcheck_add_library(reports
     src/trace_builder.cpp
     src/trace_json.cpp
     src/trace_text.cpp
+    src/liveness_report.cpp
   PUBLIC morphcheck::checker
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

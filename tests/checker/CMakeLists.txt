@@ -9,3 +9,8 @@ morphcheck_add_test(check_cli_test
   LIBS nlohmann_json::nlohmann_json fmt::fmt
   LABELS cli)
 target_include_directories(check_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
+
+morphcheck_add_test(liveness_test
+  SOURCES liveness_toy_test.cpp liveness_protocol_test.cpp
+  LIBS morphcheck::checker morphcheck::organisms
+  LABELS checker liveness)

@@ -17,6 +17,11 @@ class ProtocolSystem final : public TransitionSystem {
   std::unique_ptr<Expander> make_expander() const override;
   PropertyMask properties() const override { return properties::kAllSafety; }
   PropertyMask deadlock_property() const override { return properties::bit(properties::PropertyId::NoDeadlock); }
+  // Liveness hooks (checker/liveness.hpp), in protocol_system_liveness.cpp.
+  bool is_goal(const std::uint64_t* state) const override;
+  std::uint32_t fairness_class(std::uint64_t label) const override;
+  std::uint32_t round_weight(const std::uint64_t* source, std::uint64_t label,
+                             const std::uint64_t* target) const override;
 
   const model::AbstractModel& model() const { return model_; }
   const properties::Evaluator& evaluator() const { return evaluator_; }

@@ -21,6 +21,11 @@ struct Counterexample {
   std::vector<std::vector<std::uint64_t>> states;
   std::vector<std::uint64_t> labels;
   bool ends_with_violating_step = false;
+  /// A lasso (liveness): states[*loop_start..] is the cycle that repeats for
+  /// ever. The last label returns to states[*loop_start], and states.back()
+  /// repeats that state, so labels[i] still leads from states[i] to
+  /// states[i + 1] for every i. nullopt: a finite path.
+  std::optional<std::size_t> loop_start;
   std::size_t length() const { return labels.size(); }
 };
 

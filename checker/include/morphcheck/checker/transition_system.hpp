@@ -46,6 +46,23 @@ class TransitionSystem {
   virtual PropertyMask properties() const = 0;
   /// The property bit that stands for "no deadlock", or 0 if none.
   virtual PropertyMask deadlock_property() const = 0;
+
+  // Liveness hooks (checker/liveness.hpp). The defaults are safe: no goal
+  // (so a liveness property can only be violated, never wrongly hold), one
+  // fairness class for every step (fairness then excludes no cycle), and no
+  // docking rounds.
+  /// The state is the goal of the liveness properties (the finished shape).
+  virtual bool is_goal(const std::uint64_t* /*state*/) const { return false; }
+  /// The fairness class of a step: weak and strong fairness are imposed per
+  /// class (e.g. one class per robot and kind of step).
+  virtual std::uint32_t fairness_class(std::uint64_t /*label*/) const { return 0; }
+  /// 1 when the step from `source` to `target` closes a parallel docking
+  /// round, else 0 (docs/checker.md, "Liveness"). A step with weight 1 must
+  /// never lie on a cycle.
+  virtual std::uint32_t round_weight(const std::uint64_t* /*source*/, std::uint64_t /*label*/,
+                                     const std::uint64_t* /*target*/) const {
+    return 0;
+  }
 };
 
 }  // namespace morphcheck::checker

@@ -1,0 +1,80 @@
+#pragma once
+// The liveness engine: explores the whole reachable graph once, keeps it in a
+// Boost.Graph compressed sparse row graph, and decides on its strongly
+// connected components
+//   always-assemblable    AG EF goal
+//   eventually-assembled  every fair run reaches the goal (none, weak or strong fairness)
+// and measures how fast the goal is reached (docking rounds, expected steps
+// under a uniformly random scheduler). docs/checker.md, "Liveness".
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "morphcheck/checker/check_def.hpp"
+#include "morphcheck/checker/result.hpp"
+#include "morphcheck/checker/transition_system.hpp"
+
+namespace morphcheck::checker {
+
+enum class Fairness : std::uint8_t { None, Weak, Strong };
+std::string_view to_string(Fairness f);
+/// "none", "weak" or "strong"; nullopt otherwise.
+std::optional<Fairness> parse_fairness(std::string_view word);
+
+inline constexpr std::string_view kAlwaysAssemblable = "always-assemblable";
+inline constexpr std::string_view kEventuallyAssembled = "eventually-assembled";
+
+struct LivenessDef {
+  bool always_assemblable = true;
+  bool eventually_assembled = true;
+  Fairness fairness = Fairness::Weak;
+  bool metrics = true;           // docking rounds and expected steps to completion
+  bool want_traces = true;
+};
+
+struct LivenessOutcome {
+  std::string property;          // kAlwaysAssemblable or kEventuallyAssembled
+  Verdict verdict = Verdict::Incomplete;
+  std::optional<Counterexample> trace;  // with Violated: a path (always-assemblable) or a lasso
+  std::string reason;            // with Violated: one sentence on what the trace shows
+};
+
+/// How fast the goal is reached, over the explored graph. Unset optionals:
+/// not applicable (the goal is unreachable, or the graph is incomplete).
+struct CompletionMetrics {
+  bool computed = false;                        // the graph was complete
+  std::optional<std::uint64_t> fewest_steps;    // shortest path to a goal state
+  std::optional<std::uint32_t> fewest_rounds;   // parallel docking rounds on the best path to the goal
+  std::optional<std::uint32_t> most_rounds;     // ... on the worst path that still reaches the goal
+  bool almost_sure = false;                     // a uniformly random scheduler completes with probability 1
+  double expected_steps = 0;                    // under that scheduler; +infinity unless almost_sure
+  std::uint32_t iterations = 0;                 // Gauss-Seidel sweeps used
+};
+
+struct GraphStats {
+  std::uint64_t states = 0;
+  std::uint64_t edges = 0;
+  std::uint64_t goal_states = 0;
+  std::size_t graph_bytes = 0;                  // the CSR graph, the state table and per-state arrays
+  double seconds = 0;
+};
+
+struct LivenessResult {
+  std::vector<LivenessOutcome> outcomes;        // always-assemblable first, then eventually-assembled
+  CompletionMetrics metrics;
+  GraphStats stats;
+  Fairness fairness = Fairness::Weak;
+  bool exhausted = false;                       // the whole reachable graph was explored
+  std::string incomplete_reason;                // set when a limit stopped the exploration
+};
+
+/// Explores `system` within the limits of `def` (max_states, max_memory_bytes,
+/// time_limit_seconds; one thread) and decides what `what` asks. A limit
+/// gives Incomplete for every property: a verdict is never guessed from a
+/// partial graph.
+LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what);
+
+}  // namespace morphcheck::checker
