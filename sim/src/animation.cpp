@@ -94,7 +94,23 @@ constexpr const char* kScript = R"JS(
   const svgNS = 'http://www.w3.org/2000/svg';
   const svg = document.getElementById('arena');
   const half = data.arena_cm / 2;
-  svg.setAttribute('viewBox', (-half - 5) + ' ' + (-half - 5) + ' ' + (2 * half + 10) + ' ' + (2 * half + 10));
+  const zoom = document.getElementById('zoom');
+  if (location.hash === '#zoom') zoom.checked = true;
+  // The whole arena, or (zoom) the box around every body, 20 cm of margin,
+  // at least 60 cm across: robots are 8 cm in an 8 m arena.
+  function frame(f) {
+    let x0 = -half - 5, y0 = -half - 5, x1 = half + 5, y1 = half + 5;
+    if (zoom.checked && f.p.length) {
+      x0 = Infinity; y0 = Infinity; x1 = -Infinity; y1 = -Infinity;
+      for (let i = 0; i < f.p.length; i += 3) {
+        x0 = Math.min(x0, f.p[i]); x1 = Math.max(x1, f.p[i]);
+        y0 = Math.min(y0, -f.p[i + 1]); y1 = Math.max(y1, -f.p[i + 1]);
+      }
+      const size = Math.max(60, x1 - x0 + 40, y1 - y0 + 40), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+      x0 = cx - size / 2; y0 = cy - size / 2; x1 = cx + size / 2; y1 = cy + size / 2;
+    }
+    svg.setAttribute('viewBox', x0 + ' ' + y0 + ' ' + (x1 - x0) + ' ' + (y1 - y0));
+  }
   const floor = document.createElementNS(svgNS, 'rect');
   for (const [k, v] of [['x', -half], ['y', -half], ['width', 2 * half], ['height', 2 * half],
                         ['fill', '#fafafa'], ['stroke', '#333'], ['stroke-width', 4]]) floor.setAttribute(k, v);
@@ -142,6 +158,7 @@ constexpr const char* kScript = R"JS(
   function draw(k) {
     const f = data.frames[k];
     if (!f) return;
+    frame(f);
     bodies.forEach(function (b, i) {
       const x = f.p[3 * i], y = f.p[3 * i + 1], a = f.p[3 * i + 2] * 180 / Math.PI;
       b.g.setAttribute('transform', 'translate(' + x + ' ' + y + ') rotate(' + a + ')');
@@ -171,6 +188,7 @@ constexpr const char* kScript = R"JS(
     }, 50);
   });
   slider.addEventListener('input', function () { draw(Number(slider.value)); });
+  zoom.addEventListener('change', function () { draw(Number(slider.value)); });
   document.getElementById('frame-count').textContent = String(data.frames.length);
   draw(0);
   document.body.setAttribute('data-rendered', String(data.frames.length > 0 ? bodies.length : 0));
@@ -190,7 +208,8 @@ std::string AnimationRecorder::html(const std::string& title) const {
           "border:1px solid #ccc}#time{width:min(90vw,85vh)}</style>\n</head>\n<body>\n";
   page += fmt::format("<h1>{}</h1>\n", html_text(title));
   page += "<p><button id=\"play\">Play</button> <span id=\"clock\"></span> &middot; "
-          "<span id=\"frame-count\">0</span> frames</p>\n"
+          "<span id=\"frame-count\">0</span> frames &middot; "
+          "<label><input id=\"zoom\" type=\"checkbox\"> zoom to the robots</label></p>\n"
           "<p><input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"></p>\n"
           "<svg id=\"arena\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n<p id=\"legend\"></p>\n";
   page += "<script id=\"run-data\" type=\"application/json\">\n" + frames_json(frames_) + "\n</script>\n";
