@@ -7,5 +7,6 @@ morphcheck_add_test(sim_test
     animation_test.cpp
     body_faults_test.cpp
     swarm_test.cpp
+    alignment_skill_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
