@@ -12,6 +12,7 @@ morphcheck_add_library(sim
     src/ir_channel.cpp
     src/docking.cpp
     src/rule_faults.cpp
+    src/random_faults.cpp
     src/trajectory_hash.cpp
     src/spatial_grid.cpp
     src/world.cpp

@@ -8,5 +8,6 @@ morphcheck_add_test(sim_test
     body_faults_test.cpp
     swarm_test.cpp
     alignment_skill_test.cpp
+    random_faults_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
