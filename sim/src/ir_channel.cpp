@@ -46,8 +46,7 @@ void deliver_messages(WorldState& w) {
   const float range = to_units(w.def.ir_comm.range_m);
   const float cos_emitter = w.cos_ir_emitter;
   thread_local std::vector<BodyId> candidates;
-  for (const QueuedMessage& q : w.outbox) {
-    const IrMessage& m = q.message;
+  for (const IrMessage& m : w.outbox) {
     BodyRecord& sender = w.bodies[m.sender];
     const std::uint64_t occurrence = sender.sends[send_key(m)]++;
     const b2Vec2 from = face_centre(sender, m.face);

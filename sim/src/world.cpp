@@ -209,7 +209,7 @@ void World::set_beacons(BodyId robot, FaceMask faces) { state_->bodies.at(robot)
 void World::send(BodyId sender, MessageKind kind, FaceMask faces) {
   if (state_->bodies.at(sender).dead) return;
   for (Face f : kFaces) {
-    if (has(faces, f)) state_->outbox.push_back({IrMessage{kind, sender, f}});
+    if (has(faces, f)) state_->outbox.push_back(IrMessage{kind, sender, f});
   }
 }
 

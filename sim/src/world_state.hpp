@@ -44,10 +44,6 @@ struct BodyRecord {
   std::unordered_map<std::uint32_t, std::uint64_t> sends;  // (kind, face) -> count
 };
 
-struct QueuedMessage {
-  IrMessage message;
-};
-
 struct WorldState {
   SimDef def;
   std::uint64_t seed = 0;
@@ -57,7 +53,7 @@ struct WorldState {
   BodyId socket = kNoBody;
   FaultInjector* faults = nullptr;
   FaultInjector no_faults;
-  std::vector<QueuedMessage> outbox;
+  std::vector<IrMessage> outbox;       // sent, to be delivered at the next step
   std::uint64_t steps = 0;
   XXH3_state_t* hash = nullptr;
   SpatialGrid grid;                    // body centres, rebuilt at the start of each step

@@ -9,9 +9,9 @@
 
 namespace morphcheck::sim {
 
-/// Sensors are numbered two per face, in face order: sensor 2f is on face f's
-/// right-hand side (seen from outside the face... i.e. clockwise of the
-/// docking unit), sensor 2f+1 on its left-hand side.
+/// Sensors are numbered two per face, in face order: sensor 2f sits clockwise
+/// of face f's docking unit, sensor 2f+1 counter-clockwise (on the front
+/// face: 0 on the robot's right, 1 on its left).
 inline constexpr int kSensorsPerFace = 2;
 inline constexpr int kSideSensors = kFaceCount * kSensorsPerFace;
 
