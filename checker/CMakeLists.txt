@@ -10,5 +10,6 @@ morphcheck_add_library(checker
     src/liveness.cpp
     src/liveness_fair.cpp
     src/liveness_metrics.cpp
+    src/sweep.cpp
   PUBLIC morphcheck::model morphcheck::properties
   PRIVATE PkgConfig::XXHASH Threads::Threads Boost::graph fmt::fmt)

@@ -5,11 +5,24 @@ morphcheck_add_test(cli_test
 
 # Issue 10: hostile files, option values, limits and signals.
 morphcheck_add_test(cli_hardening_test
-  SOURCES run_command.cpp option_values_test.cpp output_files_test.cpp input_files_test.cpp
-  LIBS nlohmann_json::nlohmann_json fmt::fmt
+  SOURCES run_command.cpp option_values_test.cpp output_files_test.cpp trace_reader_test.cpp input_files_test.cpp
+  LIBS morphcheck::reports nlohmann_json::nlohmann_json fmt::fmt
   LABELS cli)
 # Long checks stopped by limits and signals: a few seconds each.
 morphcheck_add_test(cli_limits_test
   SOURCES limits_signals_test.cpp
   LABELS cli slow)
 
+# The libFuzzer harnesses (opt-in, clang only): tests/fuzz/README.md.
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../fuzz ${CMAKE_CURRENT_BINARY_DIR}/../fuzz)
+
+morphcheck_add_test(sweep_cli_test
+  SOURCES run_command.cpp sweep_command_test.cpp
+  LIBS nlohmann_json::nlohmann_json fmt::fmt morphcheck::organisms
+  LABELS cli sweep)
+
+# The CI gate: the sweep of issue 7 through the built binary (docs/ci.md).
+morphcheck_add_test(gate_test
+  SOURCES run_command.cpp gate_test.cpp
+  LIBS fmt::fmt
+  LABELS gate)

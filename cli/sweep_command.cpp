@@ -1,0 +1,276 @@
+// `morphcheck sweep`: every shape up to N robots (or a list of shapes) over a
+// matrix of configurations, in one process, cases spread over --jobs
+// threads; a summary per n, JSON, JUnit XML and markdown for CI. Exit status
+// as for check: 1 violated (or a model error), 3 incomplete, 0 otherwise;
+// shapes the geometry condemns are listed and do not fail the sweep.
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "atomic_write.hpp"
+#include "commands.hpp"
+#include "instance_options.hpp"
+#include "morphcheck/checker/sweep.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/organisms/enumerate.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+#include "morphcheck/reports/junit_report.hpp"
+#include "morphcheck/reports/sweep_report.hpp"
+#include "size_option.hpp"
+#include "sweep_case.hpp"
+
+namespace morphcheck::cli {
+
+namespace {
+
+struct SweepOptions {
+  std::size_t max_robots = 0;
+  std::string shapes_file;
+  std::string strategies = "single,multiple";
+  std::string variants = "paper";
+  std::string worlds = "exclusive";
+  std::string ks = "1";
+  std::vector<std::string> faults{"none"};
+  std::string properties = "all";
+  std::string fairness = "weak";
+  int jobs = 1;
+  std::string shard;
+  bool json = false;
+  std::string junit_file;
+  std::string markdown_file;
+  std::string traces_dir;
+  std::uint64_t max_states = 0;
+  std::string max_memory;
+  double time_limit = 0;
+  bool quiet = false;
+};
+
+std::vector<std::string> split(const std::string& list) {
+  std::vector<std::string> out;
+  std::stringstream in(list);
+  for (std::string word; std::getline(in, word, ',');) if (!word.empty()) out.push_back(word);
+  return out;
+}
+
+struct ShapeEntry {
+  std::string sequence;
+  organisms::Tree tree;
+};
+
+std::vector<ShapeEntry> shape_list(const SweepOptions& o) {
+  std::vector<ShapeEntry> shapes;
+  if (!o.shapes_file.empty()) {
+    std::ifstream in(o.shapes_file);
+    if (!in) throw InputError(fmt::format("--shapes: cannot read {}", o.shapes_file));
+    std::string line;
+    for (int number = 1; std::getline(in, line); ++number) {
+      const auto hash = line.find('#');
+      if (hash != std::string::npos) line.erase(hash);
+      const auto b = line.find_first_not_of(" \t\r");
+      if (b == std::string::npos) continue;
+      line = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
+      try {
+        organisms::Shape s = organisms::resolve_shape(line);
+        shapes.push_back({s.tree.sequence(), std::move(s.tree)});
+      } catch (const std::exception& e) {
+        throw InputError(fmt::format("{}:{}: {}", o.shapes_file, number, e.what()));
+      }
+    }
+    return shapes;
+  }
+  for (std::size_t n = 1; n <= o.max_robots; ++n) {
+    organisms::for_each_tree(n, [&](const organisms::Tree& t, std::string_view seq) {
+      shapes.push_back({std::string(seq), t});
+      return true;
+    });
+  }
+  return shapes;
+}
+
+std::vector<checker::SweepConfig> config_matrix(const SweepOptions& o) {
+  std::vector<std::string> strategies = split(o.strategies);
+  if (strategies.size() == 1 && strategies[0] == "both") strategies = {"single", "multiple"};
+  std::vector<checker::SweepConfig> out;
+  for (const auto& s : strategies) {
+    if (!model::parse_strategy(s)) throw InputError(fmt::format("unknown --strategy '{}': expected single or multiple", s));
+    for (const auto& v : split(o.variants)) {
+      for (const auto& w : split(o.worlds)) {
+        for (const auto& k : split(o.ks)) {
+          int kk = 0;
+          try {
+            kk = std::stoi(k);
+          } catch (const std::exception&) {
+            throw InputError(fmt::format("-k: '{}' is not a number", k));
+          }
+          if (kk < 1 || kk > model::kMaxFreeRobots) throw InputError(fmt::format("-k: {} is not in 1..{}", kk, model::kMaxFreeRobots));
+          for (const auto& f : o.faults) out.push_back({s, v, w, kk, f});
+        }
+      }
+    }
+  }
+  if (out.empty()) throw InputError("the configuration matrix is empty");
+  // Bad words fail here, once, not in every case.
+  for (const auto& c : out) {
+    build_instance({c.variant, "none", c.free_robots, c.faults, true, true, c.world}, organisms::parse_sequence(""),
+                   *model::parse_strategy(c.strategy));
+  }
+  return out;
+}
+
+std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
+  if (text.empty()) return {0, 1};
+  const auto slash = text.find('/');
+  std::size_t i = 0, n = 0;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    i = std::stoul(text.substr(0, slash));
+    n = std::stoul(text.substr(slash + 1));
+  } catch (const std::exception&) {
+    throw InputError(fmt::format("--shard '{}': expected I/N, e.g. 2/4", text));
+  }
+  if (n < 1 || i < 1 || i > n) throw InputError(fmt::format("--shard '{}': I must be in 1..N", text));
+  return {i - 1, n};
+}
+
+/// shapes done, shapes/s, time left; on stderr, only where a person watches.
+class SweepProgress {
+ public:
+  SweepProgress(std::size_t shapes, bool enabled) : total_(shapes), enabled_(enabled && isatty(fileno(stderr)) != 0) {}
+  void update(std::size_t done) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (done < total_ && now - last_ < std::chrono::milliseconds(200)) return;
+    last_ = now;
+    const double s = std::chrono::duration<double>(now - start_).count();
+    const double rate = s > 0 ? static_cast<double>(done) / s : 0;
+    const double eta = rate > 0 ? static_cast<double>(total_ - done) / rate : 0;
+    constexpr int kWidth = 30;
+    const int filled = total_ ? static_cast<int>(kWidth * done / total_) : kWidth;
+    fmt::print(stderr, "\rsweep [{:#<{}}{:.<{}}] {}/{} shapes, {:.1f} shapes/s, ETA {:.0f} s\033[K", "", filled, "",
+               kWidth - filled, done, total_, rate, eta);
+    std::fflush(stderr);
+    drawn_ = true;
+  }
+  void finish() {
+    if (drawn_) fmt::print(stderr, "\r\033[K");
+    std::fflush(stderr);
+  }
+
+ private:
+  std::size_t total_;
+  bool enabled_;
+  bool drawn_ = false;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_{};
+};
+
+int run_sweep(const SweepOptions& o) {
+  if (o.shapes_file.empty() == (o.max_robots == 0)) throw InputError("give exactly one of --max-robots N and --shapes FILE");
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<ShapeEntry> shapes = shape_list(o);
+  const auto [shard, shards] = parse_shard(o.shard);
+  reports::SweepReport report;
+  report.matrix.shapes = o.shapes_file.empty() ? fmt::format("max-robots {}", o.max_robots) : "file " + o.shapes_file;
+  report.matrix.shape_count = shapes.size();
+  report.matrix.configs = config_matrix(o);
+  report.matrix.properties = o.properties;
+  report.matrix.fairness = o.fairness;
+  report.shard_index = shard;
+  report.shard_count = shards;
+  report.jobs = std::max(1, o.jobs);
+
+  SweepCaseDef sd;
+  sd.liveness = split_liveness(o.properties, o.fairness);
+  sd.def.properties = safety_mask(sd.liveness);
+  sd.def.max_states = o.max_states;
+  sd.def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
+  sd.def.time_limit_seconds = o.time_limit;
+  sd.traces_dir = o.traces_dir;
+  if (!o.traces_dir.empty()) std::filesystem::create_directories(o.traces_dir);
+
+  const std::vector<std::size_t> mine = checker::shard_of(shapes.size(), shard, shards);
+  const std::size_t per_shape = report.matrix.configs.size();
+  report.cases.resize(mine.size() * per_shape);
+  for (std::size_t s = 0; s < mine.size(); ++s) {
+    for (std::size_t k = 0; k < per_shape; ++k) {
+      checker::SweepCase& c = report.cases[s * per_shape + k];
+      c.shape_index = mine[s];
+      c.sequence = shapes[mine[s]].sequence;
+      c.robots = shapes[mine[s]].tree.size();
+      c.config = report.matrix.configs[k];
+    }
+  }
+  SweepProgress progress(mine.size(), !o.quiet);
+  std::vector<std::size_t> left(mine.size(), per_shape);
+  std::size_t shapes_done = 0;
+  checker::run_pool(
+      report.cases.size(), o.jobs,
+      [&](std::size_t i) { run_sweep_case(shapes[report.cases[i].shape_index].tree, sd, report.cases[i]); },
+      [&](std::size_t i) {
+        if (--left[i / per_shape] == 0) progress.update(++shapes_done);
+      });
+  progress.finish();
+  report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (o.json) {
+    std::cout << reports::sweep_to_json(report);
+  } else {
+    std::cout << reports::sweep_to_text(report);
+  }
+  if (!o.junit_file.empty()) write_file_atomically(o.junit_file, reports::sweep_to_junit(report));
+  if (!o.markdown_file.empty()) write_file_atomically(o.markdown_file, reports::sweep_to_markdown(report));
+  return reports::exit_code_for(report);
+}
+
+}  // namespace
+
+void register_sweep_command(CLI::App& app) {
+  auto opts = std::make_shared<SweepOptions>();
+  CLI::App* cmd = app.add_subcommand("sweep", "Check every shape up to N robots over a matrix of configurations");
+  cmd->footer(
+      "Exit status: 0 nothing violated or incomplete (shapes the geometry condemns are listed, not failed),\n"
+      "1 a property is violated or a case cannot be modelled, 3 a limit stopped a search, 2 bad input.\n"
+      "See docs/ci.md.");
+  cmd->add_option("--max-robots,-n", opts->max_robots, "Every shape of 1..N robots")->check(CLI::Range(1, 12));
+  cmd->add_option("--shapes", opts->shapes_file, "A file with one SHAPE per line (# comments)");
+  cmd->add_option("--strategy", opts->strategies, "Comma-separated: single, multiple (or both)")->capture_default_str();
+  cmd->add_option("--variant", opts->variants, "Comma-separated: paper, hardened")->capture_default_str();
+  cmd->add_option("--world", opts->worlds, "Comma-separated: exclusive, permissive")->capture_default_str();
+  cmd->add_option("--free-robots,-k", opts->ks, "Comma-separated K values")->capture_default_str();
+  cmd->add_option("--faults", opts->faults,
+                  "A fault set as for check (e.g. ir-loss,stall); repeat the option for several sets")
+      ->capture_default_str();
+  cmd->add_option("--property", opts->properties,
+                  "Comma-separated, as for check (safety names, all, always-assemblable, eventually-assembled)")
+      ->capture_default_str();
+  cmd->add_option("--fairness", opts->fairness, kFairnessHelp)->capture_default_str();
+  cmd->add_option("--jobs,-j", opts->jobs, "Checks run at once (one thread each)")->check(CLI::Range(1, 256))->capture_default_str();
+  cmd->add_option("--shard", opts->shard, "I/N: only the shapes i with i mod N = I-1 (merge the shards' --json)");
+  cmd->add_flag("--json", opts->json, "Print the morphcheck-sweep JSON report instead of the table");
+  cmd->add_option("--junit", opts->junit_file, "Write JUnit XML: one test case per shape and configuration");
+  cmd->add_option("--markdown", opts->markdown_file, "Write a markdown summary (e.g. to $GITHUB_STEP_SUMMARY)");
+  cmd->add_option("--traces", opts->traces_dir, "Write every counterexample into this folder");
+  cmd->add_option("--max-states", opts->max_states, "Per case: stop (incomplete) beyond this many states");
+  cmd->add_option("--max-memory", opts->max_memory, "Per case: stop (incomplete) beyond this much memory");
+  cmd->add_option("--time-limit", opts->time_limit, "Per case: stop (incomplete) after this many seconds")
+      ->check(CLI::Range(0.0, 1.0e7));
+  cmd->add_flag("--quiet,-q", opts->quiet, "No progress bar");
+  cmd->callback([opts] { set_exit_code(run_sweep(*opts)); });
+}
+
+namespace {
+const CommandRegistration registration{45, register_sweep_command};
+}
+
+}  // namespace morphcheck::cli

@@ -1,0 +1,172 @@
+// `morphcheck sweep` and `morphcheck merge` through the built binary: the
+// counts against the geometric pre-analysis, shards that merge into the
+// unsharded report, valid JUnit XML, exit codes, and traces.
+
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "morphcheck/organisms/enumerate.hpp"
+#include "morphcheck/organisms/shape_analysis.hpp"
+#include "run_command.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using nlohmann::json;
+namespace fs = std::filesystem;
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("morphcheck_" + name + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// The cases without their timing, which is all that may differ between runs.
+json untimed_cases(const json& report) {
+  json cases = report.at("cases");
+  for (auto& c : cases) c.erase("seconds");
+  return cases;
+}
+
+json untimed_summary(const json& report) {
+  json rows = report.at("summary");
+  for (auto& r : rows) r.erase("seconds");
+  return rows;
+}
+
+/// Well-formed XML, checked by an XML parser that knows nothing of us.
+bool well_formed_xml(const fs::path& file) {
+  const std::string cmd = "python3 -c 'import sys, xml.dom.minidom; xml.dom.minidom.parse(sys.argv[1])' " + file.string();
+  return std::system(cmd.c_str()) == 0;
+}
+
+TEST(Sweep, CondemnedCountsAgreeWithThePreAnalysis) {
+  const CommandResult r = run_morphcheck({"sweep", "--max-robots", "5", "--strategy", "single,multiple", "--json", "-q",
+                                          "--jobs", "2", "--max-states", "1"});
+  ASSERT_NE(r.exit_code, 2) << r.err;
+  const json doc = json::parse(r.out);
+  EXPECT_EQ(doc.at("format"), "morphcheck-sweep");
+  EXPECT_EQ(doc.at("version"), 1);
+  for (std::size_t n = 1; n <= 5; ++n) {
+    std::size_t single = 0, multiple = 0, trees = 0;
+    organisms::AnalysisOptions quick;
+    quick.explain = false;
+    organisms::for_each_tree(n, [&](const organisms::Tree& t, std::string_view) {
+      const auto a = organisms::analyse_shape(t, quick);
+      single += !(a.embeddable && a.single_entry_open);
+      multiple += !(a.embeddable && a.multiple_entries_open);
+      ++trees;
+      return true;
+    });
+    std::size_t got_single = 0, got_multiple = 0, cases = 0;
+    for (const json& c : doc.at("cases")) {
+      if (c.at("robots") != n) continue;
+      ++cases;
+      const bool condemned = c.at("status") == "condemned";
+      if (condemned) {
+        EXPECT_FALSE(c.at("reason").is_null());
+      }
+      const bool is_single = c.at("configuration").at("strategy") == "single";
+      (is_single ? got_single : got_multiple) += condemned;
+    }
+    EXPECT_EQ(cases, 2 * trees) << "n = " << n;
+    EXPECT_EQ(got_single, single) << "n = " << n;
+    EXPECT_EQ(got_multiple, multiple) << "n = " << n;
+  }
+  // A state limit of 1 stops every search beyond the seed alone (one state):
+  // incomplete, exit 3, never holds.
+  EXPECT_EQ(r.exit_code, 3);
+  for (const json& c : doc.at("cases")) {
+    if (c.at("robots") > 1) {
+      EXPECT_NE(c.at("status"), "holds");
+    }
+  }
+}
+
+TEST(Sweep, MergedShardsEqualTheUnshardedRun) {
+  const fs::path dir = temp_dir("sweep_shards");
+  const std::vector<std::string> base{"sweep", "--max-robots", "4", "--strategy", "single,multiple", "-k", "1,2",
+                                      "--property", "all,always-assemblable", "--json", "-q", "--jobs", "2"};
+  const CommandResult whole = run_morphcheck(base);
+  ASSERT_TRUE(whole.exit_code == 0 || whole.exit_code == 1) << whole.err;
+  std::vector<std::string> merge{"merge"};
+  for (int i = 1; i <= 3; ++i) {
+    auto args = base;
+    args.insert(args.end(), {"--shard", std::to_string(i) + "/3"});
+    const CommandResult part = run_morphcheck(args);
+    ASSERT_NE(part.exit_code, 2) << part.err;
+    const fs::path file = dir / ("shard" + std::to_string(i) + ".json");
+    std::ofstream(file) << part.out;
+    merge.push_back(file.string());
+  }
+  const fs::path junit = dir / "merged.xml";
+  merge.insert(merge.end(), {"--junit", junit.string()});
+  const CommandResult merged = run_morphcheck(merge);
+  ASSERT_EQ(merged.exit_code, whole.exit_code) << merged.err;
+  const json a = json::parse(whole.out);
+  const json b = json::parse(merged.out);
+  EXPECT_EQ(untimed_cases(a), untimed_cases(b));
+  EXPECT_EQ(untimed_summary(a), untimed_summary(b));
+  EXPECT_EQ(a.at("matrix"), b.at("matrix"));
+  EXPECT_EQ(b.at("shard").at("count"), 1);
+  EXPECT_TRUE(well_formed_xml(junit));
+  // A shard missing is refused, not silently merged.
+  const CommandResult partial = run_morphcheck({"merge", merge[1], merge[2]});
+  EXPECT_EQ(partial.exit_code, 2);
+  EXPECT_NE(partial.err.find("missing"), std::string::npos) << partial.err;
+}
+
+TEST(Sweep, AViolationFailsWithItsPropertyReasonAndTrace) {
+  const fs::path dir = temp_dir("sweep_traces");
+  const fs::path junit = dir / "sweep.xml";
+  const fs::path md = dir / "summary.md";
+  const CommandResult r = run_morphcheck({"sweep", "--shapes", (dir / "shapes.txt").string(), "-q"});
+  EXPECT_EQ(r.exit_code, 2) << "a missing shapes file is bad input";
+  std::ofstream(dir / "shapes.txt") << "# two shapes\nB0\norganism1\n";
+  const CommandResult v = run_morphcheck({"sweep", "--shapes", (dir / "shapes.txt").string(), "--strategy", "multiple",
+                                          "--faults", "ir-loss:docking-ready", "--property", "always-assemblable", "-q",
+                                          "--junit", junit.string(), "--markdown", md.string(), "--traces",
+                                          (dir / "traces").string()});
+  EXPECT_EQ(v.exit_code, 1) << v.out << v.err;
+  ASSERT_TRUE(well_formed_xml(junit));
+  const std::string xml = read(junit);
+  EXPECT_NE(xml.find("<failure type=\"violated\" message=\"always-assemblable: "), std::string::npos) << xml;
+  EXPECT_NE(xml.find("trace: " + (dir / "traces").string()), std::string::npos) << xml;
+  EXPECT_NE(xml.find("<testcase classname=\"morphcheck.sweep.n2.multiple/paper/exclusive/k1/ir-loss:docking-ready\" "
+                     "name=\"B0\""), std::string::npos) << xml;
+  std::size_t files = 0;
+  for (const auto& e : fs::directory_iterator(dir / "traces")) {
+    ++files;
+    const json t = json::parse(read(e.path()));
+    EXPECT_EQ(t.at("format"), "morphcheck-trace");
+    EXPECT_EQ(t.at("configuration").at("property"), "always-assemblable");
+  }
+  EXPECT_EQ(files, 2u);
+  EXPECT_NE(read(md).find("FAILED"), std::string::npos);
+  EXPECT_NE(v.out.find("failures:"), std::string::npos);
+}
+
+TEST(Sweep, BadOptionsAreBadInput) {
+  EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--shard", "4/3"}).exit_code, 2);
+  EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--variant", "nonsense"}).exit_code, 2);
+  EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--fairness", "sometimes"}).exit_code, 2);
+  EXPECT_EQ(run_morphcheck({"sweep"}).exit_code, 2);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing
