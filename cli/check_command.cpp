@@ -16,13 +16,16 @@
 
 #include "atomic_write.hpp"
 #include "commands.hpp"
+#include "instance_options.hpp"
 #include "interrupt.hpp"
+#include "liveness_options.hpp"
 #include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/properties/property.hpp"
 #include "morphcheck/reports/check_report.hpp"
+#include "morphcheck/reports/liveness_report.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
 #include "option_checks.hpp"
 #include "size_option.hpp"
@@ -49,31 +52,13 @@ struct CheckOptions {
   bool quiet = false;
   bool no_socket = false;
   bool no_jostling = false;
+  std::string fairness = "weak";
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
-  model::Instance inst;
-  inst.target = shape.tree;
-  inst.protocol.strategy = strategy;
-  const auto variant = model::parse_variant(o.variant);
-  if (!variant) throw InputError(fmt::format("unknown --variant '{}': expected paper or hardened", o.variant));
-  inst.protocol.variant = *variant;
-  const auto mutant = model::parse_mutation(o.mutant);
-  if (!mutant) {
-    std::string names;
-    for (const auto& n : model::mutation_names()) names += (names.empty() ? "" : ", ") + n;
-    throw InputError(fmt::format("unknown --mutant '{}': expected one of {}", o.mutant, names));
-  }
-  inst.protocol.mutation = *mutant;
-  inst.free_robots = o.free_robots;
-  try {
-    inst.faults = model::parse_faults(o.faults);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("--faults: {}", e.what()));
-  }
-  inst.grid.socket = !o.no_socket;
-  inst.jostling = !o.no_jostling;
-  return inst;
+  // The same instance `sweep` builds (instance_options.hpp).
+  return build_instance({o.variant, o.mutant, o.free_robots, o.faults, !o.no_socket, !o.no_jostling}, shape.tree,
+                        strategy);
 }
 
 void print_progress(const checker::Progress& p) {
@@ -96,8 +81,10 @@ int run_check(const CheckOptions& o) {
     throw InputError(fmt::format("unknown --strategy '{}': expected single, multiple or both", o.strategy));
   }
   checker::CheckDef def = checker::default_check_def();
+  // always-assemblable and eventually-assembled go to the liveness engine (liveness_options.hpp).
+  const LivenessSelection liveness = split_liveness(o.properties, o.fairness);
   try {
-    def.properties = properties::parse_property_list(o.properties);
+    def.properties = safety_mask(liveness);
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("--property: {}", e.what()));
   }
@@ -134,12 +121,16 @@ int run_check(const CheckOptions& o) {
     }
     const checker::ProtocolSystem system(*model);
     const checker::CheckResult result = checker::breadth_first_search(system, def);
+    // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).
+    const std::optional<checker::LivenessResult> live = run_liveness(system, def, liveness);
     if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
     const reports::CheckContext ctx{shape.name, result.stats.threads};
     if (o.json) {
       json_docs.push_back(reports::check_to_json(system, result, ctx));
+      if (live) json_docs.back() = reports::with_liveness_json(json_docs.back(), *live);
     } else {
       std::cout << reports::check_to_text(system, result, ctx);
+      if (live) std::cout << reports::liveness_to_text(*live);
     }
     for (const auto& outcome : result.outcomes) {
       if (!outcome.trace) continue;
@@ -152,8 +143,20 @@ int run_check(const CheckOptions& o) {
         trace_property = properties::info(property).name;
       }
     }
+    for (const auto& outcome : live ? live->outcomes : std::vector<checker::LivenessOutcome>{}) {
+      if (!outcome.trace) continue;
+      const reports::Trace trace = reports::build_liveness_trace(system, outcome, shape.name);
+      if (!o.json) fmt::print("  {}: {}\n", outcome.property, trace.violation);
+      if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
+      if (!o.trace_file.empty() && !trace_json) {
+        trace_json = reports::trace_to_json(trace);
+        trace_property = outcome.property;
+      }
+    }
     const int c = reports::exit_code_for(result);
     if (c == 1 || (c == 3 && code == 0)) code = c;
+    const int lc = live ? reports::exit_code_for(*live) : 0;
+    if (lc == 1 || (lc == 3 && code == 0)) code = lc;
   }
   if (o.json) {
     if (json_docs.size() == 1) {
@@ -194,13 +197,15 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--faults", opts->faults,
                   "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail")->capture_default_str();
   cmd->add_option("--property", opts->properties,
-                  "Comma-separated: all, no-double-docking, no-overlap, shape-correct, beacon-discipline, no-deadlock")
+                  "Comma-separated: all, no-double-docking, no-overlap, shape-correct, beacon-discipline, no-deadlock"
+                  "; liveness: always-assemblable, eventually-assembled")
       ->capture_default_str();
   cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")
       ->check(CLI::Range(0, 64))->capture_default_str();
   cmd->add_flag("--json", opts->json, "Print one JSON object (an array with --strategy both)");
   cmd->add_option("--trace", opts->trace_file, "Write the first counterexample as JSON to this file ('-': stdout)")
       ->check(non_empty());
+  cmd->add_option("--fairness", opts->fairness, kFairnessHelp)->capture_default_str();
   cmd->add_flag("--print-trace", opts->print_trace, "Print each counterexample as text");
   cmd->add_option("--max-states", opts->max_states, "Stop (incomplete) beyond this many states; 0 = no limit")
       ->check(unsigned_integer(0, UINT64_MAX));

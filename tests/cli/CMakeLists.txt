@@ -16,6 +16,11 @@ morphcheck_add_test(cli_limits_test
 # The libFuzzer harnesses (opt-in, clang only): tests/fuzz/README.md.
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../fuzz ${CMAKE_CURRENT_BINARY_DIR}/../fuzz)
 
+morphcheck_add_test(liveness_cli_test
+  SOURCES run_command.cpp liveness_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS cli liveness)
+
 morphcheck_add_test(sweep_cli_test
   SOURCES run_command.cpp sweep_command_test.cpp
   LIBS nlohmann_json::nlohmann_json fmt::fmt morphcheck::organisms
