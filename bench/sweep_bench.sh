@@ -1,0 +1,30 @@
+#!/bin/sh
+# The sweep benchmarks of docs/performance.md ("Sweeps and liveness"). Not
+# run by ctest. Usage: bench/sweep_bench.sh [BUILD_DIR] [JOBS]
+# (default build/release, 2 jobs). Prints each sweep's summary table and its
+# wall time, peak memory and shapes per second.
+set -eu
+build=${1:-build/release}
+jobs=${2:-2}
+bin="$build/cli/morphcheck"
+[ -x "$bin" ] || { echo "no $bin: cmake --preset release && cmake --build --preset release" >&2; exit 2; }
+
+run() {
+  name=$1; shift
+  echo "== $name"
+  start=$(date +%s.%N)
+  /usr/bin/time -f "peak RSS %M KiB" "$bin" sweep "$@" --jobs "$jobs" -q || true
+  end=$(date +%s.%N)
+  echo "wall $(echo "$end - $start" | bc) s"
+}
+
+# 1. Up to 7 robots, both strategies, paper, K = 1, no faults, safety (target <= 10 s).
+run "7 robots, paper, K=1, no faults, safety" --max-robots 7 --strategy single,multiple --variant paper -k 1
+# 2. Up to 7 robots, both strategies, K = 2, IR loss, safety + always-assemblable (target <= 5 min).
+run "7 robots, paper, K=2, ir-loss, safety + always-assemblable" --max-robots 7 --strategy single,multiple \
+  --variant paper -k 2 --faults ir-loss --property all,always-assemblable
+if [ "${MORPHCHECK_BENCH_8:-0}" = 1 ]; then
+  # 3. The stretch: up to 8 robots, as row 2.
+  run "8 robots, paper, K=2, ir-loss, safety + always-assemblable" --max-robots 8 --strategy single,multiple \
+    --variant paper -k 2 --faults ir-loss --property all,always-assemblable
+fi
