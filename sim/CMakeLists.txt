@@ -20,7 +20,10 @@ morphcheck_add_library(sim
     src/animation.cpp
     src/skills.cpp
     src/wanderer.cpp
-  PUBLIC morphcheck::organisms box2d::box2d fmt::fmt
+    src/protocol_controller.cpp
+    src/fault_rates.cpp
+    src/experiment.cpp
+  PUBLIC morphcheck::organisms morphcheck::model box2d::box2d fmt::fmt
   PRIVATE PkgConfig::XXHASH)
 # Same seed, same trajectory: no fused multiply-adds that one build contracts
 # and another does not.

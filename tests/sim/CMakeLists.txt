@@ -9,5 +9,6 @@ morphcheck_add_test(sim_test
     swarm_test.cpp
     alignment_skill_test.cpp
     random_faults_test.cpp
+    protocol_scenario_test.cpp
   LIBS morphcheck::sim
   LABELS sim)

@@ -1,0 +1,181 @@
+#include "morphcheck/sim/experiment.hpp"
+
+#include <cmath>
+#include <random>
+
+#include "morphcheck/sim/noise.hpp"
+
+namespace morphcheck::sim {
+
+const char* event_name(ExperimentEvent::Kind k) {
+  switch (k) {
+    case ExperimentEvent::Kind::SeedChosen: return "seed-chosen";
+    case ExperimentEvent::Kind::RobotDocked: return "robot-docked";
+    case ExperimentEvent::Kind::ShapeFinished: return "shape-finished";
+    case ExperimentEvent::Kind::DisassemblyStarted: return "disassembly-started";
+    case ExperimentEvent::Kind::DisassemblyDone: return "disassembly-done";
+    case ExperimentEvent::Kind::RobotDied: return "robot-died";
+  }
+  return "?";
+}
+
+namespace {
+// Robots start scattered over the arena, at least this far from the socket
+// and from each other, so the first seconds are not a pile-up.
+constexpr double kSocketClearanceM = 0.5;
+constexpr double kRobotClearanceM = 0.2;
+constexpr double kWallClearanceM = 0.15;
+}  // namespace
+
+Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {
+  world_ = std::make_unique<World>(config_.def, config_.seed);
+  shared_.knowledge = model::Knowledge::of(config_.protocol, config_.target);
+  shared_.bus = &bus_;
+  // The placement has its own stream, so the world's seeded draws are untouched.
+  std::mt19937_64 rng(config_.seed ^ 0x5eed5eed5eedull);
+  const double half = config_.def.arena_side_m / 2 - kWallClearanceM;
+  std::vector<Pose> placed;
+  for (int i = 0; i < config_.robots; ++i) {
+    Pose p;
+    for (int attempt = 0;; ++attempt) {
+      p = Pose{uniform(rng, -half, half), uniform(rng, -half, half), uniform(rng, -3.14159, 3.14159)};
+      bool ok = std::hypot(p.x, p.y) >= kSocketClearanceM;
+      for (const Pose& q : placed) ok = ok && std::hypot(p.x - q.x, p.y - q.y) >= kRobotClearanceM;
+      if (ok || attempt > 1000) break;
+    }
+    placed.push_back(p);
+    auto controller = std::make_unique<ProtocolController>(&shared_);
+    controllers_.push_back(controller.get());
+    world_->add_robot(p, std::move(controller));
+  }
+  shared_.socket = world_->add_socket(Pose{0.0, 0.0, 0.0});
+  bus_.resize(world_->body_count());
+  const FaultRates rates = fault_rates(config_.faults);
+  if (rates.any_world) {
+    faults_ = std::make_unique<RandomFaults>(rates.world, config_.seed ^ 0xfa017ull);
+    world_->set_fault_injector(faults_.get());
+  }
+  bus_.set_loss(rates.bus_loss, config_.seed ^ 0xb05ull);
+  in_organism_.assign(controllers_.size(), false);
+  dead_.assign(controllers_.size(), false);
+  start_cycle();
+}
+
+Experiment::~Experiment() = default;
+
+void Experiment::start_cycle() {
+  ++cycle_;
+  CycleResult c;
+  c.cycle = cycle_;
+  cycles_.push_back(c);
+  shared_.socket_taken = false;
+  docked_ = 0;
+  world_->set_socket_beacons(0x0f);
+}
+
+void Experiment::emit(ExperimentEvent::Kind k, BodyId robot) {
+  events_.push_back({k, world_->time_s(), cycle_, robot, docked_});
+  if (on_event_) on_event_(events_.back());
+}
+
+ExperimentTotals Experiment::totals() const {
+  ExperimentTotals t;
+  for (const ProtocolController* c : controllers_) {
+    t.dockings += c->counters().dockings;
+    t.expellings += c->counters().expellings;
+    t.recoveries += c->counters().recoveries;
+  }
+  return t;
+}
+
+bool Experiment::step() {
+  if (done_) return false;
+  // The socket's own signal, while it waits for a seed (not a protocol message).
+  const auto period = static_cast<std::uint64_t>(config_.def.recruitment_period_steps);
+  if (!shared_.socket_taken && world_->steps() % period == 0) world_->send(shared_.socket, kSocketSignal, 0x0f);
+  world_->step();
+  bus_.advance();
+  observe();
+  if (world_->time_s() >= config_.time_limit_s) done_ = true;
+  return !done_;
+}
+
+void Experiment::observe() {
+  CycleResult& c = cycles_.back();
+  if (!shared_.socket_taken) {
+    for (Face f : kFaces) {
+      const FaceLink& l = world_->link(shared_.socket, f);
+      if (l.latch == LatchState::closed) {
+        shared_.socket_taken = true;
+        world_->set_socket_beacons(0);
+        c.seed_s = world_->time_s();
+        break;
+      }
+    }
+  }
+  for (BodyId id = 0; id < controllers_.size(); ++id) {
+    const bool now = controllers_[id]->robot().in_organism();
+    if (now && !in_organism_[id]) {
+      ++docked_;
+      if (controllers_[id]->is_seed()) {
+        emit(ExperimentEvent::Kind::SeedChosen, id);
+      } else {
+        ++c.dockings;
+        if (!c.first_dock_s) c.first_dock_s = world_->time_s();
+        emit(ExperimentEvent::Kind::RobotDocked, id);
+      }
+    }
+    in_organism_[id] = now;
+    if (!dead_[id] && world_->dead(id)) {
+      dead_[id] = true;
+      emit(ExperimentEvent::Kind::RobotDied, id);
+    }
+  }
+  const auto size = static_cast<int>(config_.target.size());
+  if (!c.finished_s && docked_ >= size) {
+    bool informed = true;
+    for (const ProtocolController* p : controllers_) {
+      if (p->robot().in_organism() && !p->robot().organism().informed) informed = false;
+    }
+    if (informed) {
+      c.finished_s = world_->time_s();
+      emit(ExperimentEvent::Kind::ShapeFinished);
+      disassembly_step_ = world_->steps() + static_cast<std::uint64_t>(config_.hold_s / config_.def.control_period_s);
+    }
+  }
+  // Disassembly (section 5), simplified: once the shape has been held, every
+  // lock opens together (undocking_steps, as one lock does), and the robots
+  // go back to the swarm with fresh controllers for the next cycle.
+  if (disassembly_step_ && world_->steps() == *disassembly_step_) emit(ExperimentEvent::Kind::DisassemblyStarted);
+  if (disassembly_step_ &&
+      world_->steps() == *disassembly_step_ + static_cast<std::uint64_t>(config_.def.undocking_steps)) {
+    for (const DockedPair& p : world_->docked_pairs()) world_->unweld(p.body, p.face);
+    for (BodyId id = 0; id < controllers_.size(); ++id) {
+      if (in_organism_[id]) {
+        controllers_[id]->reset(&shared_);
+        in_organism_[id] = false;
+      }
+    }
+    docked_ = 0;
+    c.disassembled_s = world_->time_s();
+    emit(ExperimentEvent::Kind::DisassemblyDone);
+    disassembly_step_.reset();
+    if (cycle_ >= config_.cycles) {
+      done_ = true;
+    } else {
+      start_cycle();
+    }
+  }
+}
+
+void Experiment::run(const std::function<void(const ExperimentEvent&)>& on_event,
+                     const std::function<void(const Experiment&)>& on_second) {
+  on_event_ = on_event;
+  const auto per_second = static_cast<std::uint64_t>(std::lround(1.0 / config_.def.control_period_s));
+  while (step()) {
+    if (on_second && world_->steps() % per_second == 0) on_second(*this);
+  }
+  on_event_ = nullptr;
+}
+
+}  // namespace morphcheck::sim

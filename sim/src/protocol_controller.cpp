@@ -1,0 +1,400 @@
+#include "morphcheck/sim/protocol_controller.hpp"
+
+#include <algorithm>
+#include <optional>
+#include <utility>
+
+namespace morphcheck::sim {
+
+namespace {
+
+using model::Message;
+using model::NewcomerEvent;
+using model::RobotEvent;
+using model::SwarmState;
+using organisms::Side;
+
+// Sensing thresholds. Ours: the Stage controller's are not published.
+constexpr int kRecruitmentGonePeriods = 3;      // LocateBeacon gives up after 3 missed MSG-Recruitment periods
+constexpr int kBeaconLostSteps = 20;            // Alignment: 2 s without any beacon on the detectors
+constexpr double kInPositionM = 0.03;           // a face's proximity sensors both see a robot within 3 cm
+constexpr std::uint64_t kGrantTimeoutSteps = 300;  // hardened T_g: 30 s without a word from the grantee
+constexpr std::uint64_t kSocketForgetSteps = 60;   // the socket's signal not heard for 6 s
+
+constexpr Face face_of(Side s) {
+  switch (s) {
+    case Side::Back: return Face::back;
+    case Side::Left: return Face::left;
+    case Side::Right: return Face::right;
+  }
+  return Face::back;
+}
+constexpr std::array<Side, 3> kSides{Side::Back, Side::Left, Side::Right};
+
+bool face_in_position(const SensorReadings& s, Face f) {
+  return s.proximity[sensor_index(f, 0)] < kInPositionM && s.proximity[sensor_index(f, 1)] < kInPositionM;
+}
+
+}  // namespace
+
+void Bus::advance() {
+  for (std::size_t i = 0; i < now_.size(); ++i) {
+    now_[i].clear();
+    for (BusMessage& m : next_[i]) {
+      if (loss_ > 0.0) {
+        // splitmix64: the bus's own stream, so bus-loss leaves the world's draws alone.
+        rng_state_ += 0x9e3779b97f4a7c15ull;
+        std::uint64_t z = rng_state_;
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        z ^= z >> 31;
+        if (static_cast<double>(z >> 11) / 9007199254740992.0 < loss_) continue;
+      }
+      now_[i].push_back(std::move(m));
+    }
+    next_[i].clear();
+  }
+}
+
+std::vector<BusMessage> Bus::take(BodyId robot) {
+  if (robot >= now_.size()) return {};
+  return std::exchange(now_[robot], {});
+}
+
+void Bus::set_loss(double chance, std::uint64_t seed) {
+  loss_ = chance;
+  rng_state_ = seed;
+}
+
+ProtocolController::ProtocolController(const Shared* shared) : shared_(shared), robot_(shared->knowledge) {
+  grantee_.fill(kNoBody);
+}
+
+void ProtocolController::reset(const Shared* shared) {
+  shared_ = shared;
+  robot_ = model::Robot(shared->knowledge);
+  seed_ = false;
+  seeking_ = Seeking::no;
+  latch_seen_.fill(LatchState::open);
+  paused_.fill(false);
+  grantee_.fill(kNoBody);
+  pending_.clear();
+  beacon_missing_steps_ = 0;
+  recover_running_ = false;
+}
+
+model::RobotOutput ProtocolController::feed(const RobotEvent& e) { return robot_.handle(e); }
+
+void ProtocolController::send(ControlOutput& out, Message m, FaceMask faces) {
+  if (m == Message::None || faces == 0) return;
+  out.messages.push_back({kind_of(m), faces});
+}
+
+ControlOutput ProtocolController::control(const ControlInput& in) {
+  ControlOutput out;
+  for (Message m : pending_) send(out, m, bit(Face::front));
+  pending_.clear();
+  if (robot_.in_organism()) {
+    organism_step(in, out);
+  } else if (seeking_ != Seeking::no) {
+    seek_socket(in, out);
+  } else {
+    swarm_step(in, out);
+  }
+  return out;
+}
+
+// The seed's choice (table 2, #13) is the environment's, not the protocol's:
+// the first robot that docks onto the power socket becomes the seed.
+void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out) {
+  const SensorReadings& s = in.sensors;
+  out.state = "Flocking";
+  const FaceLink& front = s.links[index(Face::front)];
+  if (front.latch == LatchState::closed && front.partner == shared_->socket) {
+    seed_ = true;
+    seeking_ = Seeking::no;
+    feed(RobotEvent::become_seed());
+    latch_seen_.fill(LatchState::open);
+    organism_step(in, out);
+    return;
+  }
+  for (const HeardMessage& m : s.messages) {
+    if (m.message.kind == kSocketSignal) {
+      bearing_ = m.bearing;
+      socket_heard_step_ = in.step;
+    }
+  }
+  const bool closing = front.latch == LatchState::closing;
+  if (!closing && (shared_->socket_taken || in.step - socket_heard_step_ > kSocketForgetSteps)) {
+    seeking_ = Seeking::no;
+    out.wheels = walk_.step(s, in.def, in.rng);
+    return;
+  }
+  if (seeking_ == Seeking::docking) {
+    out.wheels = docking_approach(s, in.def);
+    if (front.latch == LatchState::open && latch_seen_[0] != LatchState::open) seeking_ = Seeking::socket;  // it failed
+    latch_seen_[0] = front.latch;
+    return;
+  }
+  const AlignCommand a = align_to_beacon(s, in.def);
+  if (a.beacon_seen) {
+    out.wheels = a.wheels;
+    if (a.in_position) {
+      out.latches.push_back({Face::front, LatchRequest::Action::lock});
+      seeking_ = Seeking::docking;
+      latch_seen_[0] = LatchState::open;
+    }
+  } else {
+    out.wheels = head_for_bearing(bearing_, in.def.wander_speed_mps, in.def);
+    bearing_ *= 0.8;  // heard every 10 steps; assume we have been turning towards it meanwhile
+  }
+}
+
+void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) {
+  const SensorReadings& s = in.sensors;
+  const FaceLink& front = s.links[index(Face::front)];
+  // A latch closed on our front (table 2, #8).
+  if (front.latch == LatchState::closed && front.partner != shared_->socket) {
+    const model::RobotOutput o = feed(RobotEvent::of(NewcomerEvent::LockSensed));
+    if (o.joined) {
+      ++counters_.dockings;
+      latch_seen_.fill(LatchState::open);
+      out.state = std::string(model::to_string(robot_.organism().state()));
+      return;
+    }
+    out.state = std::string(model::to_string(robot_.swarm().state));
+    return;  // welded but the core did not take it: hold still
+  }
+  for (const HeardMessage& m : s.messages) {
+    const auto kind = static_cast<Message>(m.message.kind);
+    if (m.message.kind == kSocketSignal) {
+      if (robot_.swarm().state == SwarmState::Flocking && !shared_->socket_taken) {
+        seeking_ = Seeking::socket;
+        bearing_ = m.bearing;
+        socket_heard_step_ = in.step;
+      }
+      continue;
+    }
+    switch (kind) {
+      case Message::Recruitment:
+        recruitment_heard_step_ = in.step;
+        bearing_ = m.bearing;
+        act_on(feed(RobotEvent::of(NewcomerEvent::HeardRecruitment)), in, out);
+        break;
+      case Message::Expelling:
+        if (const auto o = feed(RobotEvent::of(NewcomerEvent::HeardExpelling)); o.handled) {
+          ++counters_.expellings;
+          act_on(o, in, out);
+        }
+        break;
+      case Message::Grant:
+        // IR is directional: a grant heard on the front channel is taken as ours.
+        if (has(m.channels, Face::front)) act_on(feed(RobotEvent::of(NewcomerEvent::Granted)), in, out);
+        break;
+      case Message::Release:  // the recruiter's acknowledgement of our release
+        if (has(m.channels, Face::front)) act_on(feed(RobotEvent::of(NewcomerEvent::ReleaseAcked)), in, out);
+        break;
+      default:
+        break;
+    }
+  }
+  if (seeking_ != Seeking::no) {
+    seek_socket(in, out);
+    return;
+  }
+  const AlignCommand a = align_to_beacon(s, in.def);
+  const auto period = static_cast<std::uint64_t>(in.def.recruitment_period_steps);
+  switch (robot_.swarm().state) {
+    case SwarmState::LocateBeacon:
+      if (a.beacon_seen) {
+        beacon_missing_steps_ = 0;
+        act_on(feed(RobotEvent::of(NewcomerEvent::BeaconSeen)), in, out);
+      } else if (in.step - recruitment_heard_step_ > kRecruitmentGonePeriods * period) {
+        act_on(feed(RobotEvent::of(NewcomerEvent::RecruitmentGone)), in, out);
+      }
+      break;
+    case SwarmState::Alignment:
+      beacon_missing_steps_ = a.beacon_seen ? 0 : beacon_missing_steps_ + 1;
+      if (beacon_missing_steps_ > kBeaconLostSteps) {
+        act_on(feed(RobotEvent::of(NewcomerEvent::BeaconLost)), in, out);
+      } else if (a.in_position) {
+        act_on(feed(RobotEvent::of(NewcomerEvent::Aligned)), in, out);
+      }
+      break;
+    case SwarmState::Recover:
+      if (!recover_running_ || recover_.done()) act_on(feed(RobotEvent::of(NewcomerEvent::Recovered)), in, out);
+      break;
+    default:
+      break;
+  }
+  // Motion by the state the core is in now.
+  const SwarmState st = robot_.swarm().state;
+  if (st != SwarmState::Recover) recover_running_ = false;
+  switch (st) {
+    case SwarmState::Flocking: out.wheels = walk_.step(s, in.def, in.rng); break;
+    case SwarmState::LocateBeacon:
+      out.wheels = head_for_bearing(bearing_, in.def.wander_speed_mps, in.def);
+      bearing_ *= 0.8;
+      break;
+    case SwarmState::Alignment: out.wheels = a.wheels; break;
+    case SwarmState::Docking: out.wheels = docking_approach(s, in.def); break;
+    case SwarmState::Recover:
+      if (!recover_running_) {
+        recover_.start(in.def, in.rng);
+        recover_running_ = true;
+      }
+      out.wheels = recover_.step(in.def);
+      break;
+  }
+  // The stall detector (table 2, #11); the core says in which states it counts.
+  if (st != SwarmState::Recover && stall_.update(out.wheels, s)) {
+    if (const auto o = feed(RobotEvent::of(NewcomerEvent::Stalled)); o.handled) {
+      ++counters_.recoveries;
+      act_on(o, in, out);
+    }
+  }
+  // What the core keeps repeating, once a period, staggered by robot.
+  if ((in.step + in.self) % period == 0) {
+    const model::Repeats r = robot_.repeats();
+    if (r.expelling) send(out, Message::Expelling, 0x0f);
+    if (r.in_range) send(out, Message::InRange, bit(Face::front));
+    if (r.docking_ready) send(out, Message::DockingReady, bit(Face::front));
+    if (r.release) send(out, Message::Release, bit(Face::front));
+  }
+  out.state = std::string(model::to_string(robot_.swarm().state));
+}
+
+void ProtocolController::act_on(const model::RobotOutput& o, const ControlInput&, ControlOutput& out) {
+  if (!o.handled) return;
+  // Expelling is for every robot around; the others go to the recruiter ahead.
+  send(out, o.sent, o.sent == Message::Expelling ? FaceMask{0x0f} : bit(Face::front));
+}
+
+void ProtocolController::organism_step(const ControlInput& in, ControlOutput& out) {
+  const SensorReadings& s = in.sensors;
+  const BodyId self = in.self;
+  auto neighbour_face = [&](BodyId b) -> std::optional<Face> {
+    for (Face f : kFaces) {
+      if (s.links[index(f)].latch == LatchState::closed && s.links[index(f)].partner == b) return f;
+    }
+    return std::nullopt;
+  };
+  // Bus messages are carried over the links the world reports.
+  auto propagate = [&](const model::OrganismStep& st) {
+    if (!st.propagate) return;
+    for (Face f : kFaces) {
+      const FaceLink& l = s.links[index(f)];
+      if (l.latch != LatchState::closed || l.partner == shared_->socket) continue;
+      if (f == Face::front && st.propagate_except_parent) continue;
+      if (f != Face::front && st.propagate_except_side && face_of(*st.propagate_except_side) == f) continue;
+      shared_->bus->post(l.partner, {BusMessage::Kind::NewRobotAttached, self, {}, {}});
+    }
+  };
+  auto handle = [&](const model::OrganismInput& input, std::string sequence = {}) {
+    const model::RobotOutput o = feed(RobotEvent::of(input, std::move(sequence)));
+    if (!o.handled) return o;
+    const model::OrganismStep& st = o.organism;
+    if (input.event == model::OrganismEvent::Face) {
+      const Face f = face_of(input.side);
+      if (st.face.try_lock) out.latches.push_back({f, LatchRequest::Action::lock});
+      if (st.face.grant) send(out, Message::Grant, bit(f));
+      if (st.face.ack_release) send(out, Message::Release, bit(f));
+    }
+    if (st.child_side) {
+      const FaceLink& l = s.links[index(face_of(*st.child_side))];
+      if (l.partner != kNoBody) {
+        shared_->bus->post(l.partner, {BusMessage::Kind::OrganismInfo, self, st.to_child.info,
+                                       std::string(st.to_child.sequence)});
+      }
+    }
+    propagate(st);
+    return o;
+  };
+  for (BusMessage& m : shared_->bus->take(self)) {
+    model::OrganismInput input;
+    if (m.kind == BusMessage::Kind::OrganismInfo) {
+      input.event = model::OrganismEvent::InfoReceived;
+      input.handover.info = m.info;
+      input.handover.sequence = m.sequence;
+      handle(input, m.sequence);
+    } else {
+      const auto f = neighbour_face(m.from);
+      if (!f) continue;
+      input.event = model::OrganismEvent::NewRobotAttached;
+      input.from_parent = *f == Face::front;
+      for (Side side : kSides) {
+        if (face_of(side) == *f) input.side = side;
+      }
+      handle(input);
+    }
+  }
+  auto face_event = [&](Side side, model::FaceEvent e, model::FaceInput fi = {}) {
+    model::OrganismInput input;
+    input.event = model::OrganismEvent::Face;
+    input.side = side;
+    input.face_event = e;
+    input.face_input = fi;
+    return handle(input);
+  };
+  // IR messages heard on a face.
+  for (const HeardMessage& m : s.messages) {
+    const auto kind = static_cast<Message>(m.message.kind);
+    model::FaceEvent e;
+    if (kind == Message::InRange) e = model::FaceEvent::InRangeReceived;
+    else if (kind == Message::DockingReady) e = model::FaceEvent::DockingReadyReceived;
+    else if (kind == Message::Release) e = model::FaceEvent::ReleaseReceived;
+    else continue;
+    for (Side side : kSides) {
+      const Face f = face_of(side);
+      if (!has(m.channels, f)) continue;
+      const bool from_grantee = m.message.sender == grantee_[index(f)];
+      if (from_grantee) grantee_heard_step_[index(f)] = in.step;
+      const auto o = face_event(side, e, {face_in_position(s, f), from_grantee});
+      if (o.handled && o.organism.face.grant) {
+        grantee_[index(f)] = m.message.sender;
+        grantee_heard_step_[index(f)] = in.step;
+      }
+    }
+  }
+  // The locks this robot started: closed, or failed (back to open).
+  for (Side side : kSides) {
+    const Face f = face_of(side);
+    const LatchState now = s.links[index(f)].latch;
+    if (latch_seen_[index(f)] == LatchState::closing && now == LatchState::closed) face_event(side, model::FaceEvent::LockClosed);
+    if (latch_seen_[index(f)] == LatchState::closing && now == LatchState::open) face_event(side, model::FaceEvent::LockFailed);
+    latch_seen_[index(f)] = now;
+  }
+  // Timers: T_i while a face is paused, hardened T_g while it is reserved.
+  for (Side side : kSides) {
+    const Face f = face_of(side);
+    const model::Face& face = robot_.organism().face(side);
+    const bool paused = face.status == model::FaceStatus::Paused;
+    if (paused && !paused_[index(f)]) paused_since_[index(f)] = in.step;
+    paused_[index(f)] = paused;
+    if (paused && in.step - paused_since_[index(f)] >= static_cast<std::uint64_t>(in.def.inrange_silence_steps)) {
+      face_event(side, model::FaceEvent::TimerExpired);
+      paused_[index(f)] = false;
+    }
+    if (face.status == model::FaceStatus::Reserved && in.step - grantee_heard_step_[index(f)] >= kGrantTimeoutSteps) {
+      face_event(side, model::FaceEvent::GrantTimeout);
+    }
+  }
+  // Decide every control step (table 2, #9).
+  handle(model::OrganismInput{});
+  // Beacons, MSG-Recruitment and (hardened) MSG-Expelling per face, from the core's faces.
+  const auto period = static_cast<std::uint64_t>(in.def.recruitment_period_steps);
+  FaceMask recruit = 0, expel = 0;
+  for (Side side : kSides) {
+    const model::Face& face = robot_.organism().face(side);
+    if (face.beacon) out.beacons |= bit(face_of(side));
+    if (model::recruits(face)) recruit |= bit(face_of(side));
+    if (model::expels(shared_->knowledge->protocol, face)) expel |= bit(face_of(side));
+  }
+  if (in.step % period == 0) {
+    send(out, Message::Recruitment, recruit);
+    send(out, Message::Expelling, expel);
+  }
+  out.state = std::string(model::to_string(robot_.organism().state()));
+}
+
+}  // namespace morphcheck::sim
