@@ -53,12 +53,14 @@ struct CheckOptions {
   bool no_socket = false;
   bool no_jostling = false;
   std::string fairness = "weak";
+  std::string world = "exclusive";
+  bool stalled_leave_cell = false;
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
   // The same instance `sweep` builds (instance_options.hpp).
-  return build_instance({o.variant, o.mutant, o.free_robots, o.faults, !o.no_socket, !o.no_jostling}, shape.tree,
-                        strategy);
+  return build_instance({o.variant, o.mutant, o.free_robots, o.faults, !o.no_socket, !o.no_jostling, o.world, !o.stalled_leave_cell},
+                        shape.tree, strategy);
 }
 
 void print_progress(const checker::Progress& p) {
@@ -195,10 +197,10 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--variant", opts->variant, "Protocol variant: paper or hardened")->capture_default_str();
   cmd->add_option("--free-robots,-k", opts->free_robots, "K, free robots roaming at once (1-8)")->capture_default_str();
   cmd->add_option("--faults", opts->faults,
-                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail")->capture_default_str();
+                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death")->capture_default_str();
   cmd->add_option("--property", opts->properties,
-                  "Comma-separated: all, no-double-docking, no-overlap, shape-correct, beacon-discipline, no-deadlock"
-                  "; liveness: always-assemblable, eventually-assembled")
+                  "Comma-separated: all, no-double-docking, no-overlap, lock-on-sender, shape-correct, beacon-discipline, "
+                  "no-deadlock; liveness: always-assemblable, eventually-assembled")
       ->capture_default_str();
   cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")
       ->check(CLI::Range(0, 64))->capture_default_str();
@@ -214,12 +216,17 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit")
       ->check(seconds(1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress lines on stderr");
+  cmd->add_option("--world", opts->world,
+                  "exclusive: free robots have bodies on the grid that occlude, block and get pushed; "
+                  "permissive: no bodies, nothing occludes")->capture_default_str();
+  cmd->add_flag("--stalled-leave-cell", opts->stalled_leave_cell,
+                "Exclusive world: a stalled robot backs out of its cell at once, instead of keeping it until it recovers");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
   cmd->add_flag("--no-jostling", opts->no_jostling,
                 "Robots competing at one face never stall each other (only the stall fault stalls)");
   cmd->add_option("--mutant", opts->mutant,
                   "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
-                  "missing-turn-guard")->capture_default_str();
+                  "missing-turn-guard, lock-on-in-range")->capture_default_str();
   // ",,," is no list of faults or properties: refused, not read as "none".
   cmd->get_option("--faults")->check(comma_list());
   cmd->get_option("--property")->check(comma_list());

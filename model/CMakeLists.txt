@@ -6,6 +6,9 @@ morphcheck_add_library(model
     src/newcomer.cpp
     src/recruiter.cpp
     src/strategy.cpp
+    src/organism_robot.cpp
+    src/robot.cpp
+    src/world.cpp
     src/site_state.cpp
     src/label.cpp
     src/state_codec.cpp
@@ -13,5 +16,6 @@ morphcheck_add_library(model
     src/successors.cpp
     src/free_robot_steps.cpp
     src/face_steps.cpp
+    src/organism_steps.cpp
     src/describe.cpp
   PUBLIC morphcheck::organisms fmt::fmt)

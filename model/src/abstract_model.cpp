@@ -13,12 +13,15 @@ std::uint32_t site_key(const SiteState& s) {
          (std::uint32_t{s.in_range_pending} << 4) | (std::uint32_t{s.ready_pending} << 5) |
          (static_cast<std::uint32_t>(s.child) << 6);
 }
+constexpr std::uint32_t kSiteKeys = 1u << 9;
 
 std::uint32_t free_key(const FreeRobot& f) {
   return std::uint32_t{f.present} | (static_cast<std::uint32_t>(f.robot.state) << 1) |
          (std::uint32_t{f.robot.granted} << 4) | (std::uint32_t{f.robot.releasing} << 5) |
-         (std::uint32_t{f.locked} << 6) | (std::uint32_t{f.site} << 8);
+         (std::uint32_t{f.locked} << 6) | (std::uint32_t{f.dead} << 7) | (static_cast<std::uint32_t>(f.spot) << 8) |
+         (std::uint32_t{f.site} << 10);
 }
+constexpr std::uint32_t kFreeKeys = 1u << 16;
 
 }  // namespace
 
@@ -30,10 +33,13 @@ AbstractModel::AbstractModel(Instance instance)
     throw ModelError(fmt::format("--free-robots must be between 1 and {}, got {}", kMaxFreeRobots, instance_.free_robots));
   }
   build_sites();
+  std::vector<organisms::SiteGeometry> geometry;
+  for (const Site& s : sites_) geometry.push_back(s.geometry);
+  world_ = World(instance_.world, geometry, instance_.stalled_keep_cell);
   build_codebooks();
   for (NodeId node = 1; node < n; ++node) target_nodes_ |= 1u << node;
   for (std::size_t s = 0; s < sites_.size(); ++s) site_fields_.push_back(codec_.add(site_book_.size() - 1));
-  for (int k = 0; k < instance_.free_robots; ++k) free_fields_.push_back(codec_.add(free_book_.size() - 1));
+  free_group_ = codec_.add_group(free_book_.size(), free_slots());
   const bool tracks_sync = instance_.protocol.strategy == Strategy::SingleEntry &&
                            instance_.protocol.variant == Variant::Paper && instance_.faults.bus_loss;
   if (tracks_sync) {
@@ -42,10 +48,7 @@ AbstractModel::AbstractModel(Instance instance)
 }
 
 int AbstractModel::find_site(NodeId recruiter, Side side) const {
-  for (std::size_t s = 0; s < sites_.size(); ++s) {
-    if (sites_[s].recruiter == recruiter && sites_[s].side == side) return static_cast<int>(s);
-  }
-  return -1;
+  return recruiter < node_face_site_.size() ? node_face_site_[recruiter][static_cast<int>(side)] : -1;
 }
 
 void AbstractModel::build_sites() {
@@ -54,7 +57,9 @@ void AbstractModel::build_sites() {
   node_site_.assign(n, -1);
   node_sequence_.assign(n, {});
   node_identity_.assign(n, organisms::kNoNode);
-  faces_of_node_.assign(n, {});
+  node_handover_count_.assign(n, 0);
+  node_branches_.assign(n, {});
+  node_face_site_.assign(n, {-1, -1, -1});
   auto add_site = [&](NodeId recruiter, Side side) {
     int s = find_site(recruiter, side);
     if (s >= 0) return s;
@@ -66,20 +71,26 @@ void AbstractModel::build_sites() {
     site.geometry = organisms::site_geometry(layout_.placement(recruiter), side);
     sites_.push_back(site);
     s = static_cast<int>(sites_.size() - 1);
+    node_face_site_[recruiter][static_cast<int>(side)] = s;
     if (site.child != organisms::kNoNode && node_site_[site.child] < 0) node_site_[site.child] = s;
     return s;
   };
 
   if (instance_.protocol.strategy == Strategy::MultipleEntries) {
     // Every robot's sequence follows from its parent's by the core's
-    // handover rule, so it is a fixed function of the node.
+    // handover rule, so it is a fixed function of the node: a view into the
+    // seed's sequence, kept in node_sequence_[0].
     node_sequence_[0] = tree.sequence();
+    std::vector<std::string_view> view(n);
+    view[0] = node_sequence_[0];
     for (NodeId d = 1; d < n; ++d) {
       const organisms::Node& node = tree.node(d);
-      node_sequence_[d] = handover(instance_.protocol, node_sequence_[node.parent], node.side_in_parent);
+      view[d] = handover(instance_.protocol, view[node.parent], node.side_in_parent);
+      node_sequence_[d] = std::string(view[d]);
     }
     for (NodeId c = 0; c < n; ++c) {
-      for (Side side : faces_to_open(node_sequence_[c])) faces_of_node_[c].push_back(add_site(c, side));
+      node_branches_[c] = faces_to_open(node_sequence_[c]);
+      for (Side side : node_branches_[c]) add_site(c, side);
     }
     return;
   }
@@ -93,10 +104,38 @@ void AbstractModel::build_sites() {
       add_site(c, entry.side);
       const NodeId child = tree.child(c, entry.side);
       if (child != organisms::kNoNode && node_identity_[child] == organisms::kNoNode) {
-        node_identity_[child] = id_from_info(instance_.protocol, plan_, info_for_child(static_cast<int>(j) + 2));
+        node_handover_count_[child] = static_cast<int>(j) + 2;
+        node_identity_[child] = id_from_info(instance_.protocol, plan_, info_for_child(node_handover_count_[child]));
       }
     }
   }
+}
+
+bool AbstractModel::valid_free_record(const FreeRobot& f) const {
+  if (!f.present) return f == FreeRobot{};
+  const bool hardened = instance_.protocol.variant == Variant::Hardened;
+  const bool bodies = world_.has_bodies();
+  const Newcomer& r = f.robot;
+  if (f.dead && (!instance_.faults.death || r.releasing)) return false;
+  if (r.granted && !hardened) return false;
+  if (r.releasing && (!hardened || r.state != SwarmState::Recover)) return false;
+  if (f.locked && f.spot != Spot::DockingPosition) return false;
+  switch (r.state) {
+    case SwarmState::Flocking:  // also the canonical dead body pushed out of the way
+      return f.site == 0 && f.spot == Spot::Away && !r.granted;
+    case SwarmState::LocateBeacon:
+      return f.spot == Spot::Away && !r.granted && !f.dead;
+    case SwarmState::Alignment:
+      // A dead robot at the approach cell matters only where bodies do.
+      return f.spot == Spot::Approach && (!f.dead || bodies);
+    case SwarmState::Docking:
+      return f.spot == Spot::DockingPosition && r.granted == hardened;
+    case SwarmState::Recover:
+      if (r.granted) return false;
+      if (f.spot == Spot::Away) return !f.dead && (r.releasing || f.site == 0);
+      return bodies && instance_.stalled_keep_cell;
+  }
+  return false;
 }
 
 void AbstractModel::build_codebooks() {
@@ -106,19 +145,21 @@ void AbstractModel::build_codebooks() {
   const std::vector<FaceStatus> open_statuses =
       paper ? std::vector{FaceStatus::Broadcasting, FaceStatus::Paused} : std::vector{FaceStatus::Broadcasting, FaceStatus::Reserved};
   for (FaceStatus st : open_statuses) {
-    for (int ir = 0; ir < (paper ? 2 : 1); ++ir) {
-      for (int dr = 0; dr < (paper ? 2 : 1); ++dr) {
+    for (int ir = 0; ir < 2; ++ir) {
+      for (int dr = 0; dr < 2; ++dr) {
+        // Hardened: a stale MSG-DockingReady matters only to a reserved face
+        // (its grant token is void once the face is open again).
+        if (!paper && dr && st != FaceStatus::Reserved) continue;
         site_book_.push_back(SiteState{Face{st, true}, ir != 0, dr != 0, ChildPhase::None});
       }
     }
   }
-  std::vector<ChildPhase> phases{ChildPhase::AwaitInfo, ChildPhase::Informed};
-  if (paper) phases.push_back(ChildPhase::Phantom);
+  std::vector<ChildPhase> phases{ChildPhase::AwaitInfo, ChildPhase::Informed, ChildPhase::Phantom};
   if (paper && instance_.faults.bus_loss) phases.push_back(ChildPhase::InfoLost);
   for (int beacon = 0; beacon < (instance_.protocol.mutation == Mutation::BeaconStaysOn ? 2 : 1); ++beacon) {
     for (ChildPhase p : phases) site_book_.push_back(SiteState{Face{FaceStatus::Filled, beacon != 0}, false, false, p});
   }
-  site_index_.assign(1u << 9, 0xff);
+  site_index_.assign(kSiteKeys, 0xff);
   for (std::size_t i = 0; i < site_book_.size(); ++i) {
     site_index_[site_key(site_book_[i])] = static_cast<std::uint8_t>(i);
     const SiteState& st = site_book_[i];
@@ -128,27 +169,38 @@ void AbstractModel::build_codebooks() {
   }
 
   // Free robots: code 0 is an empty slot, so sorting largest first puts the
-  // robots before the empty slots.
+  // robots before the empty slots. Every record the variant, world and
+  // faults can produce gets a code; nothing else does.
   free_book_.push_back(FreeRobot{});
-  free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Flocking}, 0, false});
-  flocking_code_ = 1;
-  free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Recover}, 0, false});
-  for (std::size_t s = 0; s < sites_.size(); ++s) {
-    const auto site = static_cast<std::uint8_t>(s);
-    free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::LocateBeacon}, site, false});
-    free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Alignment}, site, false});
-    if (!paper) free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Alignment, true, false}, site, false});
-    free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Docking, !paper, false}, site, false});
-    free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Docking, !paper, false}, site, true});
-    if (!paper) free_book_.push_back(FreeRobot{true, Newcomer{SwarmState::Recover, false, true}, site, false});
+  auto add = [&](const FreeRobot& f) {
+    if (valid_free_record(f) && std::find(free_book_.begin(), free_book_.end(), f) == free_book_.end()) free_book_.push_back(f);
+  };
+  constexpr SwarmState kStates[] = {SwarmState::Flocking, SwarmState::Recover, SwarmState::LocateBeacon,
+                                    SwarmState::Alignment, SwarmState::Docking};
+  constexpr Spot kSpots[] = {Spot::Away, Spot::Approach, Spot::DockingPosition};
+  for (int dead = 0; dead < 2; ++dead) {
+    for (std::size_t s = 0; s < std::max<std::size_t>(1, sites_.size()); ++s) {
+      for (SwarmState st : kStates) {
+        for (Spot spot : kSpots) {
+          for (int flags = 0; flags < 8; ++flags) {
+            FreeRobot f{true, Newcomer{st, (flags & 1) != 0, (flags & 2) != 0}, static_cast<std::uint8_t>(s), spot,
+                        (flags & 4) != 0, dead != 0};
+            if (!has_site(f)) f.site = 0;
+            add(f);
+          }
+        }
+      }
+    }
   }
-  free_index_.assign(1u << 16, 0xffff);
+  flocking_code_ = 1;  // the first record added: Flocking, away
+  free_index_.assign(kFreeKeys, 0xffff);
   for (std::size_t i = 0; i < free_book_.size(); ++i) free_index_[free_key(free_book_[i])] = static_cast<std::uint16_t>(i);
+  if (instance_.faults.death) dead_away_code_ = free_code(FreeRobot{true, Newcomer{}, 0, Spot::Away, false, true});
 }
 
 std::uint16_t AbstractModel::free_code(const FreeRobot& f) const {
   FreeRobot canonical = f;
-  if (!has_site(f.robot) && !f.locked) canonical.site = 0;
+  if (!has_site(f)) canonical.site = 0;
   const std::uint16_t code = free_index_[free_key(canonical)];
   if (code == 0xffff) {
     throw std::logic_error(fmt::format("free robot state '{}' is not in the model's codebook", describe_free_state(f)));
@@ -167,7 +219,9 @@ std::uint8_t AbstractModel::site_code(const SiteState& s) const {
 
 void AbstractModel::initial_state(std::uint64_t* out) const {
   std::fill(out, out + words(), 0);
-  for (const Field& f : free_fields_) StateCodec::set(out, f, flocking_code_);
+  std::array<std::uint16_t, kMaxFreeRobots + 1> codes{};
+  for (int k = 0; k < instance_.free_robots; ++k) codes[static_cast<std::size_t>(k)] = flocking_code_;
+  StateCodec::set_group(out, free_group_, codes.data());
 }
 
 void AbstractModel::decode(const std::uint64_t* words, Decoded& out) const {
@@ -175,9 +229,7 @@ void AbstractModel::decode(const std::uint64_t* words, Decoded& out) const {
   for (std::size_t s = 0; s < site_fields_.size(); ++s) {
     out.site_code[s] = static_cast<std::uint8_t>(StateCodec::get(words, site_fields_[s]));
   }
-  for (std::size_t k = 0; k < free_fields_.size(); ++k) {
-    out.free_code[k] = static_cast<std::uint16_t>(StateCodec::get(words, free_fields_[k]));
-  }
+  StateCodec::get_group(words, free_group_, out.free_code.data());
   out.out_of_sync = 0;
   for (std::size_t i = 0; i < sync_fields_.size(); ++i) {
     if (StateCodec::get(words, sync_fields_[i]) != 0) out.out_of_sync |= 1u << i;
@@ -194,6 +246,38 @@ bool AbstractModel::node_present(const Decoded& d, NodeId node) const {
   if (node == organisms::Tree::root()) return true;
   const int s = node_site_[node];
   return s >= 0 && site_has_robot_[d.site_code[s]];
+}
+
+bool AbstractModel::in_organism(const Decoded& d, NodeId node) const {
+  if (node == organisms::Tree::root()) return true;
+  const int s = node_site_[node];
+  if (s < 0 || !site_has_robot_[d.site_code[s]]) return false;
+  for (int i = 0; i < free_slots(); ++i) {
+    const FreeRobot& f = free_book_[d.free_code[i]];
+    if (f.locked && f.site == s) return false;  // latched, but its controller has not noticed
+  }
+  return true;
+}
+
+OrganismRobot AbstractModel::organism_robot(const Decoded& d, NodeId node, int count) const {
+  OrganismRobot r;
+  for (Side side : organisms::kAllSides) {
+    const int t = node_face_site_[node][static_cast<int>(side)];
+    if (t >= 0) r.face(side) = site(d, t).face;
+  }
+  r.informed = node == organisms::Tree::root() ||
+               (node_site_[node] >= 0 && site(d, node_site_[node]).child == ChildPhase::Informed);
+  if (!r.informed) return r;
+  if (instance_.protocol.strategy == Strategy::SingleEntry) {
+    r.id = node_identity_[node];
+    // A robot that missed a MSG-NewRobotAttached lags; any lag behaves the
+    // same, since every entry before the organism's count is already done.
+    r.count = count - static_cast<int>((d.out_of_sync >> node) & 1u);
+  } else {
+    r.sequence = node_sequence_[node];
+    r.branches = node_branches_[node];
+  }
+  return r;
 }
 
 std::uint32_t AbstractModel::present_nodes(const Decoded& d) const {

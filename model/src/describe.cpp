@@ -31,7 +31,9 @@ std::string face_word(const SiteState& st) {
 
 }  // namespace
 
-bool taken_by_free_robot(StepKind kind) { return newcomer_event(kind).has_value(); }
+bool taken_by_free_robot(StepKind kind) {
+  return newcomer_event(kind).has_value() || kind == StepKind::Die || kind == StepKind::CopyLost;
+}
 
 std::string site_name(const AbstractModel& m, int s) {
   const Site& site = m.sites()[s];
@@ -41,8 +43,7 @@ std::string site_name(const AbstractModel& m, int s) {
 std::string organism_state(const AbstractModel& m, const Decoded& d, NodeId node) {
   for (std::size_t s = 0; s < m.sites().size(); ++s) {
     if (m.sites()[s].recruiter != node) continue;
-    const FaceStatus st = m.site(d, static_cast<int>(s)).face.status;
-    if (st == FaceStatus::Broadcasting || st == FaceStatus::Paused || st == FaceStatus::Reserved) return "Recruitment";
+    if (recruiting(m.site(d, static_cast<int>(s)).face)) return "Recruitment";
   }
   return "InOrganism";
 }
@@ -55,7 +56,41 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
   const bool has_site_ref = s < static_cast<int>(m.sites().size());
   const std::string recruiter = has_site_ref ? tree.display_name(m.sites()[s].recruiter) : "?";
   const std::string where = has_site_ref ? site_name(m, s) : "?";
+  const std::string me(actor);
 
+  if (label.kind == StepKind::CopyLost) {
+    // A copy of a retransmitted message lost, or heard on the wrong face: nothing changes.
+    note.by_free_robot = !(label.message == Message::OrganismInfo);
+    note.free_code_before = note.free_code_after = label.actor;
+    if (note.by_free_robot) {
+      note.before = note.after = describe_free_state(m.free_robot(label.actor));
+    } else {
+      note.node = label.actor;
+      note.before = note.after = "InOrganism (waiting for organism info)";
+    }
+    const bool to_recruiter = label.message != Message::Expelling && label.message != Message::Grant &&
+                              label.message != Message::OrganismInfo;
+    if (label.crosstalk) {
+      note.event = fmt::format("a copy of {} for {} was heard on {} and ignored (it names another face)",
+                               wire_name(label.message), where, site_name(m, label.crosstalk_site));
+    } else {
+      note.event = fmt::format("a copy of {} was lost (it is sent again)", wire_name(label.message));
+    }
+    note.messages.push_back({label.message, to_recruiter ? me : recruiter, to_recruiter ? recruiter : me, false});
+    return note;
+  }
+  if (label.kind == StepKind::Die) {
+    note.by_free_robot = true;
+    note.free_code_before = label.actor;
+    FreeRobot body = m.free_robot(label.actor);
+    note.before = describe_free_state(body);
+    body.dead = true;
+    body.robot.releasing = false;
+    note.free_code_after = m.free_code(body);
+    note.after = describe_free_state(body);
+    note.event = body.spot == Spot::Away ? std::string("died") : fmt::format("died at the {} of {}", to_string(body.spot), where);
+    return note;
+  }
   if (const auto ev = newcomer_event(label.kind)) {
     note.by_free_robot = true;
     note.free_code_before = label.actor;
@@ -70,50 +105,53 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
                                                                           : tree.display_name(note.node), where);
       return note;
     }
-    FreeRobot next{true, step.next, static_cast<std::uint8_t>(has_site(step.next) ? s : 0), false};
+    const FreeRobot next = m.free_robot_after(f, step.next, *ev, s);
     note.free_code_after = m.free_code(next);
     note.after = describe_free_state(next);
     switch (label.kind) {
       case StepKind::HearRecruitment:
         note.event = fmt::format("heard MSG-Recruitment from {}", where);
-        note.messages.push_back({Message::Recruitment, recruiter, std::string(actor), true});
+        note.messages.push_back({Message::Recruitment, recruiter, me, true});
         break;
       case StepKind::SeeBeacon:
         note.event = fmt::format("beacon of {} detected", where);
-        note.messages.push_back({Message::InRange, std::string(actor), recruiter, label.delivered});
+        note.messages.push_back({Message::InRange, me, recruiter, label.delivered});
         break;
       case StepKind::Align:
         note.event = fmt::format("aligned with {} and ready", where);
-        note.messages.push_back({Message::DockingReady, std::string(actor), recruiter, label.delivered});
+        note.messages.push_back({Message::DockingReady, me, recruiter, label.delivered});
+        break;
+      case StepKind::LoseBeacon:
+        note.event = fmt::format("lost the beacon of {}", where);
         break;
       case StepKind::HearExpelling:
         note.messages.push_back({Message::Expelling, def.variant == Variant::Paper ? "a competitor at " + where : recruiter,
-                                 std::string(actor), true});
+                                 me, true});
         break;
       case StepKind::Grant:
         note.event = fmt::format("{} granted its face to this robot", recruiter);
-        note.messages.push_back({Message::InRange, std::string(actor), recruiter, true});
-        note.messages.push_back({Message::Grant, recruiter, std::string(actor), true});
+        note.messages.push_back({Message::InRange, me, recruiter, true});
+        note.messages.push_back({Message::Grant, recruiter, me, label.delivered});
         break;
       case StepKind::ReceiveRelease:
         note.event = fmt::format("{} acknowledged the release of {}", recruiter, where);
-        note.messages.push_back({Message::Release, std::string(actor), recruiter, true});
-        break;
-      case StepKind::Stall:
-        if (def.variant == Variant::Hardened && f.robot.granted) {
-          note.messages.push_back({Message::Release, std::string(actor), recruiter, true});
-        }
+        note.messages.push_back({Message::Release, me, recruiter, true});
         break;
       default:
         break;
     }
+    if (label.crosstalk) {
+      note.event += fmt::format("; also heard on {}", site_name(m, label.crosstalk_site));
+    }
+    if (label.stale) note.event += "; a copy of its repeated message is still in flight";
     return note;
   }
 
   // An organism robot acts.
   note.node = label.actor;
-  const std::string me = tree.display_name(label.actor);
+  const std::string me_node = tree.display_name(label.actor);
   const SiteState& st = has_site_ref ? m.site(before, s) : SiteState{};
+  const std::string side = has_site_ref ? std::string(organisms::side_name(m.sites()[s].side)) : "?";
   switch (label.kind) {
     case StepKind::StartRecruitment:
       note.before = organism_state(m, before, label.actor);
@@ -121,23 +159,29 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
       note.event = "recruitment required: beacon on, MSG-Recruitment repeated";
       break;
     case StepKind::ReceiveInRange:
-      note.before = fmt::format("Recruitment ({}: {})", organisms::side_name(m.sites()[s].side), face_word(st));
-      note.after = fmt::format("Recruitment ({}: paused)", organisms::side_name(m.sites()[s].side));
-      note.event = "MSG-InRange received; timer T started";
-      note.messages.push_back({Message::InRange, "a free robot", me, true});
+      note.before = fmt::format("Recruitment ({}: {})", side, face_word(st));
+      note.after = def.variant == Variant::Paper ? fmt::format("Recruitment ({}: paused)", side)
+                                                 : fmt::format("Recruitment ({}: reserved for a robot that left)", side);
+      note.event = def.variant == Variant::Paper ? "MSG-InRange received; timer T started"
+                                                 : "a stale copy of MSG-InRange received: the face is granted to its sender";
+      note.messages.push_back({Message::InRange, "a free robot", me_node, true});
       break;
     case StepKind::TimerExpires:
-      note.before = fmt::format("Recruitment ({}: paused)", organisms::side_name(m.sites()[s].side));
-      note.after = fmt::format("Recruitment ({}: broadcasting)", organisms::side_name(m.sites()[s].side));
+      note.before = fmt::format("Recruitment ({}: paused)", side);
+      note.after = fmt::format("Recruitment ({}: broadcasting)", side);
       note.event = "timer T ran out: MSG-Recruitment resumed";
+      break;
+    case StepKind::GrantTimeout:
+      note.before = fmt::format("Recruitment ({}: reserved)", side);
+      note.after = fmt::format("Recruitment ({}: broadcasting)", side);
+      note.event = "nothing heard from the grantee for T_g: the grant lapses";
       break;
     case StepKind::ReceiveDockingReady: {
       note.before = organism_state(m, before, label.actor);
       const bool other_open = [&] {
         for (std::size_t t = 0; t < m.sites().size(); ++t) {
           if (static_cast<int>(t) == s || m.sites()[t].recruiter != label.actor) continue;
-          const FaceStatus fs = m.site(before, static_cast<int>(t)).face.status;
-          if (fs == FaceStatus::Broadcasting || fs == FaceStatus::Paused || fs == FaceStatus::Reserved) return true;
+          if (recruiting(m.site(before, static_cast<int>(t)).face)) return true;
         }
         return false;
       }();
@@ -151,9 +195,12 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
                        ? fmt::format("MSG-DockingReady received on {}; the lock closed on no robot", where)
                        : fmt::format("MSG-DockingReady received; lock closed on {}, beacon {}", where,
                                      def.mutation == Mutation::BeaconStaysOn ? "left on" : "off");
-      note.messages.push_back({Message::OrganismInfo, me, "the newcomer", true});
+      if (!label.in_position) note.event += " (nobody was in the docking position)";
+      if (label.pushed > 0) note.event += fmt::format("; {} free robot{} pushed out of the docking cell", label.pushed,
+                                                      label.pushed == 1 ? "" : "s");
+      note.messages.push_back({Message::OrganismInfo, me_node, "the newcomer", true});
       if (def.strategy == Strategy::SingleEntry) {
-        note.messages.push_back({Message::NewRobotAttached, me, "the organism", label.lost_link == 0});
+        note.messages.push_back({Message::NewRobotAttached, me_node, "the organism", label.lost_link == 0});
         if (label.lost_link != 0) {
           note.event += fmt::format("; MSG-NewRobotAttached lost on the way to robot {}",
                                     tree.display_name(static_cast<NodeId>(label.lost_link - 1)));
@@ -174,7 +221,7 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
         note.after = "InOrganism";
         note.event = fmt::format("organism info received: ID {}", tree.display_name(m.node_identity(label.actor)));
       }
-      note.messages.push_back({Message::OrganismInfo, recruiter, me, label.delivered});
+      note.messages.push_back({Message::OrganismInfo, recruiter, me_node, label.delivered});
       break;
     default:
       break;

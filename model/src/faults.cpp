@@ -17,11 +17,15 @@ std::string_view trim(std::string_view s) {
   return s;
 }
 
+bool sent_by(Variant v, Message m) {
+  return v == Variant::Hardened || (m != Message::Grant && m != Message::Release);
+}
+
 }  // namespace
 
 bool FaultSet::any() const {
   for (bool b : ir_loss) if (b) return true;
-  return bus_loss || stall || dock_fail;
+  return bus_loss || stall || dock_fail || crosstalk || death;
 }
 
 FaultSet parse_faults(std::string_view list) {
@@ -35,8 +39,11 @@ FaultSet parse_faults(std::string_view list) {
     if (word == "bus-loss") { faults.bus_loss = true; continue; }
     if (word == "stall") { faults.stall = true; continue; }
     if (word == "dock-fail") { faults.dock_fail = true; continue; }
+    if (word == "crosstalk") { faults.crosstalk = true; continue; }
+    if (word == "death") { faults.death = true; continue; }
     if (word == "ir-loss") {
       for (Message m : kLossyKinds) faults.ir_loss[static_cast<int>(m)] = true;
+      faults.ir_loss_all = true;
       continue;
     }
     if (word.starts_with("ir-loss:")) {
@@ -53,7 +60,20 @@ FaultSet parse_faults(std::string_view list) {
       continue;
     }
     throw std::invalid_argument(fmt::format(
-        "unknown fault '{}': expected none, ir-loss, ir-loss:KIND, bus-loss, stall or dock-fail", word));
+        "unknown fault '{}': expected none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk or death",
+        word));
+  }
+  return faults;
+}
+
+FaultSet faults_for(const ProtocolDef& def, FaultSet faults) {
+  for (Message m : kLossyKinds) {
+    if (!faults.loses(m) || sent_by(def.variant, m)) continue;
+    if (!faults.ir_loss_all) {
+      throw std::invalid_argument(fmt::format("fault 'ir-loss:{}' cannot happen: the {} variant never sends {}", to_string(m),
+                                              to_string(def.variant), wire_name(m)));
+    }
+    faults.ir_loss[static_cast<int>(m)] = false;
   }
   return faults;
 }
@@ -61,9 +81,7 @@ FaultSet parse_faults(std::string_view list) {
 std::string to_string(const FaultSet& faults) {
   std::string out;
   auto add = [&](std::string_view w) { if (!out.empty()) out += ','; out += w; };
-  bool all_ir = true;
-  for (Message m : kLossyKinds) all_ir = all_ir && faults.loses(m);
-  if (all_ir) {
+  if (faults.ir_loss_all) {
     add("ir-loss");
   } else {
     for (Message m : kLossyKinds) if (faults.loses(m)) add(fmt::format("ir-loss:{}", to_string(m)));
@@ -71,6 +89,8 @@ std::string to_string(const FaultSet& faults) {
   if (faults.bus_loss) add("bus-loss");
   if (faults.stall) add("stall");
   if (faults.dock_fail) add("dock-fail");
+  if (faults.crosstalk) add("crosstalk");
+  if (faults.death) add("death");
   return out.empty() ? "none" : out;
 }
 

@@ -5,7 +5,9 @@ namespace morphcheck::model {
 std::uint64_t Label::pack() const {
   return static_cast<std::uint64_t>(kind) | (std::uint64_t{site} << 8) | (std::uint64_t{actor} << 16) |
          (std::uint64_t{delivered} << 32) | (std::uint64_t{lock_closed} << 33) | (std::uint64_t{phantom} << 34) |
-         (std::uint64_t{lost_link} << 40);
+         (std::uint64_t{stale} << 35) | (std::uint64_t{crosstalk} << 36) | (std::uint64_t{in_position} << 37) |
+         (static_cast<std::uint64_t>(message) << 38) | (std::uint64_t{lost_link} << 42) |
+         (std::uint64_t{crosstalk_site} << 48) | (std::uint64_t{pushed & 0xf} << 56);
 }
 
 Label Label::unpack(std::uint64_t bits) {
@@ -16,7 +18,13 @@ Label Label::unpack(std::uint64_t bits) {
   l.delivered = ((bits >> 32) & 1) != 0;
   l.lock_closed = ((bits >> 33) & 1) != 0;
   l.phantom = ((bits >> 34) & 1) != 0;
-  l.lost_link = static_cast<std::uint8_t>((bits >> 40) & 0xff);
+  l.stale = ((bits >> 35) & 1) != 0;
+  l.crosstalk = ((bits >> 36) & 1) != 0;
+  l.in_position = ((bits >> 37) & 1) != 0;
+  l.message = static_cast<Message>((bits >> 38) & 0xf);
+  l.lost_link = static_cast<std::uint8_t>((bits >> 42) & 0x3f);
+  l.crosstalk_site = static_cast<std::uint8_t>((bits >> 48) & 0xff);
+  l.pushed = static_cast<std::uint8_t>((bits >> 56) & 0xf);
   return l;
 }
 

@@ -30,6 +30,23 @@ std::string_view to_string(NewcomerEvent e) {
   return "?";
 }
 
+std::string_view event_name(NewcomerEvent e) {
+  switch (e) {
+    case NewcomerEvent::HeardRecruitment: return "heard-recruitment";
+    case NewcomerEvent::RecruitmentGone: return "recruitment-gone";
+    case NewcomerEvent::BeaconSeen: return "beacon-seen";
+    case NewcomerEvent::BeaconLost: return "beacon-lost";
+    case NewcomerEvent::HeardExpelling: return "heard-expelling";
+    case NewcomerEvent::Granted: return "heard-grant";
+    case NewcomerEvent::Aligned: return "aligned";
+    case NewcomerEvent::LockSensed: return "lock-sensed";
+    case NewcomerEvent::Stalled: return "stalled";
+    case NewcomerEvent::Recovered: return "recovered";
+    case NewcomerEvent::ReleaseAcked: return "heard-release-ack";
+  }
+  return "?";
+}
+
 NewcomerStep newcomer_step(const ProtocolDef& def, const Newcomer& robot, NewcomerEvent event) {
   const bool hardened = def.variant == Variant::Hardened;
   NewcomerStep step;
@@ -49,7 +66,8 @@ NewcomerStep newcomer_step(const ProtocolDef& def, const Newcomer& robot, Newcom
       if (event == NewcomerEvent::BeaconSeen) go(SwarmState::Alignment, Message::InRange);
       break;
     case SwarmState::Alignment:
-      if (event == NewcomerEvent::BeaconLost || event == NewcomerEvent::HeardExpelling) {
+      // A hardened grantee ignores MSG-Expelling: the recruiter addresses it to the others.
+      if (event == NewcomerEvent::BeaconLost || (event == NewcomerEvent::HeardExpelling && !robot.granted)) {
         go(SwarmState::Flocking);
         step.next.granted = false;
       }
@@ -62,9 +80,9 @@ NewcomerStep newcomer_step(const ProtocolDef& def, const Newcomer& robot, Newcom
       break;
     case SwarmState::Docking:
       if (event == NewcomerEvent::LockSensed) {
-        go(SwarmState::Docking);
+        step.handled = true;
         step.joins_organism = true;
-        step.next.granted = false;
+        step.next = Newcomer{};
       }
       break;
     case SwarmState::Recover:
@@ -72,6 +90,14 @@ NewcomerStep newcomer_step(const ProtocolDef& def, const Newcomer& robot, Newcom
       if (event == NewcomerEvent::ReleaseAcked && robot.releasing) {
         step.handled = true;
         step.next.releasing = false;
+      }
+      // Hardened: a robot latched while it backs off is docked all the
+      // same; the physical fact wins over the recovery it had begun. The
+      // paper's FSM only completes docking from Docking (table 2, #8).
+      if (event == NewcomerEvent::LockSensed && hardened) {
+        step.handled = true;
+        step.joins_organism = true;
+        step.next = Newcomer{};
       }
       break;
   }
@@ -84,6 +110,25 @@ NewcomerStep newcomer_step(const ProtocolDef& def, const Newcomer& robot, Newcom
     step.next.releasing = held_grant;
   }
   return step;
+}
+
+Repeats newcomer_repeats(const ProtocolDef& def, const Newcomer& robot) {
+  Repeats r;
+  if (def.variant == Variant::Paper) {
+    r.expelling = robot.state == SwarmState::Alignment;
+    return r;
+  }
+  r.in_range = robot.state == SwarmState::Alignment && !robot.granted;
+  r.docking_ready = robot.state == SwarmState::Docking;
+  r.release = robot.state == SwarmState::Recover && robot.releasing;
+  return r;
+}
+
+std::string describe(const Newcomer& robot) {
+  std::string s(to_string(robot.state));
+  if (robot.granted) s += " (granted)";
+  if (robot.releasing) s += " (releasing)";
+  return s;
 }
 
 }  // namespace morphcheck::model

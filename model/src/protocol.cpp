@@ -12,12 +12,13 @@ constexpr std::array<std::pair<Variant, std::string_view>, 2> kVariants{{
     {Variant::Hardened, "hardened"},
 }};
 
-constexpr std::array<std::pair<Mutation, std::string_view>, 5> kMutations{{
+constexpr std::array<std::pair<Mutation, std::string_view>, 6> kMutations{{
     {Mutation::None, "none"},
     {Mutation::BeaconStaysOn, "beacon-stays-on"},
     {Mutation::WrongBranch, "wrong-branch"},
     {Mutation::IdOffByOne, "id-off-by-one"},
     {Mutation::MissingTurnGuard, "missing-turn-guard"},
+    {Mutation::LockOnInRange, "lock-on-in-range"},
 }};
 
 template <class E, std::size_t N>

@@ -22,16 +22,29 @@ std::string_view to_string(FaceEvent e) {
     case FaceEvent::LockClosed: return "lock closed";
     case FaceEvent::LockFailed: return "lock failed to close";
     case FaceEvent::ReleaseReceived: return "MSG-Release received";
+    case FaceEvent::GrantTimeout: return "grant timer T_g ran out";
   }
   return "?";
 }
 
-FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event) {
+std::string_view event_name(FaceEvent e) {
+  switch (e) {
+    case FaceEvent::Open: return "open";
+    case FaceEvent::InRangeReceived: return "heard-in-range";
+    case FaceEvent::TimerExpired: return "timer-expired";
+    case FaceEvent::DockingReadyReceived: return "heard-docking-ready";
+    case FaceEvent::LockClosed: return "lock-closed";
+    case FaceEvent::LockFailed: return "lock-failed";
+    case FaceEvent::ReleaseReceived: return "heard-release";
+    case FaceEvent::GrantTimeout: return "grant-timeout";
+  }
+  return "?";
+}
+
+FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event, FaceInput input) {
   const bool hardened = def.variant == Variant::Hardened;
   FaceStep step;
   step.next = face;
-  const bool recruiting = face.status == FaceStatus::Broadcasting || face.status == FaceStatus::Paused ||
-                          face.status == FaceStatus::Reserved;
   switch (event) {
     case FaceEvent::Open:
       if (face.status == FaceStatus::Closed) {
@@ -44,7 +57,12 @@ FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event) {
         // Algorithm 2 lines 15-17: pause MSG-Recruitment, (re)start T_i.
         step.handled = true;
         step.next.status = FaceStatus::Paused;
-      } else if (hardened && face.status == FaceStatus::Broadcasting) {
+        // The planted bug: lock as soon as a robot says it sees the beacon.
+        step.try_lock = def.mutation == Mutation::LockOnInRange;
+      } else if (hardened && (face.status == FaceStatus::Broadcasting ||
+                              (face.status == FaceStatus::Reserved && input.from_grantee))) {
+        // The first MSG-InRange reserves the face; a grantee that repeats it
+        // has not heard its grant yet, so the grant goes out again.
         step.handled = true;
         step.next.status = FaceStatus::Reserved;
         step.grant = true;
@@ -58,14 +76,15 @@ FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event) {
       break;
     case FaceEvent::DockingReadyReceived:
       // `paper` locks on any MSG-DockingReady heard on a recruiting face;
-      // `hardened` only hears it from the robot it granted the face to.
-      if ((!hardened && recruiting) || (hardened && face.status == FaceStatus::Reserved)) {
+      // `hardened` only on its grantee's, and only when its own proximity
+      // sensors see a robot in the docking position.
+      if ((!hardened && recruiting(face)) || (hardened && face.status == FaceStatus::Reserved && input.in_position)) {
         step.handled = true;
         step.try_lock = true;
       }
       break;
     case FaceEvent::LockClosed:
-      if (recruiting) {
+      if (recruiting(face)) {
         step.handled = true;
         step.next.status = FaceStatus::Filled;
         step.next.beacon = def.mutation == Mutation::BeaconStaysOn;
@@ -75,13 +94,21 @@ FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event) {
     case FaceEvent::LockFailed:
       // Nothing changes: `paper` has consumed its one MSG-DockingReady, while
       // `hardened` will try again on the next copy.
-      step.handled = recruiting;
+      step.handled = recruiting(face);
       break;
     case FaceEvent::ReleaseReceived:
+      // Every release is acknowledged, so its sender stops repeating it; only
+      // the grantee's release (its grant token matches) reopens the face.
+      if (hardened && face.status != FaceStatus::Closed) {
+        step.handled = true;
+        step.ack_release = true;
+        if (face.status == FaceStatus::Reserved && input.from_grantee) step.next.status = FaceStatus::Broadcasting;
+      }
+      break;
+    case FaceEvent::GrantTimeout:
       if (hardened && face.status == FaceStatus::Reserved) {
         step.handled = true;
         step.next.status = FaceStatus::Broadcasting;
-        step.ack_release = true;
       }
       break;
   }

@@ -15,17 +15,17 @@ std::string_view to_string(ChildPhase p) {
   return "?";
 }
 
-bool has_site(const Newcomer& n) {
-  return n.state == SwarmState::LocateBeacon || n.state == SwarmState::Alignment ||
-         n.state == SwarmState::Docking || (n.state == SwarmState::Recover && n.releasing);
+bool has_site(const FreeRobot& f) {
+  const SwarmState s = f.robot.state;
+  return s == SwarmState::LocateBeacon || s == SwarmState::Alignment || s == SwarmState::Docking || f.spot != Spot::Away ||
+         f.robot.releasing || f.locked;
 }
 
 std::string describe_free_state(const FreeRobot& f) {
   if (!f.present) return "absent";
-  std::string s(to_string(f.robot.state));
-  if (f.robot.granted) s += " (granted)";
+  std::string s = f.dead ? fmt::format("dead ({})", describe(f.robot)) : describe(f.robot);
   if (f.locked) s += " (locked)";
-  if (f.robot.releasing) s += " (releasing)";
+  if (f.robot.state == SwarmState::Recover && f.spot != Spot::Away) s += fmt::format(" at the {}", to_string(f.spot));
   return s;
 }
 

@@ -20,4 +20,13 @@ Field StateCodec::add(std::uint64_t max_value) {
   return f;
 }
 
+FieldGroup StateCodec::add_group(std::uint64_t radix, int count) {
+  std::uint64_t max = 1;
+  for (int i = 0; i < count; ++i) {
+    if (max > (~std::uint64_t{0} >> 1) / radix) throw std::length_error("a field group does not fit in a word");
+    max *= radix;
+  }
+  return FieldGroup{add(max - 1), radix, count};
+}
+
 }  // namespace morphcheck::model

@@ -11,41 +11,65 @@ namespace morphcheck::model {
 /// Builds one successor at a time from a decoded state.
 class SuccessorBuilder {
  public:
-  SuccessorBuilder(const AbstractModel& m, const Decoded& d, SuccessorSink& sink) : m_(m), d_(d), sink_(sink) {}
+  SuccessorBuilder(const AbstractModel& m, const Decoded& d, SuccessorSink& sink)
+      : m_(m), d_(d), sink_(sink), recording_(sink.wants_inputs()) {}
 
   void begin() {
     words_ = d_.words;
     free_ = d_.free_code;
     sync_ = d_.out_of_sync;
     free_touched_ = false;
+    inputs_.clear();
+  }
+  /// Whether core inputs are being recorded (only for traces: the text is costly).
+  bool recording() const { return recording_; }
+  void note_free(std::uint16_t code, const RobotEvent& e, std::string after) {
+    inputs_.push_back(CoreInput{true, code, organisms::kNoNode, e, std::move(after)});
+  }
+  void note_organism(NodeId node, const RobotEvent& e, std::string after) {
+    inputs_.push_back(CoreInput{false, 0, node, e, std::move(after)});
   }
   void set_site(int s, const SiteState& st) { StateCodec::set(words_.data(), m_.site_fields_[s], m_.site_code(st)); }
   void set_free(int slot, const FreeRobot& f) { free_[slot] = m_.free_code(f); free_touched_ = true; }
+  void set_free_code(int slot, std::uint16_t code) { free_[slot] = code; free_touched_ = true; }
   void clear_free(int slot) { free_[slot] = 0; free_touched_ = true; }
-  void add_free(const FreeRobot& f) {
+  void add_free(std::uint16_t code) {
     free_touched_ = true;
     for (int k = 0; k < m_.free_slots(); ++k) {
-      if (free_[k] == 0) { free_[k] = m_.free_code(f); return; }
+      if (free_[k] == 0) { free_[k] = code; return; }
     }
   }
-  void mark_out_of_sync(NodeId node) { sync_ |= 1u << node; }
+  void set_out_of_sync(NodeId node, bool lagging) {
+    if (lagging) sync_ |= 1u << node; else sync_ &= ~(1u << node);
+  }
+  /// The site record being built (for steps that change a site twice).
+  SiteState site(int s) const {
+    return m_.site_book_[StateCodec::get(words_.data(), m_.site_fields_[static_cast<std::size_t>(s)])];
+  }
   void emit(const Label& label) {
     if (free_touched_) {
       // Keep the multiset canonical: codes sorted, largest first.
       const int k = m_.free_slots();
-      for (int i = 1; i < k; ++i) {  // insertion sort: K is at most 8
+      for (int i = 1; i < k; ++i) {  // insertion sort: at most nine slots
         const std::uint16_t v = free_[i];
         int j = i;
         for (; j > 0 && free_[j - 1] < v; --j) free_[j] = free_[j - 1];
         free_[j] = v;
       }
-      for (int i = 0; i < k; ++i) StateCodec::set(words_.data(), m_.free_fields_[i], free_[i]);
+      StateCodec::set_group(words_.data(), m_.free_group_, free_.data());
     }
     if (sync_ != d_.out_of_sync) {
       for (std::size_t i = 0; i < m_.sync_fields_.size(); ++i) {
         StateCodec::set(words_.data(), m_.sync_fields_[i], (sync_ >> i) & 1u);
       }
     }
+    if (recording_) sink_.inputs(inputs_);
+    sink_(words_.data(), label);
+  }
+  /// A step that changes nothing (a lost copy of a retransmitted message).
+  void emit_unchanged(const Label& label) {
+    begin();
+    if (recording_) sink_.inputs(inputs_);
     sink_(words_.data(), label);
   }
 
@@ -54,14 +78,15 @@ class SuccessorBuilder {
   const Decoded& d_;
   SuccessorSink& sink_;
   StateWords words_{};
-  std::array<std::uint16_t, kMaxFreeRobots> free_{};
+  std::array<std::uint16_t, kMaxFreeRobots + 1> free_{};
   std::uint32_t sync_ = 0;
   bool free_touched_ = false;
+  bool recording_ = false;
+  std::vector<CoreInput> inputs_;
 };
 
-/// One state being expanded: its decoded form, which sites are open, and
-/// who is near each face (robots heading for it, and robots close enough to
-/// jostle: aligning or docking). Physical exclusion shows as stalls.
+/// One state being expanded: its decoded form, which sites are open, who
+/// is near each face, and which sites free bodies obstruct.
 struct StepContext {
   StepContext(const AbstractModel& model, const Decoded& decoded, std::uint64_t open_sites, SuccessorSink& sink);
 
@@ -71,15 +96,37 @@ struct StepContext {
   SuccessorBuilder b;
   const ProtocolDef& def;
   const FaultSet& faults;
+  const World& world;
   bool paper;
-  int sites;   // candidate sites
-  int slots;   // free-robot slots (K)
-  std::array<int, kMaxSites> heading{};
-  std::array<int, kMaxSites> close{};
-  std::array<int, kMaxSites> aligning{};
+  int sites;       // candidate sites
+  int slots;       // free-robot slots
+  int count;       // robots in the organism, as it counts them
+  std::uint64_t obstructed = 0;            // sites where a free body covers the beacon or blocks the way
+  std::uint64_t latched = 0;               // sites whose lock holds a robot that has not noticed yet
+  bool anyone_dead = false;                // death strikes at most once a run
+  std::array<int, kMaxSites> heading{};    // live robots heading for the face (LocateBeacon, Alignment, Docking)
+  std::array<int, kMaxSites> close{};      // live robots close enough to jostle (Alignment, Docking)
+  std::array<int, kMaxSites> aligning{};   // live robots in Alignment
+  std::array<bool, kMaxSites> grantee{};   // hardened: a live granted robot aligns or docks there
+  std::array<int, kMaxSites> pose_slot{};  // the slot of the body in docking pose at the site, or -1
 
   bool is_open(int s) const { return ((open >> s) & 1u) != 0; }
+  bool is_obstructed(int s) const { return ((obstructed >> s) & 1u) != 0; }
   bool may_stall(int s) const { return faults.stall || (m.instance().jostling && close[s] >= 2); }
+  /// The recruiting neighbour faces a crosstalk copy of a message to s can reach.
+  SideList crosstalk_faces(int s) const;
+  /// The core's step of site s's recruiter for one event on that face.
+  OrganismStep face_event(int s, FaceEvent ev, FaceInput in = {}) const;
+  /// Records that event for a trace (no-op while searching).
+  void note_face(int s, FaceEvent ev, FaceInput in, const OrganismStep& step);
+  /// AbstractModel::in_organism, from what the context already knows.
+  bool in_organism(NodeId node) const {
+    if (node == organisms::Tree::root()) return true;
+    const int s = m.site_of_node(node);
+    return s >= 0 && m.node_present(d, node) && !((latched >> s) & 1u);
+  }
+  /// The organism robot at `node` as the core sees it in this state.
+  OrganismRobot robot(NodeId node) const { return m.organism_robot(d, node, count); }
 };
 
 }  // namespace morphcheck::model

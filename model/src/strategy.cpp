@@ -2,30 +2,53 @@
 
 #include <algorithm>
 
-#include "morphcheck/organisms/sequence.hpp"
 
 namespace morphcheck::model {
 
-std::vector<Side> faces_to_open(std::string_view sequence) {
-  std::vector<Side> out;
-  const organisms::Branches b = organisms::branches(sequence);
-  for (Side side : organisms::kAllSides) {
-    if (b[static_cast<int>(side)]) out.push_back(side);
+namespace {
+
+/// The branch of `sequence` that starts with `side`'s symbol, as a view.
+std::array<std::string_view, organisms::kSideCount> branch_views(std::string_view sequence) {
+  std::array<std::string_view, organisms::kSideCount> out{};
+  int depth = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i < sequence.size(); ++i) {
+    if (sequence[i] == '0') {
+      if (--depth == 0) {
+        for (Side side : organisms::kAllSides) {
+          if (organisms::side_symbol(side) == sequence[start]) out[static_cast<int>(side)] = sequence.substr(start, i - start + 1);
+        }
+      }
+    } else if (depth++ == 0) {
+      start = i;
+    }
   }
   return out;
 }
 
-std::string handover(const ProtocolDef& def, std::string_view sequence, Side side) {
-  const organisms::Branches b = organisms::branches(sequence);
+}  // namespace
+
+SideList faces_to_open(std::string_view sequence) {
+  SideList out;
+  const auto b = branch_views(sequence);
+  for (Side side : organisms::kAllSides) {
+    if (!b[static_cast<int>(side)].empty()) out.push_back(side);
+  }
+  return out;
+}
+
+std::string_view handover(const ProtocolDef& def, std::string_view sequence, Side side) {
+  const auto b = branch_views(sequence);
   int pick = static_cast<int>(side);
   if (def.mutation == Mutation::WrongBranch) {
     // The planted bug: hand over the next sibling branch that exists.
     for (int k = 1; k < organisms::kSideCount; ++k) {
       const int other = (pick + k) % organisms::kSideCount;
-      if (b[other]) { pick = other; break; }
+      if (!b[other].empty()) { pick = other; break; }
     }
   }
-  return b[pick] ? organisms::handover_sequence(*b[pick]) : std::string{};
+  const std::string_view branch = b[pick];
+  return branch.size() < 2 ? std::string_view{} : branch.substr(1, branch.size() - 2);
 }
 
 SingleEntryPlan SingleEntryPlan::of(const organisms::Tree& tree) {

@@ -71,6 +71,7 @@ bool Evaluator::double_docking(const Decoded& d, std::string* why) const {
 }
 
 bool Evaluator::overlap(const Decoded& d, std::string* why) const {
+  if (bodies_overlap(d, why)) return true;
   if (!cells_can_clash_) return false;
   const organisms::Tree& t = m_.instance().target;
   std::uint32_t present = 0;
@@ -83,14 +84,41 @@ bool Evaluator::overlap(const Decoded& d, std::string* why) const {
   return false;
 }
 
+bool Evaluator::bodies_overlap(const Decoded& d, std::string* why) const {
+  // Free robots have cells only in the exclusive world.
+  const model::World& w = m_.world();
+  if (!w.has_bodies()) return false;
+  const organisms::Tree& t = m_.instance().target;
+  const int k = m_.free_slots();
+  for (int i = 0; i < k; ++i) {
+    const FreeRobot& f = m_.free_robot(d.free_code[i]);
+    // A latched robot is the organism robot of its cell, not yet aware of it.
+    const auto cell = f.present && !f.locked ? w.cell(f.site, f.spot) : std::nullopt;
+    if (!cell) continue;
+    if (m_.instance().grid.socket && *cell == organisms::kSocketCell) {
+      return say(why, [&] { return std::string("a free robot stands on the power socket's cell"); });
+    }
+    for (NodeId c = 0; c < t.size(); ++c) {
+      if (m_.node_present(d, c) && m_.layout().placement(c).cell == *cell) {
+        return say(why, [&] { return fmt::format("a free robot stands in robot {}'s cell", t.display_name(c)); });
+      }
+    }
+    for (int j = i + 1; j < k; ++j) {
+      const FreeRobot& g = m_.free_robot(d.free_code[j]);
+      if (!g.present || g.locked || !w.same_cell(f.site, f.spot, g.site, g.spot)) continue;
+      // Robots of one site's crowd share its approach cell; nothing else shares.
+      if (f.site == g.site && f.spot == model::Spot::Approach && g.spot == model::Spot::Approach) continue;
+      return say(why, [&] { return fmt::format("two free robots share cell ({}, {})", cell->x, cell->y); });
+    }
+  }
+  return false;
+}
+
 bool Evaluator::shape_error(const Decoded& d, std::string* why) const {
   const organisms::Tree& t = m_.instance().target;
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
     const auto& st = m_.site(d, static_cast<int>(s));
-    if (st.face.status != FaceStatus::Filled) continue;
-    if (st.child == ChildPhase::Phantom) {
-      return say(why, [&] { return fmt::format("the lock on {} closed on no robot, yet the organism counts one there", model::site_name(m_, static_cast<int>(s))); });
-    }
+    if (st.face.status != FaceStatus::Filled || st.child == ChildPhase::Phantom) continue;
     if (m_.sites()[s].child == organisms::kNoNode) {
       return say(why, [&] { return fmt::format("a robot docked at {}, which the target shape does not have", model::site_name(m_, static_cast<int>(s))); });
     }
@@ -140,8 +168,10 @@ PropertyMask Evaluator::state_violations(const Decoded& d, std::uint64_t open, P
 }
 
 PropertyMask Evaluator::step_violations(const Decoded&, std::uint64_t open, const model::Label& step) const {
-  if (step.kind == model::StepKind::Align && !((open >> step.site) & 1u)) return bit(PropertyId::NoOverlap);
-  return 0;
+  PropertyMask mask = 0;
+  if (step.kind == model::StepKind::Align && !((open >> step.site) & 1u)) mask |= bit(PropertyId::NoOverlap);
+  if (step.phantom && step.lock_closed) mask |= bit(PropertyId::LockOnSender);
+  return mask;
 }
 
 std::string Evaluator::explain(PropertyId p, const Decoded& d, std::uint64_t open, const model::Label* step) const {
@@ -154,6 +184,10 @@ std::string Evaluator::explain(PropertyId p, const Decoded& d, std::uint64_t ope
       }
       overlap(d, &why);
       return why;
+    case PropertyId::LockOnSender:
+      return step ? fmt::format("the lock on {} closed with no robot in its docking position: the organism counts a robot "
+                                "that is not there", model::site_name(m_, step->site))
+                  : std::string("a lock closed on no robot");
     case PropertyId::ShapeCorrect: shape_error(d, &why); return why;
     case PropertyId::BeaconDiscipline: beacon_error(d, open, &why); return why;
     case PropertyId::NoDeadlock: return "no transition is enabled and the shape is not finished";

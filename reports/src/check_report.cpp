@@ -32,6 +32,7 @@ json configuration(const checker::ProtocolSystem& system, const checker::CheckRe
           {"faults", model::to_string(inst.faults)},
           {"socket", inst.grid.socket},
           {"jostling", inst.jostling},
+          {"world", model::to_string(inst.world)},
           {"properties", props},
           {"threads", ctx.threads}};
 }
@@ -49,9 +50,10 @@ int exit_code_for(const checker::CheckResult& result) {
 
 std::string check_to_text(const checker::ProtocolSystem& system, const checker::CheckResult& r, const CheckContext& ctx) {
   const model::Instance& inst = system.model().instance();
-  std::string out = fmt::format("{} ({} robots), {} entry, variant {}, K = {}, faults {}{}\n", ctx.shape,
+  std::string out = fmt::format("{} ({} robots), {} entry, variant {}, world {}, K = {}, faults {}{}\n", ctx.shape,
                                 inst.target.size(), model::to_string(inst.protocol.strategy),
-                                model::to_string(inst.protocol.variant), inst.free_robots, model::to_string(inst.faults),
+                                model::to_string(inst.protocol.variant), model::to_string(inst.world), inst.free_robots,
+                                model::to_string(inst.faults),
                                 inst.protocol.mutation == model::Mutation::None
                                     ? "" : fmt::format(", mutant {}", model::to_string(inst.protocol.mutation)));
   for (const auto& o : r.outcomes) {

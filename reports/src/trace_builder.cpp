@@ -71,6 +71,34 @@ class FreeRoster {
   int issued_ = 0;
 };
 
+/// Re-expands one state and keeps the core inputs of the successor the
+/// counterexample took: the same code path as the search, recording on.
+class InputCatcher final : public model::SuccessorSink {
+ public:
+  InputCatcher(std::uint64_t label, const std::vector<std::uint64_t>& next) : label_(label), next_(next) {}
+  bool wants_inputs() const override { return true; }
+  void inputs(const std::vector<model::CoreInput>& in) override { pending_ = in; }
+  void operator()(const std::uint64_t* words, model::Label label) override {
+    if (found_ || label.pack() != label_ || !std::equal(next_.begin(), next_.end(), words)) return;
+    found_ = true;
+    inputs_ = pending_;
+  }
+  bool found() const { return found_; }
+  const std::vector<model::CoreInput>& inputs() const { return inputs_; }
+
+ private:
+  std::uint64_t label_;
+  const std::vector<std::uint64_t>& next_;
+  std::vector<model::CoreInput> pending_;
+  std::vector<model::CoreInput> inputs_;
+  bool found_ = false;
+};
+
+TraceInput trace_input(const model::CoreInput& in, std::string robot) {
+  const model::EventWords w = model::words_of(in.event);
+  return TraceInput{std::move(robot), w.name, w.face, w.in_position, w.count, w.sequence, in.after};
+}
+
 }  // namespace
 
 Trace build_trace(const checker::ProtocolSystem& system, const checker::Counterexample& cx,
@@ -89,6 +117,7 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
   c.faults = model::to_string(m.instance().faults);
   c.socket = m.instance().grid.socket;
   c.jostling = m.instance().jostling;
+  c.world = std::string(model::to_string(m.instance().world));
   c.property = std::string(properties::info(property).name);
 
   model::Decoded d;
@@ -97,7 +126,6 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
   m.decode(cx.states.front().data(), d);
   trace.initial_cells = organism_cells(m, d);
   FreeRoster roster(d, m.free_slots());
-  std::vector<std::string> node_owner(tree.size());  // which free robot became this node
   for (std::size_t i = 0; i < cx.labels.size(); ++i) {
     const model::Label label = model::Label::unpack(cx.labels[i]);
     m.decode(cx.states[i + 1].data(), next);
@@ -110,10 +138,19 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
       actor = roster.name(slot);
     }
     const model::StepNote note = model::describe_step(m, d, label, actor);
+    // What each robot's controller was fed, named as the trace names robots.
+    InputCatcher catcher(cx.labels[i], cx.states[i + 1]);
+    m.successors(d, m.open_sites(d, cache), catcher);
+    for (const model::CoreInput& in : catcher.inputs()) {
+      std::string who = in.free_robot ? (in.free_code == label.actor && model::taken_by_free_robot(label.kind)
+                                             ? actor : roster.name(roster.pick(in.free_code)))
+                                      : tree.display_name(in.node);
+      step.inputs.push_back(trace_input(in, std::move(who)));
+    }
     if (note.by_free_robot) {
       if (note.free_code_after == 0) {
         roster.remove(slot);
-        if (note.node != organisms::kNoNode) node_owner[note.node] = actor;
+        if (note.node != organisms::kNoNode) step.becomes = tree.display_name(note.node);
         step.event = fmt::format("{} (was {})", note.event, actor);
       } else {
         roster.set(slot, note.free_code_after);

@@ -41,7 +41,7 @@ TEST(CheckCli, LimitExitsThreeAndNeverSaysHolds) {
 TEST(CheckCli, BadInputExitsTwoWithTheReason) {
   auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss,gremlins"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown fault 'gremlins': expected none, ir-loss, ir-loss:KIND, bus-loss, stall or dock-fail"),
+  EXPECT_NE(r.err.find("unknown fault 'gremlins': expected none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk or death"),
             std::string::npos) << r.err;
   r = run_morphcheck({"check", "B0", "--property", "no-teleport"});
   EXPECT_EQ(r.exit_code, 2);
@@ -65,7 +65,8 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(doc["version"], 1);
   EXPECT_EQ(doc["configuration"]["faults"], "ir-loss:docking-ready");
   EXPECT_EQ(doc["configuration"]["free_robots"], 1);
-  ASSERT_EQ(doc["verdicts"].size(), 5u);
+  ASSERT_EQ(doc["verdicts"].size(), 6u);
+  EXPECT_EQ(doc["configuration"]["world"], "exclusive");
   for (const json& v : doc["verdicts"]) {
     EXPECT_TRUE(v.contains("property") && v.contains("verdict") && v.contains("trace_length"));
     if (v["property"] == "no-deadlock") {
@@ -89,7 +90,7 @@ TEST(CheckCli, TraceFileIsWrittenAndPrinted) {
   std::ifstream in(file);
   const json doc = json::parse(in);
   EXPECT_EQ(doc["format"], "morphcheck-trace");
-  EXPECT_EQ(doc["version"], 1);
+  EXPECT_EQ(doc["version"], 2);  // 2: configuration.world, steps[].inputs
   EXPECT_EQ(doc["configuration"]["property"], "no-deadlock");
   EXPECT_EQ(doc["steps"].size(), 6u);
   const auto t = run_morphcheck({"trace", file.string()});
@@ -104,7 +105,7 @@ TEST(CheckCli, TraceRejectsAFileOfAnotherVersion) {
   std::ofstream(file) << R"({"format": "morphcheck-trace", "version": 99, "steps": []})";
   const auto t = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(t.exit_code, 2);
-  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 1"), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 2"), std::string::npos) << t.err;
   std::ofstream(file) << "{\n  \"format\": \"morphcheck-trace\",\n  \"version\": 1,,\n}";
   const auto bad = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(bad.exit_code, 2);

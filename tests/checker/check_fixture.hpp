@@ -24,6 +24,8 @@ struct RunSpec {
   std::uint64_t max_states = 0;
   checker::PropertyMask properties = properties::kAllSafety;
   bool jostling = true;
+  model::WorldKind world = model::WorldKind::Exclusive;
+  bool stalled_keep_cell = true;
 };
 
 struct CheckRun {
@@ -47,8 +49,10 @@ inline CheckRun run_check(const RunSpec& spec) {
   inst.target = organisms::resolve_shape(spec.shape).tree;
   inst.protocol = {spec.strategy, spec.variant, spec.mutation};
   inst.free_robots = spec.free_robots;
-  inst.faults = model::parse_faults(spec.faults);
+  inst.faults = model::faults_for(inst.protocol, model::parse_faults(spec.faults));
   inst.jostling = spec.jostling;
+  inst.world = spec.world;
+  inst.stalled_keep_cell = spec.stalled_keep_cell;
   CheckRun run;
   run.model = std::make_unique<model::AbstractModel>(std::move(inst));
   run.system = std::make_unique<checker::ProtocolSystem>(*run.model);
@@ -62,5 +66,9 @@ inline CheckRun run_check(const RunSpec& spec) {
 
 inline constexpr model::Strategy kSingle = model::Strategy::SingleEntry;
 inline constexpr model::Strategy kMultiple = model::Strategy::MultipleEntries;
+inline constexpr model::WorldKind kExclusive = model::WorldKind::Exclusive;
+/// The world without bodies: the first checker's semantics, whose golden
+/// counts and findings it reproduces exactly.
+inline constexpr model::WorldKind kPermissive = model::WorldKind::Permissive;
 
 }  // namespace morphcheck::testing

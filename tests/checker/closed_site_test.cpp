@@ -54,8 +54,9 @@ TEST(ClosedSite, ParallelDockingWallsInARobotThatIsAligning) {
   // One free robot cannot align at one face while another docks elsewhere.
   EXPECT_EQ(run_check({.shape = sequence, .strategy = kMultiple}).verdict(PropertyId::NoOverlap), Verdict::Holds);
 
+  // In the permissive world, which has no bodies to block the way.
   const CheckRun run = run_check({.shape = sequence, .strategy = kMultiple, .free_robots = 2,
-                                  .properties = properties::bit(PropertyId::NoOverlap)});
+                                  .properties = properties::bit(PropertyId::NoOverlap), .world = kPermissive});
   const auto& o = run.outcome(PropertyId::NoOverlap);
   ASSERT_EQ(o.verdict, Verdict::Violated);
   ASSERT_TRUE(o.trace);

@@ -64,7 +64,8 @@ TEST(FaultFree, GoldenStateCounts) {
       {"organism2", kSingle, 2, 19253, 63867, 91},
   };
   for (const Golden& g : cases) {
-    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k});
+    // The permissive world: the first checker's counts, unchanged.
+    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k, .world = kPermissive});
     SCOPED_TRACE(std::string(g.shape) + " " + std::string(model::to_string(g.strategy)) + " K=" + std::to_string(g.k));
     EXPECT_TRUE(run.result.exhausted);
     EXPECT_EQ(run.result.stats.states, g.states);
@@ -81,9 +82,11 @@ TEST(FaultFree, BenchmarkInstancesPackIntoOneWord) {
     inst.protocol.strategy = s;
     inst.free_robots = 3;
     inst.faults = model::parse_faults("ir-loss");
+    // Bodies on the grid give free robots more codes (79 for organism 2);
+    // the free robots' codes are one mixed-radix number, so it still fits.
     const model::AbstractModel m(inst);
     EXPECT_EQ(m.words(), 1);
-    EXPECT_EQ(m.bits_used(), 62);
+    EXPECT_EQ(m.bits_used(), 63);
   }
 }
 

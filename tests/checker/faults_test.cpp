@@ -60,8 +60,8 @@ TEST(Faults, FailedLockDeadlocksThePaperVariant) {
 }
 
 TEST(Faults, StallAfterDockingReadyLocksAnEmptyFace) {
-  const CheckRun run = run_check({.shape = "B0", .faults = "stall"});
-  const auto& o = run.outcome(PropertyId::ShapeCorrect);
+  const CheckRun run = run_check({.shape = "B0", .faults = "stall", .world = kPermissive});
+  const auto& o = run.outcome(PropertyId::LockOnSender);
   ASSERT_EQ(o.verdict, Verdict::Violated);
   const model::Label last = model::Label::unpack(o.trace->labels.back());
   EXPECT_EQ(last.kind, model::StepKind::ReceiveDockingReady);

@@ -1,8 +1,10 @@
 #pragma once
 // The abstract model of model.md §3: organism faces, free robots as a
-// multiset (counter abstraction), IR messages in flight and the grid, with
-// every nondeterministic choice a transition. The rules themselves come from
-// the protocol core (newcomer.hpp, recruiter.hpp, strategy.hpp).
+// multiset (counter abstraction), IR messages in flight and the world, with
+// every nondeterministic choice a transition. It holds no protocol rule of
+// its own: each robot's local state is decoded from the global state, the
+// protocol core (newcomer.hpp, organism_robot.hpp) takes the event the
+// world offers, and its result is encoded back (local_states.cpp).
 
 #include <cstdint>
 #include <memory>
@@ -13,6 +15,8 @@
 
 #include "morphcheck/model/instance.hpp"
 #include "morphcheck/model/label.hpp"
+#include "morphcheck/model/organism_robot.hpp"
+#include "morphcheck/model/robot.hpp"
 #include "morphcheck/model/site_state.hpp"
 #include "morphcheck/model/state_codec.hpp"
 #include "morphcheck/model/strategy.hpp"
@@ -40,8 +44,19 @@ struct Site {
 struct Decoded {
   StateWords words{};
   std::array<std::uint8_t, kMaxSites> site_code{};
-  std::array<std::uint16_t, kMaxFreeRobots> free_code{};  // sorted, largest first; 0 = empty slot
+  std::array<std::uint16_t, kMaxFreeRobots + 1> free_code{};  // sorted, largest first; 0 = empty slot
   std::uint32_t out_of_sync = 0;  // single entry, bus-loss: robots that missed a MSG-NewRobotAttached
+};
+
+/// One event the protocol core handled within a step, for one robot, and
+/// the robot's local state after it: what a robot facade must be fed to
+/// replay the step (robot.hpp). Recorded only when a sink asks for it.
+struct CoreInput {
+  bool free_robot = false;         // a free robot (by its code before the step) or an organism robot (by node)
+  std::uint16_t free_code = 0;
+  NodeId node = organisms::kNoNode;
+  RobotEvent event;
+  std::string after;               // the robot's local state after the event, in the core's words
 };
 
 /// Receives the successors of a state.
@@ -49,6 +64,10 @@ class SuccessorSink {
  public:
   virtual ~SuccessorSink() = default;
   virtual void operator()(const std::uint64_t* words, Label label) = 0;
+  /// True if the sink wants each successor's core inputs (traces); then
+  /// `inputs` is called just before each operator().
+  virtual bool wants_inputs() const { return false; }
+  virtual void inputs(const std::vector<CoreInput>&) {}
 };
 
 /// Per-thread memo of the geometric open-site rule, keyed by occupied nodes:
@@ -69,6 +88,7 @@ class AbstractModel {
   const Instance& instance() const { return instance_; }
   const ProtocolDef& protocol() const { return instance_.protocol; }
   const organisms::Layout& layout() const { return layout_; }
+  const World& world() const { return world_; }
   const std::vector<Site>& sites() const { return sites_; }
   /// The site where target node `node` docks, or -1 if no robot ever opens it.
   int site_of_node(NodeId node) const { return node_site_[node]; }
@@ -85,7 +105,18 @@ class AbstractModel {
 
   const SiteState& site(const Decoded& d, int s) const { return site_book_[d.site_code[s]]; }
   const FreeRobot& free_robot(std::uint16_t code) const { return free_book_[code]; }
-  int free_slots() const { return instance_.free_robots; }
+  /// Slots for free robots: K, and one more for a dead body when `death` is on.
+  int free_slots() const { return instance_.free_robots + (instance_.faults.death ? 1 : 0); }
+  /// The site robot `node` opens on `side`, or -1 if it never does.
+  int face_site(NodeId node, Side side) const { return node_face_site_[node][static_cast<int>(side)]; }
+  /// The organism robot at `node` as its controller knows itself (its
+  /// faces, its data), decoded from d: what the protocol core is handed.
+  OrganismRobot organism_robot(const Decoded& d, NodeId node, int organism_count) const;
+  /// The record of free robot f after the core's step `next` for `event`
+  /// at `site`: where the world puts its body (the one rule for spots).
+  FreeRobot free_robot_after(const FreeRobot& f, const Newcomer& next, NewcomerEvent event, int site) const;
+  /// Robot `node` is in organism mode: the seed, or a robot that has sensed its lock.
+  bool in_organism(const Decoded& d, NodeId node) const;
   /// Codebook lookups (throw std::logic_error for a record outside the book).
   std::uint16_t free_code(const FreeRobot& f) const;
   std::uint8_t site_code(const SiteState& s) const;
@@ -114,9 +145,20 @@ class AbstractModel {
   // The step generators, one file each (model/src/).
   void free_robot_steps(StepContext& c) const;
   void face_steps(StepContext& c) const;
+  /// The lock a face event started at site s: on whom it closes, whom it
+  /// pushes, what the organism is told; `base` is the site record with the
+  /// message that triggered it consumed.
+  void lock_steps(StepContext& c, int s, const SiteState& base, FaceEvent ev, FaceInput in, const Label& label) const;
+  /// MSG-NewRobotAttached from `origin`, passed on as the core asks; the
+  /// link into `cut` (if not kNoNode) loses its copy. Stores every robot's
+  /// new count.
+  void flood_new_robot(StepContext& c, NodeId origin, const OrganismStep& origin_step, NodeId cut) const;
   void recruitment_starts(StepContext& c) const;
+  /// Writes an organism robot's new local state back into the state being built.
+  void store_organism_robot(StepContext& c, NodeId node, const OrganismRobot& before, const OrganismRobot& after) const;
   void build_sites();
   void build_codebooks();
+  bool valid_free_record(const FreeRobot& f) const;
 
   Instance instance_;
   organisms::Layout layout_;
@@ -125,7 +167,10 @@ class AbstractModel {
   std::vector<int> node_site_;
   std::vector<std::string> node_sequence_;
   std::vector<NodeId> node_identity_;
-  std::vector<std::vector<int>> faces_of_node_;   // multiple entries: sites a node opens when informed
+  std::vector<int> node_handover_count_;          // single entry: the count a node's recruiter hands it
+  std::vector<std::array<int, organisms::kSideCount>> node_face_site_;  // node, side -> candidate site or -1
+  std::vector<SideList> node_branches_;            // multiple entries: the faces a node's sequence has branches for
+  World world_;
 
   std::vector<SiteState> site_book_;               // code -> site state
   std::vector<std::uint8_t> site_index_;           // packed site state -> code; 0xff: not in the book
@@ -137,9 +182,10 @@ class AbstractModel {
 
   StateCodec codec_;
   std::vector<Field> site_fields_;
-  std::vector<Field> free_fields_;
+  FieldGroup free_group_;                          // the free robots' codes, one mixed-radix number
   std::vector<Field> sync_fields_;                 // single entry, bus-loss only
   std::uint16_t flocking_code_ = 0;
+  std::uint16_t dead_away_code_ = 0;               // a dead body pushed out of the way (death fault)
 };
 
 }  // namespace morphcheck::model

@@ -4,23 +4,33 @@
 
 #include <cstdint>
 
+#include "morphcheck/model/messages.hpp"
+
 namespace morphcheck::model {
 
 enum class StepKind : std::uint8_t {
   // free robots
-  HearRecruitment, LeaveLocate, SeeBeacon, LoseBeacon, HearExpelling, Align, SenseLock, Stall, Recover,
+  HearRecruitment, LeaveLocate, SeeBeacon, LoseBeacon, HearExpelling, Align, SenseLock, Stall, Recover, Die,
   // recruiter faces and organism robots
-  StartRecruitment, ReceiveInRange, TimerExpires, ReceiveDockingReady, ReceiveRelease, Grant, ReceiveInfo,
+  StartRecruitment, ReceiveInRange, TimerExpires, ReceiveDockingReady, ReceiveRelease, Grant, ReceiveInfo, GrantTimeout,
+  // a message copy lost or ignored: the step changes no state (faults of retransmitted messages)
+  CopyLost,
 };
 
 struct Label {
   StepKind kind{};
   std::uint8_t site = 0;        // the face concerned
   std::uint16_t actor = 0;      // the free robot's code before the step, or the organism node
-  bool delivered = true;        // the message this step sent was delivered (not lost)
+  bool delivered = true;        // the message this step sent (or received) was delivered, not lost
   bool lock_closed = true;      // ReceiveDockingReady: the lock closed
-  bool phantom = false;         // ReceiveDockingReady: it closed on no robot
+  bool phantom = false;         // ReceiveDockingReady: it closed on no robot in docking pose
+  bool stale = false;           // the robot left a copy of its repeated message in flight
+  bool crosstalk = false;       // the message was also heard on a neighbouring face (`crosstalk_site`)
+  bool in_position = true;      // ReceiveDockingReady: a robot held the docking position
   std::uint8_t lost_link = 0;   // single entry, bus-loss: 1 + the node cut off from MSG-NewRobotAttached
+  std::uint8_t crosstalk_site = 0;
+  std::uint8_t pushed = 0;      // ReceiveDockingReady: free bodies pushed out of the docking cell
+  Message message = Message::None;  // CopyLost: the message kind
 
   std::uint64_t pack() const;
   static Label unpack(std::uint64_t bits);

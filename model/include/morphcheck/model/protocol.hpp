@@ -15,7 +15,7 @@ enum class Strategy { SingleEntry, MultipleEntries };
 
 /// `paper`: as the paper writes it, gaps included. `hardened`: one-shot IR
 /// messages retransmitted until acknowledged, the recruiter grants its face
-/// to one robot, stalled robots release their grant (docs/protocol.md).
+/// to one robot, stalled robots release their grant (docs/protocol-variants.md).
 enum class Variant { Paper, Hardened };
 
 /// Bugs planted on purpose, so tests can show the checker catches them.
@@ -25,6 +25,7 @@ enum class Mutation {
   WrongBranch,       // multiple entries: a child is handed its sibling's branch
   IdOffByOne,        // single entry: a newcomer takes sortedNodeList[count], not [count - 1]
   MissingTurnGuard,  // single entry: a robot opens every face it is listed for, ignoring the count
+  LockOnInRange,     // paper: the recruiter locks on MSG-InRange, before the robot is in the docking position
 };
 
 struct ProtocolDef {

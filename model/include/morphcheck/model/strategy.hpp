@@ -18,13 +18,31 @@ namespace morphcheck::model {
 using organisms::NodeId;
 using organisms::Side;
 
+/// At most one face per side, without a heap allocation: the checker asks
+/// for every robot in every state.
+struct SideList {
+  std::array<Side, organisms::kSideCount> side{};
+  std::uint8_t count = 0;
+  void push_back(Side s) { side[count++] = s; }
+  const Side* begin() const { return side.data(); }
+  const Side* end() const { return side.data() + count; }
+  bool empty() const { return count == 0; }
+  std::size_t size() const { return count; }
+  bool contains(Side s) const { return std::find(begin(), end(), s) != end(); }
+  friend bool operator==(const SideList& a, const SideList& b) {
+    return std::equal(a.begin(), a.end(), b.begin(), b.end());
+  }
+};
+
 // --- multiple entries -------------------------------------------------------
 
-/// The faces a robot holding `sequence` opens: one per branch.
-std::vector<Side> faces_to_open(std::string_view sequence);
+/// The faces a robot holding `sequence` opens: one per branch (Algorithm 4,
+/// lines 2-7).
+SideList faces_to_open(std::string_view sequence);
 /// The sequence handed to the child docked on `side`: its branch with the
-/// first and last symbol removed.
-std::string handover(const ProtocolDef& def, std::string_view sequence, Side side);
+/// first and last symbol removed. A view into `sequence` (empty if there is
+/// no such branch), so handing over allocates nothing.
+std::string_view handover(const ProtocolDef& def, std::string_view sequence, Side side);
 
 // --- single entry -----------------------------------------------------------
 
@@ -40,20 +58,6 @@ struct SingleEntryPlan {
 struct OrganismInfo {
   int organism_index = 0;
   int count = 0;        // robots in the organism, the child included
-};
-
-/// At most one face per side, without a heap allocation: the checker asks
-/// for every robot in every state.
-struct SideList {
-  std::array<Side, organisms::kSideCount> side{};
-  std::uint8_t count = 0;
-  void push_back(Side s) { side[count++] = s; }
-  const Side* begin() const { return side.data(); }
-  const Side* end() const { return side.data() + count; }
-  bool empty() const { return count == 0; }
-  friend bool operator==(const SideList& a, const SideList& b) {
-    return std::equal(a.begin(), a.end(), b.begin(), b.end());
-  }
 };
 
 /// The faces robot `id` must open when it counts `count` robots in the

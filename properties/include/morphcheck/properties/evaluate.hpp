@@ -18,7 +18,8 @@ class Evaluator {
   /// Bit p set when state d violates property p; `open` is the model's
   /// open-site mask for d. Properties outside `only` are not evaluated.
   PropertyMask state_violations(const model::Decoded& d, std::uint64_t open, PropertyMask only = kAllSafety) const;
-  /// Bit p set when taking `step` in d violates p (robots only enter open sites).
+  /// Bit p set when taking `step` in d violates p (robots only enter open
+  /// sites; a lock closes only on a robot in docking pose).
   PropertyMask step_violations(const model::Decoded& d, std::uint64_t open, const model::Label& step) const;
   /// Why d (or the step) violates p, in one sentence for a trace.
   std::string explain(PropertyId p, const model::Decoded& d, std::uint64_t open, const model::Label* step) const;
@@ -26,6 +27,7 @@ class Evaluator {
  private:
   bool double_docking(const model::Decoded& d, std::string* why) const;
   bool overlap(const model::Decoded& d, std::string* why) const;
+  bool bodies_overlap(const model::Decoded& d, std::string* why) const;
   bool shape_error(const model::Decoded& d, std::string* why) const;
   bool beacon_error(const model::Decoded& d, std::uint64_t open, std::string* why) const;
 

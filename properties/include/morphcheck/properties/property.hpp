@@ -7,8 +7,8 @@
 
 namespace morphcheck::properties {
 
-enum class PropertyId : std::uint8_t { NoDoubleDocking, NoOverlap, ShapeCorrect, BeaconDiscipline, NoDeadlock };
-inline constexpr int kPropertyCount = 5;
+enum class PropertyId : std::uint8_t { NoDoubleDocking, NoOverlap, LockOnSender, ShapeCorrect, BeaconDiscipline, NoDeadlock };
+inline constexpr int kPropertyCount = 6;
 
 using PropertyMask = std::uint32_t;
 inline constexpr PropertyMask bit(PropertyId p) { return PropertyMask{1} << static_cast<int>(p); }

@@ -10,7 +10,7 @@
 namespace morphcheck::reports {
 
 inline constexpr const char* kTraceFormat = "morphcheck-trace";
-inline constexpr int kTraceVersion = 1;
+inline constexpr int kTraceVersion = 2;  // 2: configuration.world, steps[].inputs
 
 struct TraceMessage {
   std::string kind;       // e.g. "MSG-InRange"
@@ -26,6 +26,18 @@ struct TraceCell {
   std::string heading;    // "N", "E", "S" or "W": where the front face points
 };
 
+/// One event the protocol core handled in a step, for one robot: what a
+/// robot facade must be fed to replay the trace (model/robot.hpp).
+struct TraceInput {
+  std::string robot;                   // as TraceStep::robot names robots
+  std::string event;                   // the core's event name, e.g. "heard-in-range"
+  std::string face;                    // "back", "left", "right", or "" when no face is concerned
+  bool in_position = true;             // heard-docking-ready: a robot holds the docking position
+  std::optional<int> count;            // organism-info, single entry: the robot count handed over
+  std::optional<std::string> sequence; // organism-info, multiple entries: the sequence handed over
+  std::string after;                   // the robot's local state after the event, as the core describes it
+};
+
 struct TraceStep {
   int index = 0;
   std::string robot;      // organism robots by node name, free robots as f1, f2, ...
@@ -34,6 +46,8 @@ struct TraceStep {
   std::string event;
   std::vector<TraceMessage> messages;
   std::optional<std::vector<TraceCell>> cells;  // the organism after the step, when it changed
+  std::vector<TraceInput> inputs;    // version 2: the core events of this step, in the order handled
+  std::string becomes;               // a free robot that docked in this step: the node it became
 };
 
 struct TraceConfig {
@@ -47,6 +61,7 @@ struct TraceConfig {
   std::string faults;
   bool socket = true;
   bool jostling = true;
+  std::string world = "exclusive";   // version 2; a version-1 trace was written in today's "permissive" world
   std::string property;
 };
 
