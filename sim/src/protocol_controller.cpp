@@ -20,6 +20,10 @@ constexpr int kBeaconLostSteps = 20;            // Alignment: 2 s without any be
 constexpr double kInPositionM = 0.03;           // a face's proximity sensors both see a robot within 3 cm
 constexpr std::uint64_t kGrantTimeoutSteps = 300;  // hardened T_g: 30 s without a word from the grantee
 constexpr std::uint64_t kSocketForgetSteps = 60;   // the socket's signal not heard for 6 s
+// A newcomer pressed flush in Docking whose lock has not started closing in
+// five docking times (10 s) is stuck: its stall detector fires (table 2, #11)
+// even though its wheels are still, because the docking skill holds them.
+constexpr int kDockingStuckFactor = 5;
 
 constexpr Face face_of(Side s) {
   switch (s) {
@@ -77,6 +81,8 @@ void ProtocolController::reset(const Shared* shared) {
   seeking_ = Seeking::no;
   latch_seen_.fill(LatchState::open);
   paused_.fill(false);
+  lock_requested_.fill(false);
+  docking_steps_ = 0;
   grantee_.fill(kNoBody);
   pending_.clear();
   beacon_missing_steps_ = 0;
@@ -221,6 +227,15 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
         act_on(feed(RobotEvent::of(NewcomerEvent::Aligned)), in, out);
       }
       break;
+    case SwarmState::Docking:
+      if (front.latch == LatchState::open && ++docking_steps_ > kDockingStuckFactor * in.def.docking_steps) {
+        docking_steps_ = 0;
+        if (const auto o = feed(RobotEvent::of(NewcomerEvent::Stalled)); o.handled) {
+          ++counters_.recoveries;
+          act_on(o, in, out);
+        }
+      }
+      break;
     case SwarmState::Recover:
       if (!recover_running_ || recover_.done()) act_on(feed(RobotEvent::of(NewcomerEvent::Recovered)), in, out);
       break;
@@ -230,6 +245,7 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
   // Motion by the state the core is in now.
   const SwarmState st = robot_.swarm().state;
   if (st != SwarmState::Recover) recover_running_ = false;
+  if (st != SwarmState::Docking) docking_steps_ = 0;
   switch (st) {
     case SwarmState::Flocking: out.wheels = walk_.step(s, in.def, in.rng); break;
     case SwarmState::LocateBeacon:
@@ -296,7 +312,10 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     const model::OrganismStep& st = o.organism;
     if (input.event == model::OrganismEvent::Face) {
       const Face f = face_of(input.side);
-      if (st.face.try_lock) out.latches.push_back({f, LatchRequest::Action::lock});
+      if (st.face.try_lock) {
+        out.latches.push_back({f, LatchRequest::Action::lock});
+        lock_requested_[index(f)] = true;
+      }
       if (st.face.grant) send(out, Message::Grant, bit(f));
       if (st.face.ack_release) send(out, Message::Release, bit(f));
     }
@@ -361,7 +380,13 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     const Face f = face_of(side);
     const LatchState now = s.links[index(f)].latch;
     if (latch_seen_[index(f)] == LatchState::closing && now == LatchState::closed) face_event(side, model::FaceEvent::LockClosed);
-    if (latch_seen_[index(f)] == LatchState::closing && now == LatchState::open) face_event(side, model::FaceEvent::LockFailed);
+    // A lock that failed to close, or that found nobody in its capture zone
+    // and never started closing, failed (the docking unit reports both).
+    const bool never_started = lock_requested_[index(f)] && latch_seen_[index(f)] == LatchState::open;
+    if ((latch_seen_[index(f)] == LatchState::closing || never_started) && now == LatchState::open) {
+      face_event(side, model::FaceEvent::LockFailed);
+    }
+    lock_requested_[index(f)] = false;
     latch_seen_[index(f)] = now;
   }
   // Timers: T_i while a face is paused, hardened T_g while it is reserved.

@@ -102,6 +102,8 @@ class ProtocolController final : public RobotController {
   // Organism mode: per face (sim Face index) the latch seen last step, the
   // T_i timer and the hardened grantee.
   std::array<LatchState, kFaceCount> latch_seen_{};
+  std::array<bool, kFaceCount> lock_requested_{};   // a lock asked for last step
+  int docking_steps_ = 0;                           // steps in Docking without a lock closing on us
   std::array<std::uint64_t, kFaceCount> paused_since_{};
   std::array<bool, kFaceCount> paused_{};
   std::array<BodyId, kFaceCount> grantee_{};
