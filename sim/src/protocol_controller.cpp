@@ -87,6 +87,7 @@ void ProtocolController::reset(const Shared* shared) {
   pending_.clear();
   beacon_missing_steps_ = 0;
   recover_running_ = false;
+  leaving_ = Leaving::pending;
 }
 
 model::RobotOutput ProtocolController::feed(const RobotEvent& e) { return robot_.handle(e); }
@@ -100,6 +101,14 @@ ControlOutput ProtocolController::control(const ControlInput& in) {
   ControlOutput out;
   for (Message m : pending_) send(out, m, bit(Face::front));
   pending_.clear();
+  if (leaving_ != Leaving::no && !robot_.in_organism()) {
+    if (leaving_ == Leaving::pending) recover_.start(in.def, in.rng);
+    leaving_ = Leaving::running;
+    out.wheels = recover_.step(in.def);
+    if (recover_.done()) leaving_ = Leaving::no;
+    out.state = std::string(model::to_string(robot_.swarm().state));
+    return out;
+  }
   if (robot_.in_organism()) {
     organism_step(in, out);
   } else if (seeking_ != Seeking::no) {
@@ -143,9 +152,11 @@ void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out)
     return;
   }
   const AlignCommand a = align_to_beacon(s, in.def);
-  if (a.beacon_seen) {
+  const bool flush = s.proximity[sensor_index(Face::front, 0)] < in.def.dock_gap_tolerance_m &&
+                     s.proximity[sensor_index(Face::front, 1)] < in.def.dock_gap_tolerance_m;
+  if (a.beacon_seen || flush) {
     out.wheels = a.wheels;
-    if (a.in_position) {
+    if (a.in_position || flush) {
       out.latches.push_back({Face::front, LatchRequest::Action::lock});
       seeking_ = Seeking::docking;
       latch_seen_[0] = LatchState::open;
@@ -153,6 +164,10 @@ void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out)
   } else {
     out.wheels = head_for_bearing(bearing_, in.def.wander_speed_mps, in.def);
     bearing_ *= 0.8;  // heard every 10 steps; assume we have been turning towards it meanwhile
+  }
+  if (stall_.update(out.wheels, s)) {  // stuck on the way (the socket is crowded): back off and wander
+    seeking_ = Seeking::no;
+    leaving_ = Leaving::pending;
   }
 }
 

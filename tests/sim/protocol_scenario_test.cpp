@@ -32,5 +32,70 @@ TEST(ProtocolScenario, ThreeRobotsAssembleBySingleEntry) {
   EXPECT_TRUE(c.disassembled_s.has_value());
 }
 
+TEST(ProtocolScenario, ThreeRobotsAssembleByMultipleEntries) {
+  Experiment e(small(model::Strategy::MultipleEntries));
+  e.run();
+  ASSERT_TRUE(e.cycles().front().finished_s.has_value()) << "time " << e.world().time_s();
+  EXPECT_EQ(e.cycles().front().dockings, 2);
+}
+
+TEST(ProtocolScenario, TheHardenedVariantAssemblesToo) {
+  ExperimentConfig c = small(model::Strategy::MultipleEntries);
+  c.protocol.variant = model::Variant::Hardened;
+  Experiment e(c);
+  e.run();
+  ASSERT_TRUE(e.cycles().front().finished_s.has_value()) << "time " << e.world().time_s();
+}
+
+TEST(ProtocolScenario, TheSameSeedGivesTheSameRun) {
+  Experiment a(small(model::Strategy::SingleEntry));
+  Experiment b(small(model::Strategy::SingleEntry));
+  a.run();
+  b.run();
+  EXPECT_EQ(a.world().trajectory_hash(), b.world().trajectory_hash());
+  EXPECT_EQ(a.world().steps(), b.world().steps());
+  ASSERT_EQ(a.events().size(), b.events().size());
+  for (std::size_t i = 0; i < a.events().size(); ++i) EXPECT_EQ(a.events()[i].time_s, b.events()[i].time_s);
+  Experiment other(small(model::Strategy::SingleEntry, 8));
+  other.run();
+  EXPECT_NE(a.world().trajectory_hash(), other.world().trajectory_hash());
+}
+
+TEST(ProtocolScenario, TwoCyclesAssembleTwice) {
+  ExperimentConfig c = small(model::Strategy::MultipleEntries);
+  c.cycles = 2;
+  Experiment e(c);
+  e.run();
+  ASSERT_EQ(e.cycles().size(), 2u);
+  EXPECT_TRUE(e.cycles()[1].finished_s.has_value());
+  EXPECT_GT(*e.cycles()[1].seed_s, *e.cycles()[0].disassembled_s);
+}
+
+/// Beacons lit on organism robots when the shape is finished.
+int beacons_lit_at_finish(model::Mutation mutation) {
+  ExperimentConfig c = small(model::Strategy::MultipleEntries);
+  c.protocol.mutation = mutation;
+  Experiment e(c);
+  int lit = -1;
+  e.run([&](const ExperimentEvent& ev) {
+    if (ev.kind != ExperimentEvent::Kind::ShapeFinished) return;
+    lit = 0;
+    for (BodyId id = 0; id < static_cast<BodyId>(c.robots); ++id) {
+      if (e.controller(id).robot().in_organism() && e.world().beacons(id) != 0) ++lit;
+    }
+  });
+  return lit;
+}
+
+// The core change shows up in the simulation: with the checker's planted
+// BeaconStaysOn bug (model/, the recruiter never switches its beacon off
+// after the lock) the simulated recruiters keep their beacons lit, with no
+// change to sim/. The checker's side of the same mutation is pinned in
+// tests/model/facade_replay_test.cpp and the checker's mutation tests.
+TEST(ProtocolScenario, ACoreMutationShowsUpInTheSimulation) {
+  EXPECT_EQ(beacons_lit_at_finish(model::Mutation::None), 0);
+  EXPECT_GT(beacons_lit_at_finish(model::Mutation::BeaconStaysOn), 0);
+}
+
 }  // namespace
 }  // namespace morphcheck::sim

@@ -99,6 +99,10 @@ class ProtocolController final : public RobotController {
   StallDetector stall_;
   Recover recover_;
   bool recover_running_ = false;
+  // Not a protocol state: after disassembly, or after getting stuck on the
+  // way to the socket, the robot backs off and turns before anything else.
+  enum class Leaving : std::uint8_t { no, pending, running };
+  Leaving leaving_ = Leaving::no;
   // Organism mode: per face (sim Face index) the latch seen last step, the
   // T_i timer and the hardened grantee.
   std::array<LatchState, kFaceCount> latch_seen_{};
