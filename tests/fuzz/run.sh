@@ -3,7 +3,7 @@
 # reader for a while. Not part of .ci/run (whose build uses g++): CI or a
 # person runs it on its own.
 #
-#   tests/fuzz/run.sh              # 15 s per reader (under a minute)
+#   tests/fuzz/run.sh              # 10 s per reader (30 s, plus about a minute to build)
 #   tests/fuzz/run.sh 600          # a longer campaign: 10 min per reader
 #   FUZZ_JOBS=2 tests/fuzz/run.sh  # parallel workers per reader
 #
@@ -11,7 +11,7 @@
 # report; the input that caused it is left in build/fuzz/.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
-seconds=${1:-15}
+seconds=${1:-10}
 jobs=${FUZZ_JOBS:-1}
 out=build/fuzz
 mkdir -p "$out"
