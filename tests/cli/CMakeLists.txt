@@ -31,3 +31,6 @@ morphcheck_add_test(gate_test
   SOURCES run_command.cpp gate_test.cpp
   LIBS fmt::fmt
   LABELS gate)
+
+# Issue 8: the simulation from the command line.
+morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)
