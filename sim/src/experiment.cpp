@@ -69,6 +69,7 @@ void Experiment::start_cycle() {
   c.cycle = cycle_;
   cycles_.push_back(c);
   shared_.socket_taken = false;
+  shared_.seed = kNoBody;
   docked_ = 0;
   world_->set_socket_beacons(0x0f);
 }
@@ -107,6 +108,7 @@ void Experiment::observe() {
       const FaceLink& l = world_->link(shared_.socket, f);
       if (l.latch == LatchState::closed) {
         shared_.socket_taken = true;
+        shared_.seed = l.partner;
         world_->set_socket_beacons(0);
         c.seed_s = world_->time_s();
         break;

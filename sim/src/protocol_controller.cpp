@@ -102,6 +102,10 @@ ControlOutput ProtocolController::control(const ControlInput& in) {
   for (Message m : pending_) send(out, m, bit(Face::front));
   pending_.clear();
   if (leaving_ != Leaving::no && !robot_.in_organism()) {
+    if (in.sensors.links[index(Face::front)].latch != LatchState::open) {  // wait for our lock to open
+      out.state = std::string(model::to_string(robot_.swarm().state));
+      return out;
+    }
     if (leaving_ == Leaving::pending) recover_.start(in.def, in.rng);
     leaving_ = Leaving::running;
     out.wheels = recover_.step(in.def);
@@ -125,6 +129,13 @@ void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out)
   const SensorReadings& s = in.sensors;
   out.state = "Flocking";
   const FaceLink& front = s.links[index(Face::front)];
+  if (front.latch == LatchState::closed && front.partner == shared_->socket && shared_->seed != in.self) {
+    // Two locks onto the socket closed together: only one robot is the seed.
+    out.latches.push_back({Face::front, LatchRequest::Action::unlock});
+    seeking_ = Seeking::no;
+    leaving_ = Leaving::pending;
+    return;
+  }
   if (front.latch == LatchState::closed && front.partner == shared_->socket) {
     seed_ = true;
     seeking_ = Seeking::no;

@@ -65,6 +65,7 @@ class ProtocolController final : public RobotController {
     Bus* bus = nullptr;
     BodyId socket = kNoBody;
     bool socket_taken = false;     // set by the owner once a seed has docked onto the socket
+    BodyId seed = kNoBody;         // ... and which robot that was (the first lock to close)
   };
   explicit ProtocolController(const Shared* shared);
 
