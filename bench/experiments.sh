@@ -7,20 +7,21 @@
 # the single/multiple ratio; runs that do not finish within the time limit
 # are counted, not dropped. docs/experiments.md explains the figures.
 #
-#   bench/experiments.sh [MORPHCHECK] [SEEDS] [OUT] [TIME_LIMIT_S]
+#   bench/experiments.sh [MORPHCHECK] [SEEDS] [OUT] [TIME_LIMIT_S] [VARIANT]
 #   bench/experiments.sh build/release/cli/morphcheck 20 /tmp/experiments 10800
 set -euo pipefail
 BIN=${1:-build/release/cli/morphcheck}
 SEEDS=${2:-20}
 OUT=${3:-experiments-out}
 LIMIT=${4:-10800}
+VARIANT=${5:-paper}
 mkdir -p "$OUT"
 for shape in organism2 snake; do
   for strategy in single multiple; do
     for seed in $(seq 1 "$SEEDS"); do
       f="$OUT/$shape-$strategy-$seed.json"
       "$BIN" simulate --shape "$shape" --strategy "$strategy" --robots 40 --seed "$seed" \
-        --time-limit "$LIMIT" --json > "$f"
+        --time-limit "$LIMIT" --variant "$VARIANT" --json > "$f"
     done
     echo "done: $shape $strategy ($SEEDS seeds)" >&2
   done
