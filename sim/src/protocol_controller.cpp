@@ -160,6 +160,13 @@ void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out)
     out.wheels = docking_approach(s, in.def);
     if (front.latch == LatchState::open && latch_seen_[0] != LatchState::open) seeking_ = Seeking::socket;  // it failed
     latch_seen_[0] = front.latch;
+    // Flush against something that is not the socket's face (a robot, a
+    // wall, the socket's corner): the lock never starts. Back off, wander.
+    if (front.latch == LatchState::open && ++docking_steps_ > 2 * in.def.docking_steps) {
+      docking_steps_ = 0;
+      seeking_ = Seeking::no;
+      leaving_ = Leaving::pending;
+    }
     return;
   }
   const AlignCommand a = align_to_beacon(s, in.def);
@@ -170,6 +177,7 @@ void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out)
     if (a.in_position || flush) {
       out.latches.push_back({Face::front, LatchRequest::Action::lock});
       seeking_ = Seeking::docking;
+      docking_steps_ = 0;
       latch_seen_[0] = LatchState::open;
     }
   } else {
