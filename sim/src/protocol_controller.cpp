@@ -231,8 +231,8 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
         // IR is directional: a grant heard on the front channel is taken as ours.
         if (has(m.channels, Face::front)) act_on(feed(RobotEvent::of(NewcomerEvent::Granted)), in, out);
         break;
-      case Message::Release:  // the recruiter's acknowledgement of our release
-        if (has(m.channels, Face::front)) act_on(feed(RobotEvent::of(NewcomerEvent::ReleaseAcked)), in, out);
+      case Message::Release:  // the recruiter's acknowledgement of our release, on whatever face it reaches
+        act_on(feed(RobotEvent::of(NewcomerEvent::ReleaseAcked)), in, out);
         break;
       default:
         break;
@@ -309,7 +309,8 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
     if (r.expelling) send(out, Message::Expelling, 0x0f);
     if (r.in_range) send(out, Message::InRange, bit(Face::front));
     if (r.docking_ready) send(out, Message::DockingReady, bit(Face::front));
-    if (r.release) send(out, Message::Release, bit(Face::front));
+    // After the recover turn the front no longer faces the recruiter: the release goes out of every face.
+    if (r.release) send(out, Message::Release, 0x0f);
   }
   out.state = std::string(model::to_string(robot_.swarm().state));
 }
