@@ -15,8 +15,10 @@ SEEDS=${2:-20}
 OUT=${3:-experiments-out}
 LIMIT=${4:-10800}
 VARIANT=${5:-paper}
+# Other shapes (library names or sequences) by SHAPES="organism2 BBBBBB000000".
+SHAPES=${SHAPES:-organism2 snake}
 mkdir -p "$OUT"
-for shape in organism2 snake; do
+for shape in $SHAPES; do
   for strategy in single multiple; do
     for seed in $(seq 1 "$SEEDS"); do
       f="$OUT/$shape-$strategy-$seed.json"
@@ -26,9 +28,10 @@ for shape in organism2 snake; do
     echo "done: $shape $strategy ($SEEDS seeds)" >&2
   done
 done
-python3 - "$OUT" "$SEEDS" "$LIMIT" <<'PY'
+python3 - "$OUT" "$SEEDS" "$LIMIT" $SHAPES <<'PY'
 import json, statistics, sys, glob, os
 out, seeds, limit = sys.argv[1], int(sys.argv[2]), float(sys.argv[3])
+shapes = sys.argv[4:]
 def load(shape, strategy):
     runs = []
     for seed in range(1, seeds + 1):
@@ -41,7 +44,7 @@ def minutes(s): return s / 60.0
 print(f"| shape | strategy | finished | mean (min) | sd (min) | min .. max (min) | median (min) | mean dockings | mean expellings | mean recoveries |")
 print("|---|---|---|---|---|---|---|---|---|---|")
 means = {}
-for shape in ("organism2", "snake"):
+for shape in shapes:
     for strategy in ("single", "multiple"):
         runs = load(shape, strategy)
         done = [r["cycles"][0]["completion_s"] for r in runs if r["cycles"] and r["cycles"][0]["completion_s"] is not None]
@@ -56,7 +59,7 @@ for shape in ("organism2", "snake"):
         note = f"{len(done)}/{len(runs)}" + (f" (not finished: seeds {', '.join(map(str, unfinished))})" if unfinished else "")
         print(f"| {shape} | {strategy} | {note} | {row} | {tot('dockings'):.1f} | {tot('expellings'):.1f} | {tot('recoveries'):.1f} |")
 print()
-for shape in ("organism2", "snake"):
+for shape in shapes:
     if (shape, "single") in means and (shape, "multiple") in means:
         print(f"- {shape}: single / multiple = {means[(shape,'single')] / means[(shape,'multiple')]:.2f}")
 PY
