@@ -118,7 +118,14 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def)
     succ.labels.clear();
     // Copy the state: inserting successors may move g.states.
     std::copy_n(&g.states[v * uw], uw, init.begin());
-    expander->expand(init.data(), succ, 0);
+    try {
+      expander->expand(init.data(), succ, 0);
+    } catch (const std::exception& e) {
+      // As in the breadth-first engine: a state the model cannot expand
+      // (a model limitation) stops the exploration, and nothing is decided.
+      stopped = e.what();
+      break;
+    }
     for (std::size_t j = 0; j < succ.labels.size(); ++j) {
       const std::uint64_t* s = &succ.states[j * uw];
       const auto next = static_cast<VertexId>(g.parent.size());

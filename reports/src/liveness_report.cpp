@@ -80,10 +80,10 @@ std::string liveness_to_text(const checker::LivenessResult& r) {
   }
   const auto& m = r.metrics;
   if (m.computed) {
-    out += fmt::format("  completion: fewest {} steps, docking rounds {} to {}, expected {} steps (random scheduler)\n",
+    out += fmt::format("  completion: fewest {} steps, docking rounds {} to {}, {} under a random scheduler\n",
                        optional_text(m.fewest_steps), optional_text(m.fewest_rounds), optional_text(m.most_rounds),
-                       std::isfinite(m.expected_steps) ? fmt::format("{:.1f}", m.expected_steps)
-                                                       : std::string("infinite: completion is not almost sure"));
+                       std::isfinite(m.expected_steps) ? fmt::format("expected {:.1f} steps", m.expected_steps)
+                                                       : std::string("completion not almost sure"));
   }
   out += fmt::format("  liveness graph: {} states, {} edges, {:.1f} MiB, {:.2f} s\n", r.stats.states, r.stats.edges,
                      static_cast<double>(r.stats.graph_bytes) / (1 << 20), r.stats.seconds);

@@ -41,7 +41,7 @@ LiveRun run(const Spec& s) {
   inst.protocol.strategy = s.strategy;
   inst.protocol.variant = s.variant;
   inst.free_robots = s.free_robots;
-  inst.faults = model::parse_faults(s.faults);
+  inst.faults = model::faults_for(inst.protocol, model::parse_faults(s.faults));  // as check builds it
   inst.jostling = s.jostling;
   LiveRun r;
   r.model = std::make_unique<model::AbstractModel>(std::move(inst));
@@ -130,7 +130,9 @@ TEST(LivenessProtocol, HardenedVariantFinishesUnderItsFairness) {
                              .jostling = false});
       ASSERT_TRUE(r.result.exhausted);
       EXPECT_EQ(r.outcome(kEventuallyAssembled).verdict, Verdict::Holds);
-      EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds);
+      EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds)
+          << r.result.stats.states << " states; trace of "
+          << (r.outcome(kAlwaysAssemblable).trace ? r.outcome(kAlwaysAssemblable).trace->length() : 0) << " steps";
       EXPECT_TRUE(r.result.metrics.almost_sure);
     }
   }
