@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
+#include <regex>
 #include <nlohmann/json.hpp>
 
 #include "run_command.hpp"
@@ -84,6 +86,38 @@ TEST(SimulateCommand, WritesSnapshotsAndAnAnimation) {
   EXPECT_TRUE(std::filesystem::exists(dir / "snap-0.svg"));
   EXPECT_TRUE(std::filesystem::exists(dir / "snap-60.svg"));
   EXPECT_GT(std::filesystem::file_size(page), 1000u);
+  std::filesystem::remove_all(dir);
+}
+
+std::string run_shell(const std::string& command) {
+  std::string out;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return out;
+  char buffer[4096];
+  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
+  pclose(pipe);
+  return out;
+}
+
+// The page of a protocol run, played by a real headless browser (Debian's
+// chromium): the page's script reports how many frames it loaded and that it
+// drew, and the legend holds the protocol's state names.
+TEST(SimulateCommand, TheAnimationPlaysInAHeadlessBrowser) {
+  const auto dir = std::filesystem::temp_directory_path() / "morphcheck-simulate-browser-test";
+  std::filesystem::create_directories(dir);
+  const std::string page = (dir / "run.html").string();
+  const CommandResult r = run_morphcheck(with(kTiny, {"--animate", page}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const char* chromium = "/usr/bin/chromium";
+  if (!std::filesystem::exists(chromium)) GTEST_SKIP() << "no /usr/bin/chromium: the page was not opened";
+  const std::string dom = run_shell(std::string("timeout 120 ") + chromium +
+                                    " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
+                                    (dir / "profile").string() + " --dump-dom file://" + page + " 2>/dev/null");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(<span id="frame-count">(\d+)</span>)re"))) << dom.substr(0, 2000);
+  EXPECT_GT(std::stoi(m[1].str()), 10);
+  EXPECT_NE(dom.find("data-rendered"), std::string::npos);
+  EXPECT_NE(dom.find("InOrganism"), std::string::npos);
   std::filesystem::remove_all(dir);
 }
 
