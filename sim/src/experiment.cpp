@@ -145,27 +145,41 @@ void Experiment::observe() {
       disassembly_step_ = world_->steps() + static_cast<std::uint64_t>(config_.hold_s / config_.def.control_period_s);
     }
   }
-  // Disassembly (section 5), simplified: once the shape has been held, every
-  // lock opens together (undocking_steps, as one lock does), and the robots
-  // go back to the swarm with fresh controllers for the next cycle.
+  // Disassembly (section 5): once the shape has been held, the organism
+  // comes apart leaves first, as the paper's robots undock from the
+  // outside in. Every undocking_steps (one lock's opening time) each robot
+  // with no robot docked on its back, left or right opens its front lock
+  // and goes back to the swarm with a fresh controller (it backs off
+  // first); the seed leaves the socket last. The protocol core has no
+  // Disassembly state, so this ordering is the experiment's, not a rule
+  // of the core.
   if (disassembly_step_ && world_->steps() == *disassembly_step_) emit(ExperimentEvent::Kind::DisassemblyStarted);
-  if (disassembly_step_ &&
-      world_->steps() == *disassembly_step_ + static_cast<std::uint64_t>(config_.def.undocking_steps)) {
-    for (const DockedPair& p : world_->docked_pairs()) world_->unweld(p.body, p.face);
+  const auto undock = static_cast<std::uint64_t>(config_.def.undocking_steps);
+  if (disassembly_step_ && world_->steps() > *disassembly_step_ && (world_->steps() - *disassembly_step_) % undock == 0) {
+    std::vector<BodyId> leaves;
     for (BodyId id = 0; id < controllers_.size(); ++id) {
-      if (in_organism_[id]) {
-        controllers_[id]->reset(&shared_);
-        in_organism_[id] = false;
-      }
+      if (!in_organism_[id]) continue;
+      bool leaf = true;
+      for (Face f : {Face::left, Face::back, Face::right}) leaf = leaf && world_->link(id, f).latch != LatchState::closed;
+      if (leaf) leaves.push_back(id);
     }
-    docked_ = 0;
-    c.disassembled_s = world_->time_s();
-    emit(ExperimentEvent::Kind::DisassemblyDone);
-    disassembly_step_.reset();
-    if (cycle_ >= config_.cycles) {
-      done_ = true;
-    } else {
-      start_cycle();
+    for (BodyId id : leaves) {
+      const FaceLink& front = world_->link(id, Face::front);
+      if (front.latch == LatchState::closed) world_->unweld(front.partner, front.partner_face);
+      controllers_[id]->reset(&shared_);
+      in_organism_[id] = false;
+      --docked_;
+    }
+    if (docked_ <= 0) {
+      docked_ = 0;
+      c.disassembled_s = world_->time_s();
+      emit(ExperimentEvent::Kind::DisassemblyDone);
+      disassembly_step_.reset();
+      if (cycle_ >= config_.cycles) {
+        done_ = true;
+      } else {
+        start_cycle();
+      }
     }
   }
 }
