@@ -12,3 +12,9 @@ morphcheck_add_test(sim_test
     protocol_scenario_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
+
+# The core change test: the checker and the simulation run one protocol core.
+morphcheck_add_test(sim_core_change_test
+  SOURCES core_change_test.cpp
+  LIBS morphcheck::sim morphcheck::checker morphcheck::properties morphcheck::organisms
+  LABELS sim checker)
