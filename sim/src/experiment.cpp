@@ -25,6 +25,25 @@ namespace {
 constexpr double kSocketClearanceM = 0.5;
 constexpr double kRobotClearanceM = 0.2;
 constexpr double kWallClearanceM = 0.15;
+
+// The checker's `death` strikes a free robot (faults.hpp); a robot in the
+// organism is spared. Everything else goes to the random faults unchanged.
+class FreeRobotDeath final : public FaultInjector {
+ public:
+  FreeRobotDeath(FaultInjector& inner, const std::vector<bool>& in_organism) : inner_(inner), in_organism_(in_organism) {}
+  bool drop(const IrMessage& m, BodyId r, std::uint64_t o) override { return inner_.drop(m, r, o); }
+  FaceMask crosstalk(const IrMessage& m, BodyId r, FaceMask c) override { return inner_.crosstalk(m, r, c); }
+  bool lock_fails(BodyId b, Face f, BodyId p) override { return inner_.lock_fails(b, f, p); }
+  bool stalled(BodyId r, std::uint64_t s) override { return inner_.stalled(r, s); }
+  bool dead(BodyId r, std::uint64_t s) override {
+    if (r < in_organism_.size() && in_organism_[r]) return false;
+    return inner_.dead(r, s);
+  }
+
+ private:
+  FaultInjector& inner_;
+  const std::vector<bool>& in_organism_;
+};
 }  // namespace
 
 Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {
@@ -50,14 +69,15 @@ Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {
   }
   shared_.socket = world_->add_socket(Pose{0.0, 0.0, 0.0});
   bus_.resize(world_->body_count());
+  in_organism_.assign(controllers_.size(), false);
+  dead_.assign(controllers_.size(), false);
   const FaultRates rates = fault_rates(config_.faults);
   if (rates.any_world) {
     faults_ = std::make_unique<RandomFaults>(rates.world, config_.seed ^ 0xfa017ull);
-    world_->set_fault_injector(faults_.get());
+    free_only_ = std::make_unique<FreeRobotDeath>(*faults_, in_organism_);
+    world_->set_fault_injector(free_only_.get());
   }
   bus_.set_loss(rates.bus_loss, config_.seed ^ 0xb05ull);
-  in_organism_.assign(controllers_.size(), false);
-  dead_.assign(controllers_.size(), false);
   start_cycle();
 }
 

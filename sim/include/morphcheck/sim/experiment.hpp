@@ -93,6 +93,7 @@ class Experiment {
   ExperimentConfig config_;
   std::unique_ptr<World> world_;
   std::unique_ptr<RandomFaults> faults_;
+  std::unique_ptr<FaultInjector> free_only_;   // death strikes free robots only, as in the checker
   Bus bus_;
   ProtocolController::Shared shared_;
   std::vector<ProtocolController*> controllers_;   // owned by the world
