@@ -1,5 +1,7 @@
 // Exploration speed and memory of the explicit-state engine on fixed
-// instances (organism 2, K = 3, IR loss, both strategies). Reported as
+// instances (organism 2, K = 3, IR loss, both strategies; K = 2 without
+// faults), in the permissive world (the first checker's instances, state
+// for state) and in the exclusive world with bodies (the default). Reported as
 // counters: distinct states per second, transitions per second, bytes per
 // stored state. Run a release build:
 //   cmake --preset release && cmake --build --preset release
@@ -16,8 +18,10 @@ namespace {
 
 using namespace morphcheck;
 
-void explore(benchmark::State& state, model::Strategy strategy, const char* shape, int k, const char* faults) {
+void explore(benchmark::State& state, model::Strategy strategy, const char* shape, int k, const char* faults,
+             model::WorldKind world) {
   model::Instance inst;
+  inst.world = world;
   inst.target = organisms::resolve_shape(shape).tree;
   inst.protocol.strategy = strategy;
   inst.free_robots = k;
@@ -42,13 +46,22 @@ void explore(benchmark::State& state, model::Strategy strategy, const char* shap
   state.counters["state_words"] = result.stats.state_words;
 }
 
-void Organism2SingleK3IrLoss(benchmark::State& s) { explore(s, model::Strategy::SingleEntry, "organism2", 3, "ir-loss"); }
-void Organism2MultipleK3IrLoss(benchmark::State& s) { explore(s, model::Strategy::MultipleEntries, "organism2", 3, "ir-loss"); }
-void Organism2MultipleK2(benchmark::State& s) { explore(s, model::Strategy::MultipleEntries, "organism2", 2, "none"); }
+constexpr auto kSingle = model::Strategy::SingleEntry;
+constexpr auto kMultiple = model::Strategy::MultipleEntries;
+constexpr auto kPermissive = model::WorldKind::Permissive;
+constexpr auto kExclusive = model::WorldKind::Exclusive;
+
+void Organism2SingleK3IrLoss(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss", kPermissive); }
+void Organism2MultipleK3IrLoss(benchmark::State& s) { explore(s, kMultiple, "organism2", 3, "ir-loss", kPermissive); }
+void Organism2MultipleK2(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "none", kPermissive); }
+void Organism2SingleK3IrLossBodies(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss", kExclusive); }
+void Organism2MultipleK2Bodies(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "none", kExclusive); }
 
 BENCHMARK(Organism2SingleK3IrLoss)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
 BENCHMARK(Organism2MultipleK3IrLoss)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 BENCHMARK(Organism2MultipleK2)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(Organism2SingleK3IrLossBodies)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(Organism2MultipleK2Bodies)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 
 namespace morphcheck::model {
 
@@ -23,10 +24,15 @@ std::uint32_t free_key(const FreeRobot& f) {
 }
 constexpr std::uint32_t kFreeKeys = 1u << 16;
 
+std::uint64_t next_serial() {
+  static std::atomic<std::uint64_t> counter{0};
+  return ++counter;
+}
+
 }  // namespace
 
 AbstractModel::AbstractModel(Instance instance)
-    : instance_(std::move(instance)), layout_(instance_.target, instance_.grid), plan_(SingleEntryPlan::of(instance_.target)) {
+    : instance_(std::move(instance)), serial_(next_serial()), layout_(instance_.target, instance_.grid), plan_(SingleEntryPlan::of(instance_.target)) {
   const std::size_t n = instance_.target.size();
   if (n > 32) throw ModelError(fmt::format("the checker handles organisms of at most 32 robots, this one has {}", n));
   if (instance_.free_robots < 1 || instance_.free_robots > kMaxFreeRobots) {

@@ -3,6 +3,9 @@
 // each robot does is its organism_step; this file only carries the events
 // the core's outputs ask for to the robots they reach.
 
+#include <array>
+#include <optional>
+
 #include "morphcheck/model/model_limitation.hpp"
 #include "step_context.hpp"
 
@@ -36,33 +39,41 @@ void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const Organis
   const bool tracks_sync = !sync_fields_.empty();
   const int new_count = c.count + 1;
   std::uint32_t reached = 1u << origin;
-  // (robot, the core's step that asks to pass it on, the neighbour it came from)
-  struct Hop { NodeId node; OrganismStep step; NodeId from; };
-  std::vector<Hop> queue{{origin, origin_step, organisms::kNoNode}};
-  for (std::size_t i = 0; i < queue.size(); ++i) {
+  // A robot the copy reached, and whom the core asks it to pass it on to.
+  struct Hop {
+    NodeId node;
+    bool propagate;
+    bool except_parent;
+    std::optional<Side> except_side;
+  };
+  std::array<Hop, 32> queue{};
+  std::size_t tail = 0;
+  queue[tail++] = {origin, origin_step.propagate, origin_step.propagate_except_parent, origin_step.propagate_except_side};
+  for (std::size_t i = 0; i < tail; ++i) {
     const Hop hop = queue[i];
-    if (!hop.step.propagate) continue;
+    if (!hop.propagate) continue;
     auto pass_to = [&](NodeId y, bool from_parent, Side side_at_y) {
       if (y == organisms::kNoNode || (reached >> y) & 1u || y == cut || !node_present(c.d, y)) return;
       reached |= 1u << y;
       // A robot still waiting for its organism info finds this copy behind
       // it on the bus (FIFO), and has no children to pass it to.
-      if (!c.in_organism(y) || !organism_robot(c.d, y, c.count).informed) return;
+      if (!c.in_organism(y)) return;
+      const OrganismRobot& before = c.robot(y);
+      if (!before.informed) return;
       OrganismInput in;
       in.event = OrganismEvent::NewRobotAttached;
       in.from_parent = from_parent;
       in.side = side_at_y;
-      const OrganismRobot before = organism_robot(c.d, y, c.count);
       const OrganismStep step = organism_step(c.def, plan_, before, in);
       if (c.b.recording()) c.b.note_organism(y, RobotEvent::of(in), describe(step.next, c.def.strategy, &t));
       if (tracks_sync) c.b.set_out_of_sync(y, step.next.count < new_count);
-      queue.push_back({y, step, hop.node});
+      queue[tail++] = {y, step.propagate, step.propagate_except_parent, step.propagate_except_side};
     };
     const organisms::Node& node = t.node(hop.node);
     // Up to the parent, unless that is where it came from.
-    if (hop.node != organisms::Tree::root() && !hop.step.propagate_except_parent) pass_to(node.parent, false, node.side_in_parent);
+    if (hop.node != organisms::Tree::root() && !hop.except_parent) pass_to(node.parent, false, node.side_in_parent);
     for (Side side : organisms::kAllSides) {
-      if (hop.step.propagate_except_side && *hop.step.propagate_except_side == side) continue;
+      if (hop.except_side && *hop.except_side == side) continue;
       const NodeId child = node.child[static_cast<int>(side)];
       if (child == organisms::kNoNode || node_site_[child] != face_site(hop.node, side)) continue;
       pass_to(child, true, side);
@@ -83,7 +94,7 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
   // The latch closes on the body in docking pose at c(s), if there is one:
   // a robot docking there, or (bodies on) one that stalled there.
   const int target = c.pose_slot[s];
-  const OrganismRobot recruiter_before = c.robot(site.recruiter);
+  const OrganismRobot& recruiter_before = c.robot(site.recruiter);
   OrganismRobot after_heard = heard.next;
   OrganismInput closed_in;
   closed_in.event = OrganismEvent::Face;
@@ -173,22 +184,69 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
   }
 }
 
+namespace {
+
+/// The core's answer to Decide, memoised per thread: the step is a pure
+/// function of the robot's local state, and almost every state asks the same
+/// few questions of every robot. The key is the part of the local state that
+/// varies for one node (its faces, whether it is informed, its count); the
+/// rest (ID, sequence) is a fixed function of the node.
+struct DecideMemo {
+  static constexpr std::size_t kWays = 4096;
+  struct Entry {
+    std::uint64_t key = ~std::uint64_t{0};
+    bool handled = false;
+    std::array<Face, organisms::kSideCount> faces{};
+    Side first = Side::Back;
+  };
+  std::uint64_t model = 0;  // AbstractModel::serial(): addresses are reused
+  std::array<Entry, kWays> entries{};
+};
+
+std::uint64_t decide_key(NodeId node, const OrganismRobot& r) {
+  std::uint64_t key = node;
+  for (const Face& f : r.faces) key = (key << 4) | (static_cast<std::uint64_t>(f.status) << 1) | (f.beacon ? 1u : 0u);
+  return (key << 8 | static_cast<std::uint64_t>(r.count & 0x7f)) << 1 | (r.informed ? 1u : 0u);
+}
+
+}  // namespace
+
 void AbstractModel::recruitment_starts(StepContext& c) const {
   // Every organism robot, informed and in organism mode, asks the core
   // whether recruitment is required now (table 2, #9).
+  thread_local DecideMemo memo;
+  if (memo.model != serial_) {
+    memo = DecideMemo{};
+    memo.model = serial_;
+  }
   for (NodeId robot = 0; robot < instance_.target.size(); ++robot) {
     if (!c.in_organism(robot)) continue;
-    const OrganismRobot before = c.robot(robot);
+    const OrganismRobot& before = c.robot(robot);
     if (!before.informed) continue;
     OrganismInput in;
     in.event = OrganismEvent::Decide;
-    const OrganismStep step = organism_step(c.def, plan_, before, in);
-    if (!step.handled) continue;
+    const std::uint64_t key = decide_key(robot, before);
+    DecideMemo::Entry& e = memo.entries[(key * 0x9E3779B97F4A7C15ull) >> 52];
+    if (e.key != key || c.b.recording()) {
+      const OrganismStep step = organism_step(c.def, plan_, before, in);
+      e.key = key;
+      e.handled = step.handled;
+      e.faces = step.next.faces;
+      if (step.handled) e.first = *step.opened.begin();
+      if (step.handled && c.b.recording()) {
+        c.b.begin();
+        c.b.note_organism(robot, RobotEvent::of(in), describe(step.next, c.def.strategy, &instance_.target));
+        store_organism_robot(c, robot, before, step.next);
+        c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(face_site(robot, e.first)), robot});
+        continue;
+      }
+    }
+    if (!e.handled) continue;
+    OrganismRobot after = before;
+    after.faces = e.faces;
     c.b.begin();
-    if (c.b.recording()) c.b.note_organism(robot, RobotEvent::of(in), describe(step.next, c.def.strategy, &instance_.target));
-    store_organism_robot(c, robot, before, step.next);
-    const int first = face_site(robot, *step.opened.begin());
-    c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(first), robot});
+    store_organism_robot(c, robot, before, after);
+    c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(face_site(robot, e.first)), robot});
   }
 }
 

@@ -3,6 +3,9 @@
 // build the successors of one state.
 
 #include <array>
+#include <cstddef>
+#include <new>
+#include <type_traits>
 
 #include "morphcheck/model/abstract_model.hpp"
 
@@ -85,6 +88,8 @@ class SuccessorBuilder {
   std::vector<CoreInput> inputs_;
 };
 
+static_assert(std::is_trivially_destructible_v<OrganismRobot>);
+
 /// One state being expanded: its decoded form, which sites are open, who
 /// is near each face, and which sites free bodies obstruct.
 struct StepContext {
@@ -104,11 +109,13 @@ struct StepContext {
   std::uint64_t obstructed = 0;            // sites where a free body covers the beacon or blocks the way
   std::uint64_t latched = 0;               // sites whose lock holds a robot that has not noticed yet
   bool anyone_dead = false;                // death strikes at most once a run
-  std::array<int, kMaxSites> heading{};    // live robots heading for the face (LocateBeacon, Alignment, Docking)
-  std::array<int, kMaxSites> close{};      // live robots close enough to jostle (Alignment, Docking)
-  std::array<int, kMaxSites> aligning{};   // live robots in Alignment
-  std::array<bool, kMaxSites> grantee{};   // hardened: a live granted robot aligns or docks there
-  std::array<int, kMaxSites> pose_slot{};  // the slot of the body in docking pose at the site, or -1
+  // Per site, counted over at most nine free robots (bytes, so that setting
+  // up a state's context stays cheap).
+  std::array<std::uint8_t, kMaxSites> heading{};    // live robots heading for the face (LocateBeacon, Alignment, Docking)
+  std::array<std::uint8_t, kMaxSites> close{};      // live robots close enough to jostle (Alignment, Docking)
+  std::array<std::uint8_t, kMaxSites> aligning{};   // live robots in Alignment
+  std::array<bool, kMaxSites> grantee{};            // hardened: a live granted robot aligns or docks there
+  std::array<std::int8_t, kMaxSites> pose_slot{};   // the slot of the body in docking pose at the site, or -1
 
   bool is_open(int s) const { return ((open >> s) & 1u) != 0; }
   bool is_obstructed(int s) const { return ((obstructed >> s) & 1u) != 0; }
@@ -125,8 +132,23 @@ struct StepContext {
     const int s = m.site_of_node(node);
     return s >= 0 && m.node_present(d, node) && !((latched >> s) & 1u);
   }
-  /// The organism robot at `node` as the core sees it in this state.
-  OrganismRobot robot(NodeId node) const { return m.organism_robot(d, node, count); }
+  /// The organism robot at `node` as the core sees it in this state
+  /// (decoded once per state and node).
+  const OrganismRobot& robot(NodeId node) const {
+    OrganismRobot* slot = reinterpret_cast<OrganismRobot*>(robots_) + node;
+    if (!((decoded_robots_ >> node) & 1u)) {
+      new (slot) OrganismRobot(m.organism_robot(d, node, count));
+      decoded_robots_ |= 1u << node;
+    }
+    return *slot;
+  }
+
+ private:
+  // Uninitialised storage: a state touches only the few robots it asks
+  // about, and zeroing 32 records per state would cost more than decoding.
+  // (OrganismRobot is trivially destructible.)
+  mutable std::uint32_t decoded_robots_ = 0;
+  alignas(OrganismRobot) mutable std::byte robots_[32 * sizeof(OrganismRobot)];
 };
 
 }  // namespace morphcheck::model

@@ -17,7 +17,7 @@ StepContext::StepContext(const AbstractModel& model, const Decoded& decoded, std
     if (!f.present) continue;
     anyone_dead = anyone_dead || f.dead;
     obstructed |= world.obstructs(f.site, f.spot, f.dead);
-    if (in_docking_pose(f) && pose_slot[f.site] < 0) pose_slot[f.site] = i;
+    if (in_docking_pose(f) && pose_slot[f.site] < 0) pose_slot[f.site] = static_cast<std::int8_t>(i);
     if (f.locked) latched |= std::uint64_t{1} << f.site;
     if (f.dead || f.locked || !has_site(f) || f.robot.state == SwarmState::Recover) continue;
     ++heading[f.site];

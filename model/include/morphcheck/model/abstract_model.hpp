@@ -89,6 +89,9 @@ class AbstractModel {
   const ProtocolDef& protocol() const { return instance_.protocol; }
   const organisms::Layout& layout() const { return layout_; }
   const World& world() const { return world_; }
+  /// A number no other model of this process has: per-thread memos are
+  /// keyed by it, since a model built later may reuse a freed one's address.
+  std::uint64_t serial() const { return serial_; }
   const std::vector<Site>& sites() const { return sites_; }
   /// The site where target node `node` docks, or -1 if no robot ever opens it.
   int site_of_node(NodeId node) const { return node_site_[node]; }
@@ -161,6 +164,7 @@ class AbstractModel {
   bool valid_free_record(const FreeRobot& f) const;
 
   Instance instance_;
+  std::uint64_t serial_;                           // unique per model in this process (keys per-thread memos)
   organisms::Layout layout_;
   SingleEntryPlan plan_;
   std::vector<Site> sites_;
