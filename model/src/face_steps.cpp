@@ -15,16 +15,19 @@ void AbstractModel::face_steps(StepContext& c) const {
     const NodeId recruiter = sites_[s].recruiter;
 
     // A face event whose only effect is on the face; a lock goes to lock_steps.
+    // For these events the organism robot's step is its face's step (only
+    // a closing lock reaches the rest of the robot), so the face's core
+    // function is asked directly: the search asks it millions of times.
     auto face_only = [&](FaceEvent ev, FaceInput in, SiteState base, const Label& label) {
-      const OrganismStep os = c.face_event(s, ev, in);
-      if (os.handled && os.face.try_lock) {
+      const FaceStep fs = face_step(c.def, st.face, ev, in);
+      if (fs.handled && fs.try_lock) {
         lock_steps(c, s, base, ev, in, label);
         return;
       }
-      if (os.handled) base.face = os.face.next;
+      if (fs.handled) base.face = fs.next;
       if (base == st) return;  // heard and ignored: nothing consumed, nothing changed
       c.b.begin();
-      if (os.handled) c.note_face(s, ev, in, os);
+      if (fs.handled && c.b.recording()) c.note_face(s, ev, in, c.face_event(s, ev, in));
       c.b.set_site(s, base);
       c.b.emit(label);
     };

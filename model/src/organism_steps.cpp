@@ -203,10 +203,13 @@ struct DecideMemo {
   std::array<Entry, kWays> entries{};
 };
 
-std::uint64_t decide_key(NodeId node, const OrganismRobot& r) {
+/// The robot's local state for Decide is a function of its node, its sites'
+/// codes, the organism's count and its sync bit, so those are the key.
+std::uint64_t decide_key(NodeId node, const std::array<int, organisms::kSideCount>& sites, const Decoded& d, int count) {
   std::uint64_t key = node;
-  for (const Face& f : r.faces) key = (key << 4) | (static_cast<std::uint64_t>(f.status) << 1) | (f.beacon ? 1u : 0u);
-  return (key << 8 | static_cast<std::uint64_t>(r.count & 0x7f)) << 1 | (r.informed ? 1u : 0u);
+  for (int t : sites) key = (key << 8) | (t < 0 ? 0xffu : d.site_code[static_cast<std::size_t>(t)]);
+  key = (key << 7) | static_cast<std::uint64_t>(count & 0x7f);
+  return (key << 1) | ((d.out_of_sync >> node) & 1u);
 }
 
 }  // namespace
@@ -221,12 +224,16 @@ void AbstractModel::recruitment_starts(StepContext& c) const {
   }
   for (NodeId robot = 0; robot < instance_.target.size(); ++robot) {
     if (!c.in_organism(robot)) continue;
+    // Informedness is part of the site code of the robot's own site.
+    const int own = node_site_[robot];
+    const std::uint64_t key = decide_key(robot, node_face_site_[robot], c.d, c.count) ^
+                              (own < 0 ? 0 : static_cast<std::uint64_t>(c.d.site_code[static_cast<std::size_t>(own)]) << 56);
+    DecideMemo::Entry& e = memo.entries[(key * 0x9E3779B97F4A7C15ull) >> 52];
+    if (e.key == key && !e.handled && !c.b.recording()) continue;  // asked before: nothing to do
     const OrganismRobot& before = c.robot(robot);
     if (!before.informed) continue;
     OrganismInput in;
     in.event = OrganismEvent::Decide;
-    const std::uint64_t key = decide_key(robot, before);
-    DecideMemo::Entry& e = memo.entries[(key * 0x9E3779B97F4A7C15ull) >> 52];
     if (e.key != key || c.b.recording()) {
       const OrganismStep step = organism_step(c.def, plan_, before, in);
       e.key = key;
