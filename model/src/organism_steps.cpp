@@ -37,6 +37,12 @@ void AbstractModel::store_organism_robot(StepContext& c, NodeId node, const Orga
 void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const OrganismStep& origin_step, NodeId cut) const {
   const organisms::Tree& t = instance_.target;
   const bool tracks_sync = !sync_fields_.empty();
+  // MSG-NewRobotAttached changes only counts (checked below whenever the
+  // flood runs), and without a way to fall out of sync the state keeps no
+  // count of its own: every robot's is the organism's. The flood then could
+  // change nothing in the successor, so the search skips it; traces (and
+  // so the facade replay test) still run it robot by robot.
+  if (!tracks_sync && !c.b.recording()) return;
   const int new_count = c.count + 1;
   std::uint32_t reached = 1u << origin;
   // A robot the copy reached, and whom the core asks it to pass it on to.
@@ -65,6 +71,9 @@ void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const Organis
       in.from_parent = from_parent;
       in.side = side_at_y;
       const OrganismStep step = organism_step(c.def, plan_, before, in);
+      if (step.next.faces != before.faces) {
+        throw std::logic_error("MSG-NewRobotAttached changed a robot's faces; the model's flood carries only counts");
+      }
       if (c.b.recording()) c.b.note_organism(y, RobotEvent::of(in), describe(step.next, c.def.strategy, &t));
       if (tracks_sync) c.b.set_out_of_sync(y, step.next.count < new_count);
       queue[tail++] = {y, step.propagate, step.propagate_except_parent, step.propagate_except_side};
