@@ -1,15 +1,11 @@
 #pragma once
-// Text from users and files reaches the terminal only escaped: a NUL, ESC or
-// CR byte (or a byte that is not UTF-8) could cut a message short, move the
-// cursor or rewrite what was printed before. Such bytes become \xNN.
+// Messages reach the terminal only escaped (organisms/text_escape.hpp has
+// the one rule every library shares).
 
-#include <string>
-#include <string_view>
+#include "morphcheck/organisms/text_escape.hpp"
 
 namespace morphcheck::cli {
 
-/// Control bytes (C0, DEL, C1) and bytes that are not valid UTF-8 as \xNN;
-/// with keep_newlines, '\n' and '\t' stay (for multi-line messages).
-std::string escape_text(std::string_view text, bool keep_newlines = false);
+using organisms::escape_text;
 
 }  // namespace morphcheck::cli

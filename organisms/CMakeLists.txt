@@ -18,6 +18,7 @@ morphcheck_add_library(organisms
     src/enumerate.cpp
     src/shape_analysis.cpp
     src/shape_file.cpp
+    src/text_escape.cpp
     src/shape_library.cpp
     src/resolve.cpp
     src/ascii_drawing.cpp

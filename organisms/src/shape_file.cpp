@@ -1,4 +1,5 @@
 #include "morphcheck/organisms/shape_file.hpp"
+#include "morphcheck/organisms/text_escape.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -18,48 +19,13 @@ namespace morphcheck::organisms {
 
 namespace {
 
-/// Control bytes as \xNN: a message quotes the file, and a NUL would cut
-/// what() short, an ESC or CR would drive the terminal.
-std::string escaped(std::string_view text) {
-  std::string out;
-  for (const char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c < 0x20 || c == 0x7F) {
-      out += fmt::format("\\x{:02x}", c);
-    } else {
-      out += ch;
-    }
-  }
-  return out;
-}
-
-/// Length of the valid UTF-8 sequence at text[i] (1 for ASCII), or 0.
-std::size_t utf8_sequence(std::string_view text, std::size_t i) {
-  const auto c = static_cast<unsigned char>(text[i]);
-  if (c < 0x80) return 1;
-  std::size_t n = 0;
-  char32_t cp = 0;
-  if (c >= 0xC2 && c <= 0xDF) { n = 2; cp = c & 0x1F; }
-  else if (c >= 0xE0 && c <= 0xEF) { n = 3; cp = c & 0x0F; }
-  else if (c >= 0xF0 && c <= 0xF4) { n = 4; cp = c & 0x07; }
-  else return 0;
-  if (i + n > text.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    const auto b = static_cast<unsigned char>(text[i + k]);
-    if ((b & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (b & 0x3F);
-  }
-  // Overlong forms, surrogates and code points beyond U+10FFFF.
-  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-  return n;
-}
 
 }  // namespace
 
 ShapeFileError::ShapeFileError(std::string file, std::size_t line, std::size_t column, std::string message)
-    : std::runtime_error(line == 0 ? fmt::format("{}: error: {}", escaped(file), escaped(message))
-                                   : fmt::format("{}:{}:{}: error: {}", escaped(file), line, column, escaped(message))),
-      file_(std::move(file)), line_(line), column_(column), message_(escaped(message)) {}
+    : std::runtime_error(line == 0 ? fmt::format("{}: error: {}", escape_text(file), escape_text(message))
+                                   : fmt::format("{}:{}:{}: error: {}", escape_text(file), line, column, escape_text(message))),
+      file_(std::move(file)), line_(line), column_(column), message_(escape_text(message)) {}
 
 namespace {
 
@@ -125,7 +91,7 @@ class Parser {
     std::size_t line = 1;
     std::size_t column = 1;
     for (std::size_t i = 0; i < text_.size();) {
-      const std::size_t n = utf8_sequence(text_, i);
+      const std::size_t n = utf8_sequence_length(text_, i);
       if (n == 0) {
         fail(line, column, fmt::format("the text is not UTF-8: byte 0x{:02x}",
                                        static_cast<unsigned char>(text_[i])));

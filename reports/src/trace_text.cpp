@@ -11,6 +11,8 @@
 
 #include "morphcheck/reports/trace.hpp"
 
+#include "morphcheck/organisms/text_escape.hpp"
+
 namespace morphcheck::reports {
 
 namespace {
@@ -21,49 +23,8 @@ constexpr std::int64_t kMaxSpan = 2 * 32 + 3;
 // Robot names are node names, a few characters long.
 constexpr std::size_t kMaxLabel = 12;
 
-/// Length of the valid UTF-8 sequence at text[i] that is printable (not a
-/// C1 control), or 0. The same rule as cli/text_escape.cpp, which this
-/// library cannot use (the cli sits above it).
-std::size_t printable_sequence(std::string_view text, std::size_t i) {
-  const auto b = [&](std::size_t k) { return static_cast<unsigned char>(text[k]); };
-  const unsigned char c = b(i);
-  std::size_t n = 0;
-  char32_t cp = 0;
-  if (c >= 0xC2 && c <= 0xDF) { n = 2; cp = c & 0x1F; }
-  else if (c >= 0xE0 && c <= 0xEF) { n = 3; cp = c & 0x0F; }
-  else if (c >= 0xF0 && c <= 0xF4) { n = 4; cp = c & 0x07; }
-  else return 0;
-  if (i + n > text.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((b(i + k) & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (b(i + k) & 0x3F);
-  }
-  if ((n == 3 && cp < 0x800) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)) || (cp >= 0xD800 && cp <= 0xDFFF) ||
-      cp < 0xA0) {
-    return 0;
-  }
-  return n;
-}
-
 /// Control bytes and bytes that are not UTF-8 as \xNN (ESC as \x1b).
-std::string esc(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (std::size_t i = 0; i < text.size();) {
-    const auto c = static_cast<unsigned char>(text[i]);
-    if (c >= 0x20 && c < 0x7F) {
-      out += static_cast<char>(c);
-      ++i;
-    } else if (const std::size_t n = c >= 0x80 ? printable_sequence(text, i) : 0; n > 0) {
-      out.append(text.substr(i, n));
-      i += n;
-    } else {
-      out += fmt::format("\\x{:02x}", c);
-      ++i;
-    }
-  }
-  return out;
-}
+std::string esc(std::string_view text) { return organisms::escape_text(text); }
 
 }  // namespace
 
