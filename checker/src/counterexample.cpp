@@ -1,25 +1,10 @@
 #include "counterexample.hpp"
+#include "collect_successors.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 
 namespace morphcheck::checker::detail {
-
-namespace {
-
-struct Collect final : SuccessorVisitor {
-  int words;
-  std::vector<std::uint64_t> states;
-  std::vector<std::uint64_t> labels;
-  explicit Collect(int w) : words(w) {}
-  void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
-    states.insert(states.end(), s, s + words);
-    labels.push_back(label);
-  }
-  void clear() { states.clear(); labels.clear(); }
-};
-
-}  // namespace
 
 std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& system, const StateStore& store,
                                                     const std::vector<ViolationSite>& sites) {
@@ -36,7 +21,7 @@ std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& syst
   system.initial_state(levels[0].data());
   seen[static_cast<std::size_t>(store.find(levels[0].data()))] = true;
   auto expander = system.make_expander();
-  Collect succ(w);
+  CollectSuccessors succ(w);
   for (std::uint32_t k = 0; k < max_depth; ++k) {
     std::vector<std::uint64_t> next;
     const auto& level = levels[k];

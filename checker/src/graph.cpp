@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "morphcheck/checker/state_store.hpp"
+#include "collect_successors.hpp"
 
 namespace morphcheck::checker::detail {
 
@@ -58,16 +59,6 @@ class IdTable {
   std::size_t count_ = 0;
 };
 
-struct Collect final : SuccessorVisitor {
-  int words;
-  std::vector<std::uint64_t> states;
-  std::vector<std::uint64_t> labels;
-  explicit Collect(int w) : words(w) {}
-  void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
-    states.insert(states.end(), s, s + words);
-    labels.push_back(label);
-  }
-};
 
 template <class T>
 std::size_t vector_bytes(const std::vector<T>& v) { return v.capacity() * sizeof(T); }
@@ -99,7 +90,7 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def)
   std::vector<std::pair<VertexId, VertexId>> edges;
   std::vector<EdgeInfo> infos;
   auto expander = system.make_expander();
-  Collect succ(g.words);
+  detail::CollectSuccessors succ(g.words);
   std::string stopped;
   auto edge_bytes = [&] { return vector_bytes(edges) + vector_bytes(infos); };
   // States are expanded in id order, which is breadth-first order, so the

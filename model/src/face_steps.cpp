@@ -90,10 +90,7 @@ void AbstractModel::face_steps(StepContext& c) const {
         Label info{StepKind::ReceiveInfo, site8, child};
         if (os.handled) {
           c.b.begin();
-          if (c.b.recording()) {
-            c.b.note_organism(child, RobotEvent::of(in, std::string(in.handover.sequence)),
-                              describe(os.next, c.def.strategy, &instance_.target));
-          }
+          c.note_robot(child, in, os, std::string(in.handover.sequence));
           if (single) {
             // The MSG-NewRobotAttached copies that queued behind the info on
             // the bus (robots that docked meanwhile), unless a lost copy
@@ -104,7 +101,7 @@ void AbstractModel::face_steps(StepContext& c) const {
             nra.from_parent = true;
             for (int k = 0; k < queued; ++k) {
               os = organism_step(c.def, plan_, os.next, nra);
-              if (c.b.recording()) c.b.note_organism(child, RobotEvent::of(nra), describe(os.next, c.def.strategy, &instance_.target));
+              c.note_robot(child, nra, os);
             }
           }
           SiteState ns = st;

@@ -74,7 +74,7 @@ void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const Organis
       if (step.next.faces != before.faces) {
         throw std::logic_error("MSG-NewRobotAttached changed a robot's faces; the model's flood carries only counts");
       }
-      if (c.b.recording()) c.b.note_organism(y, RobotEvent::of(in), describe(step.next, c.def.strategy, &t));
+      c.note_robot(y, in, step);
       if (tracks_sync) c.b.set_out_of_sync(y, step.next.count < new_count);
       queue[tail++] = {y, step.propagate, step.propagate_except_parent, step.propagate_except_side};
     };
@@ -105,10 +105,7 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
   const int target = c.pose_slot[s];
   const OrganismRobot& recruiter_before = c.robot(site.recruiter);
   OrganismRobot after_heard = heard.next;
-  OrganismInput closed_in;
-  closed_in.event = OrganismEvent::Face;
-  closed_in.side = site.side;
-  closed_in.face_event = FaceEvent::LockClosed;
+  const OrganismInput closed_in = c.face_input(s, FaceEvent::LockClosed, {});
   const OrganismStep closed = organism_step(c.def, plan_, after_heard, closed_in);
   if (!closed.handled) throw std::logic_error("a lock started on a face that cannot close it");
 
@@ -125,9 +122,7 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
   auto emit_closed = [&](NodeId cut) {
     c.b.begin();
     c.note_face(s, ev, in, heard);
-    if (c.b.recording()) {
-      c.b.note_organism(site.recruiter, RobotEvent::of(closed_in), describe(closed.next, c.def.strategy, &instance_.target));
-    }
+    c.note_robot(site.recruiter, closed_in, closed);
     SiteState ns = base;
     ns.face = closed.next.face(site.side);
     ns.in_range_pending = false;  // messages in flight to the face are dropped at the lock
@@ -176,14 +171,11 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
   if (c.faults.dock_fail) {
     // The lock does not close: `paper` has used up its MSG-DockingReady,
     // `hardened` tries again on the next copy (the state may not change).
-    OrganismInput failed_in = closed_in;
-    failed_in.face_event = FaceEvent::LockFailed;
+    const OrganismInput failed_in = c.face_input(s, FaceEvent::LockFailed, {});
     const OrganismStep failed = organism_step(c.def, plan_, after_heard, failed_in);
     c.b.begin();
     c.note_face(s, ev, in, heard);
-    if (c.b.recording()) {
-      c.b.note_organism(site.recruiter, RobotEvent::of(failed_in), describe(failed.next, c.def.strategy, &instance_.target));
-    }
+    c.note_robot(site.recruiter, failed_in, failed);
     SiteState ns = base;
     ns.face = failed.next.face(site.side);
     c.b.set_site(s, ns);
@@ -251,7 +243,7 @@ void AbstractModel::recruitment_starts(StepContext& c) const {
       if (step.handled) e.first = *step.opened.begin();
       if (step.handled && c.b.recording()) {
         c.b.begin();
-        c.b.note_organism(robot, RobotEvent::of(in), describe(step.next, c.def.strategy, &instance_.target));
+        c.note_robot(robot, in, step);
         store_organism_robot(c, robot, before, step.next);
         c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(face_site(robot, e.first)), robot});
         continue;

@@ -122,10 +122,20 @@ struct StepContext {
   bool may_stall(int s) const { return faults.stall || (m.instance().jostling && close[s] >= 2); }
   /// The recruiting neighbour faces a crosstalk copy of a message to s can reach.
   SideList crosstalk_faces(int s) const;
-  /// The core's step of site s's recruiter for one event on that face.
-  OrganismStep face_event(int s, FaceEvent ev, FaceInput in = {}) const;
+  /// The core's input for one event on site s's face, and the recruiter's step for it.
+  OrganismInput face_input(int s, FaceEvent ev, FaceInput in) const;
+  OrganismStep face_event(int s, FaceEvent ev, FaceInput in = {}) const {
+    return organism_step(def, m.plan(), robot(m.sites()[static_cast<std::size_t>(s)].recruiter), face_input(s, ev, in));
+  }
   /// Records that event for a trace (no-op while searching).
-  void note_face(int s, FaceEvent ev, FaceInput in, const OrganismStep& step);
+  void note_face(int s, FaceEvent ev, FaceInput in, const OrganismStep& step) {
+    note_robot(m.sites()[static_cast<std::size_t>(s)].recruiter, face_input(s, ev, in), step);
+  }
+  /// Records an organism robot's core event and the state it led to, for a
+  /// trace (no-op while searching: the description is costly).
+  void note_robot(NodeId node, const OrganismInput& in, const OrganismStep& step, std::string sequence = {}) {
+    if (b.recording()) b.note_organism(node, RobotEvent::of(in, std::move(sequence)), describe(step.next, def.strategy, &m.instance().target));
+  }
   /// AbstractModel::in_organism, from what the context already knows.
   bool in_organism(NodeId node) const {
     if (node == organisms::Tree::root()) return true;

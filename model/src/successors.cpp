@@ -41,25 +41,13 @@ SideList StepContext::crosstalk_faces(int s) const {
   return out;
 }
 
-OrganismStep StepContext::face_event(int s, FaceEvent ev, FaceInput in) const {
-  const Site& site = m.sites()[static_cast<std::size_t>(s)];
+OrganismInput StepContext::face_input(int s, FaceEvent ev, FaceInput in) const {
   OrganismInput input;
   input.event = OrganismEvent::Face;
-  input.side = site.side;
+  input.side = m.sites()[static_cast<std::size_t>(s)].side;
   input.face_event = ev;
   input.face_input = in;
-  return organism_step(def, m.plan(), robot(site.recruiter), input);
-}
-
-void StepContext::note_face(int s, FaceEvent ev, FaceInput in, const OrganismStep& step) {
-  if (!b.recording()) return;
-  const Site& site = m.sites()[static_cast<std::size_t>(s)];
-  OrganismInput input;
-  input.event = OrganismEvent::Face;
-  input.side = site.side;
-  input.face_event = ev;
-  input.face_input = in;
-  b.note_organism(site.recruiter, RobotEvent::of(input), describe(step.next, def.strategy, &m.instance().target));
+  return input;
 }
 
 void AbstractModel::successors(const Decoded& d, std::uint64_t open, SuccessorSink& sink) const {
