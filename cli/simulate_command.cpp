@@ -20,9 +20,9 @@
 #include "atomic_write.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "simulate_shapes.hpp"
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/protocol.hpp"
-#include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/sim/animation.hpp"
 #include "morphcheck/sim/experiment.hpp"
 #include "morphcheck/sim/snapshot.hpp"
@@ -79,14 +79,20 @@ std::vector<double> parse_times(const std::string& text, double limit) {
   return times;
 }
 
-std::string event_text(const sim::ExperimentEvent& e, int size) {
+std::string event_text(const sim::ExperimentEvent& e, const sim::Experiment& x, const SimulateShapes& shapes) {
   using K = sim::ExperimentEvent::Kind;
+  const organisms::Shape& shape = shapes.shapes[static_cast<std::size_t>(x.cycles()[static_cast<std::size_t>(e.cycle - 1)].shape)];
+  const auto size = shape.tree.size();
   std::string what;
   switch (e.kind) {
-    case K::SeedChosen: what = fmt::format("seed chosen: robot {} docked onto the socket", e.robot); break;
+    case K::SeedChosen:
+      what = fmt::format("seed chosen: robot {} docked onto the socket", e.robot);
+      if (shapes.random) what += fmt::format("; it chose {} ({} robots)", shape.name, size);
+      break;
     case K::RobotDocked: what = fmt::format("robot {} docked ({}/{})", e.robot, e.docked, size); break;
-    case K::ShapeFinished: what = fmt::format("shape finished ({} robots)", e.docked); break;
+    case K::ShapeFinished: what = fmt::format("shape finished: {} ({} robots)", shape.name, e.docked); break;
     case K::DisassemblyStarted: what = "disassembly started"; break;
+    case K::RobotUndocked: what = fmt::format("robot {} undocked ({} left in the organism)", e.robot, e.docked); break;
     case K::DisassemblyDone: what = "disassembly done"; break;
     case K::RobotDied: what = fmt::format("robot {} died", e.robot); break;
   }
@@ -94,6 +100,14 @@ std::string event_text(const sim::ExperimentEvent& e, int size) {
 }
 
 json optional_json(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
+
+/// The first `most` names of the set, then "...".
+std::string shape_names(const SimulateShapes& shapes, std::size_t most) {
+  std::string out;
+  for (std::size_t i = 0; i < shapes.shapes.size() && i < most; ++i) out += (i ? ", " : "") + shapes.shapes[i].name;
+  if (shapes.shapes.size() > most) out += ", ...";
+  return out;
+}
 
 void run(const SimulateOptions& o) {
   const auto strategy = model::parse_strategy(o.strategy);
@@ -109,11 +123,15 @@ void run(const SimulateOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("--faults: {}", e.what()));
   }
-  const organisms::Shape shape = organisms::resolve_shape(o.shape);
-  config.target = shape.tree;
-  const int size = static_cast<int>(config.target.size());
-  if (o.robots < size) {
-    throw InputError(fmt::format("--robots {}: the shape needs {} robots", o.robots, size));
+  const SimulateShapes shapes = resolve_simulate_shapes(o.shape, *strategy);
+  config.target = shapes.shapes.front().tree;
+  if (shapes.random) {
+    for (const organisms::Shape& s : shapes.shapes) config.shapes.push_back(s.tree);
+  }
+  const auto largest = static_cast<int>(shapes.largest());
+  if (o.robots < largest) {
+    throw InputError(fmt::format("--robots {}: the {} needs {} robots", o.robots, shapes.random ? "largest shape" : "shape",
+                                 largest));
   }
   config.robots = o.robots;
   config.seed = o.seed;
@@ -131,9 +149,15 @@ void run(const SimulateOptions& o) {
     recorder->capture(world);
   }
   if (!o.json) {
-    std::cout << fmt::format("simulate: shape {} ({} robots, sequence '{}'), {} entries, {} variant, {} robots, seed {}, faults {}\n",
-                             shape.name, size, config.target.sequence(), o.strategy, o.variant, o.robots, o.seed,
-                             model::to_string(config.faults));
+    std::string what;
+    if (shapes.random) {
+      what = fmt::format("each cycle one of {} shapes at random ({})", shapes.shapes.size(), shape_names(shapes, 8));
+    } else {
+      const organisms::Shape& shape = shapes.shapes.front();
+      what = fmt::format("shape {} ({} robots, sequence '{}')", shape.name, shape.tree.size(), shape.tree.sequence());
+    }
+    std::cout << fmt::format("simulate: {}, {} entries, {} variant, {} robots, seed {}, faults {}\n", what, o.strategy,
+                             o.variant, o.robots, o.seed, model::to_string(config.faults));
   }
   ProgressBar progress("simulate", static_cast<std::uint64_t>(o.time_limit_s), ProgressMode::Auto);
   std::size_t next_svg = 0;
@@ -149,18 +173,18 @@ void run(const SimulateOptions& o) {
       ++next_svg;
     }
     for (; printed < experiment.events().size(); ++printed) {
-      if (!o.json) std::cout << event_text(experiment.events()[printed], size) << '\n' << std::flush;
+      if (!o.json) std::cout << event_text(experiment.events()[printed], experiment, shapes) << '\n' << std::flush;
     }
     if (world.steps() % 10 == 0) progress.update(static_cast<std::uint64_t>(world.time_s()));
   } while (experiment.step());
   for (; printed < experiment.events().size(); ++printed) {
-    if (!o.json) std::cout << event_text(experiment.events()[printed], size) << '\n';
+    if (!o.json) std::cout << event_text(experiment.events()[printed], experiment, shapes) << '\n';
   }
   progress.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (recorder) {
     try {
-      recorder->write_html(o.animate, fmt::format("morphcheck simulate {} {} seed {}", shape.name, o.strategy, o.seed));
+      recorder->write_html(o.animate, fmt::format("morphcheck simulate {} {} seed {}", o.shape, o.strategy, o.seed));
     } catch (const std::runtime_error& e) {
       throw InputError(e.what());
     }
@@ -173,7 +197,15 @@ void run(const SimulateOptions& o) {
     json out;
     out["format"] = kFormat;
     out["version"] = kFormatVersion;
-    out["config"] = {{"shape", shape.name}, {"sequence", config.target.sequence()}, {"shape_robots", size},
+    const organisms::Shape& first = shapes.shapes.front();
+    json shape_set = json::array();
+    for (const organisms::Shape& s : shapes.shapes) {
+      shape_set.push_back({{"name", s.name}, {"sequence", s.tree.sequence()}, {"robots", s.tree.size()}});
+    }
+    out["config"] = {{"shape", shapes.random ? o.shape : first.name},
+                     {"sequence", shapes.random ? json(nullptr) : json(first.tree.sequence())},
+                     {"shape_robots", shapes.random ? json(nullptr) : json(first.tree.size())},
+                     {"random_shapes", shapes.random}, {"shapes", shape_set},
                      {"strategy", o.strategy}, {"variant", o.variant}, {"mutant", o.mutant},
                      {"robots", o.robots}, {"seed", o.seed}, {"cycles", o.cycles},
                      {"time_limit_s", o.time_limit_s}, {"faults", model::to_string(config.faults)}};
@@ -181,19 +213,26 @@ void run(const SimulateOptions& o) {
     for (const auto& e : experiment.events()) {
       json j = {{"time_s", e.time_s}, {"cycle", e.cycle}, {"event", sim::event_name(e.kind)}, {"docked", e.docked}};
       if (e.robot != sim::kNoBody) j["robot"] = e.robot;
+      if (e.shape >= 0) j["shape"] = shapes.shapes[static_cast<std::size_t>(e.shape)].name;
       events.push_back(j);
     }
     out["events"] = events;
     json cycles = json::array();
     for (const sim::CycleResult& c : experiment.cycles()) {
-      cycles.push_back({{"cycle", c.cycle}, {"finished", c.finished_s.has_value()}, {"seed_s", optional_json(c.seed_s)},
+      const organisms::Shape& s = shapes.shapes[static_cast<std::size_t>(c.shape)];
+      cycles.push_back({{"cycle", c.cycle}, {"shape", s.name}, {"sequence", s.tree.sequence()},
+                        {"shape_robots", s.tree.size()}, {"finished", c.finished_s.has_value()},
+                        {"seed_s", optional_json(c.seed_s)},
                         {"first_dock_s", optional_json(c.first_dock_s)}, {"finished_s", optional_json(c.finished_s)},
                         {"completion_s", optional_json(c.completion_s())},
-                        {"disassembled_s", optional_json(c.disassembled_s)}, {"dockings", c.dockings}});
+                        {"disassembled_s", optional_json(c.disassembled_s)}, {"dockings", c.dockings},
+                        {"undockings", c.undockings}});
     }
     out["cycles"] = cycles;
     out["all_finished"] = all_finished;
-    out["totals"] = {{"dockings", totals.dockings}, {"expellings", totals.expellings}, {"recoveries", totals.recoveries}};
+    out["totals"] = {{"dockings", totals.dockings},       {"expellings", totals.expellings},
+                     {"recoveries", totals.recoveries},   {"undockings", totals.undockings},
+                     {"undocked_heard", totals.undocked_heard}, {"children_lost", totals.children_lost}};
     out["simulated_s"] = world.time_s();
     out["trajectory_hash"] = fmt::format("{:016x}", world.trajectory_hash());
     out["svg"] = svg_files;
@@ -201,11 +240,15 @@ void run(const SimulateOptions& o) {
   } else {
     std::cout << "summary\n";
     for (const sim::CycleResult& c : experiment.cycles()) {
+      const organisms::Shape& s = shapes.shapes[static_cast<std::size_t>(c.shape)];
+      const auto size = s.tree.size();
+      const std::string cycle = shapes.random ? fmt::format("cycle {} ({}, {} robots)", c.cycle, s.name, size)
+                                              : fmt::format("cycle {}", c.cycle);
       if (!c.seed_s) {
-        std::cout << fmt::format("  cycle {}: no seed docked onto the socket within the time limit\n", c.cycle);
+        std::cout << fmt::format("  {}: no seed docked onto the socket within the time limit\n", cycle);
         continue;
       }
-      std::string line = fmt::format("  cycle {}: seed at {:.1f} s", c.cycle, *c.seed_s);
+      std::string line = fmt::format("  {}: seed at {:.1f} s", cycle, *c.seed_s);
       if (c.first_dock_s) line += fmt::format(", first dock {:.1f} s after the seed", *c.first_dock_s - *c.seed_s);
       if (c.completion_s()) {
         line += fmt::format(", completion {:.1f} s ({}) after the seed", *c.completion_s(), clock_text(*c.completion_s()));
@@ -214,8 +257,10 @@ void run(const SimulateOptions& o) {
       }
       std::cout << line << '\n';
     }
-    std::cout << fmt::format("  dockings {}, expellings {}, recoveries {}\n", totals.dockings, totals.expellings,
-                             totals.recoveries);
+    std::cout << fmt::format("  dockings {}, expellings {}, recoveries {}, undockings {} (faces freed by MSG-UnDocked: {}{})\n",
+                             totals.dockings, totals.expellings, totals.recoveries, totals.undockings,
+                             totals.undocked_heard,
+                             totals.children_lost ? fmt::format(", by T_u: {}", totals.children_lost) : std::string());
     std::cout << fmt::format("  simulated {:.1f} s in {:.2f} s of wall time ({:.0f}x real time)\n", world.time_s(), wall_s,
                              wall_s > 0 ? world.time_s() / wall_s : 0.0);
   }
@@ -226,7 +271,11 @@ void run(const SimulateOptions& o) {
 void register_simulate_command(CLI::App& app) {
   auto options = std::make_shared<SimulateOptions>();
   auto* cmd = app.add_subcommand("simulate", "Run the paper's experiment in Box2D: a swarm assembles SHAPE from the socket");
-  cmd->add_option("--shape", options->shape, "Shape: a library name (organism2, snake, ...), a sequence or a file")->required();
+  cmd->add_option("--shape", options->shape,
+                  "Shape: a library name (organism2, snake, ...), a sequence or a file, the same every cycle; or "
+                  "S1,S2,... / random (the library) / random:N (every tree of 2..N robots): each cycle's seed "
+                  "chooses one at random (those the strategy can grow)")
+      ->required();
   cmd->add_option("--strategy", options->strategy, "single or multiple (entries)")->capture_default_str();
   cmd->add_option("--variant", options->variant, "paper or hardened")->capture_default_str();
   cmd->add_option("--mutant", options->mutant, "A planted bug in the protocol core (as check --mutant)")->capture_default_str();

@@ -8,6 +8,8 @@ morphcheck_add_library(model
     src/strategy.cpp
     src/organism_robot.cpp
     src/robot.cpp
+    src/disassembly.cpp
+    src/face_timers.cpp
     src/world.cpp
     src/site_state.cpp
     src/label.cpp

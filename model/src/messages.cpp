@@ -14,6 +14,7 @@ std::string_view to_string(Message m) {
     case Message::Release: return "release";
     case Message::NewRobotAttached: return "new-robot-attached";
     case Message::OrganismInfo: return "organism-info";
+    case Message::ReleaseAck: return "release-ack";
   }
   return "?";
 }
@@ -30,6 +31,7 @@ std::string_view wire_name(Message m) {
     case Message::Release: return "MSG-Release";
     case Message::NewRobotAttached: return "MSG-NewRobotAttached";
     case Message::OrganismInfo: return "organism-info";
+    case Message::ReleaseAck: return "MSG-ReleaseAck";
   }
   return "?";
 }

@@ -1,11 +1,20 @@
 #include "morphcheck/model/robot.hpp"
 
 #include <array>
+#include <stdexcept>
 
 namespace morphcheck::model {
 
 std::shared_ptr<const Knowledge> Knowledge::of(const ProtocolDef& def, const organisms::Tree& target) {
-  return std::make_shared<const Knowledge>(Knowledge{def, target, SingleEntryPlan::of(target)});
+  return of(def, std::vector<organisms::Tree>{target});
+}
+
+std::shared_ptr<const Knowledge> Knowledge::of(const ProtocolDef& def, const std::vector<organisms::Tree>& shapes,
+                                               FaceTimerSteps timers) {
+  if (shapes.empty()) throw std::invalid_argument("Knowledge::of: no shape");
+  Knowledge k{def, shapes.front(), SingleEntryPlan::of(shapes.front()), {}, timers};
+  for (const organisms::Tree& t : shapes) k.shapes.push_back({t, SingleEntryPlan::of(t)});
+  return std::make_shared<const Knowledge>(std::move(k));
 }
 
 RobotEvent RobotEvent::of(const OrganismInput& in, std::string sequence) {
@@ -23,10 +32,11 @@ RobotOutput Robot::handle(const RobotEvent& e) {
   RobotOutput out;
   switch (e.type) {
     case RobotEvent::Type::BecomeSeed:
-      if (in_organism_) break;
+      if (in_organism_ || e.shape < 0 || e.shape >= static_cast<int>(knowledge_->shapes.size())) break;
       in_organism_ = true;
-      sequence_ = knowledge_->target.sequence();
-      organism_ = seed_robot(def, knowledge_->plan, sequence_);
+      shape_ = e.shape;
+      sequence_ = known_shape().tree.sequence();
+      organism_ = seed_robot(def, known_shape().plan, sequence_);
       out.handled = true;
       break;
     case RobotEvent::Type::Newcomer: {
@@ -44,28 +54,104 @@ RobotOutput Robot::handle(const RobotEvent& e) {
       break;
     }
     case RobotEvent::Type::Organism: {
-      if (!in_organism_) break;
+      // A disassembling robot neither recruits nor counts newcomers.
+      if (!in_organism_ || disassembling_) break;
       OrganismInput in = e.organism;
-      if (in.event == OrganismEvent::InfoReceived && def.strategy == Strategy::MultipleEntries) {
-        // The robot keeps its own copy of what came over the bus.
+      if (in.event == OrganismEvent::InfoReceived) {
         if (organism_.informed) break;
-        sequence_ = e.sequence;
-        in.handover.sequence = sequence_;
+        // The handover names the shape the seed chose (paper §4.2: the
+        // organism index); an index this robot does not know is no info.
+        const int index = in.handover.info.organism_index;
+        if (index < 0 || index >= static_cast<int>(knowledge_->shapes.size())) break;
+        shape_ = index;
+        if (def.strategy == Strategy::MultipleEntries) {
+          // The robot keeps its own copy of what came over the bus.
+          sequence_ = e.sequence;
+          in.handover.sequence = sequence_;
+        }
       }
-      out.organism = organism_step(def, knowledge_->plan, organism_, in);
+      out.organism = organism_step(def, known_shape().plan, organism_, in);
+      const OrganismRobot before = organism_;
+      if (out.organism.handled) organism_ = out.organism.next;
+      update_timers(before, in, out.organism.handled);
       if (!out.organism.handled) break;
       out.handled = true;
-      organism_ = out.organism.next;
+      if (out.organism.child_side) out.organism.to_child.info.organism_index = shape_;
+      break;
+    }
+    case RobotEvent::Type::Disassembly: {
+      if (!in_organism_) break;
+      if (e.disassembly.event == DisassemblyEvent::Required) {
+        if (disassembling_) break;
+        organism_ = stop_recruiting(organism_);
+        timer_left_ = {};
+        out.disassembly = begin_disassembly(def, organism_);
+        disassembling_ = true;
+      } else {
+        if (!disassembling_) break;
+        out.disassembly = disassembly_step(def, disassembly_, e.disassembly);
+        if (!out.disassembly.handled) break;
+      }
+      out.handled = true;
+      disassembly_ = out.disassembly.next;
+      if (out.disassembly.leaves_organism) {
+        // Table 2 #6: back in swarm mode, in Flocking; its identity is reset
+        // ("reset to null whenever it undocks", §4.2).
+        in_organism_ = false;
+        disassembling_ = false;
+        disassembly_ = {};
+        organism_ = {};
+        timer_left_ = {};
+        swarm_ = Newcomer{};
+        sequence_.clear();
+        shape_ = 0;
+      }
       break;
     }
   }
   return out;
 }
 
+void Robot::update_timers(const OrganismRobot& before, const OrganismInput& in, bool handled) {
+  const ProtocolDef& def = knowledge_->protocol;
+  for (Side s : organisms::kAllSides) {
+    const int i = static_cast<int>(s);
+    const FaceTimer now = face_timer(def, organism_.face(s));
+    if (now == FaceTimer::None) {
+      timer_left_[i] = 0;
+      continue;
+    }
+    const bool entered = handled && face_timer(def, before.face(s)) != now;
+    // A restart need not change the face: a hardened grantee's MSG-DockingReady
+    // heard out of position is not acted on, but the grantee has spoken.
+    const bool restarted = in.event == OrganismEvent::Face && in.side == s &&
+                           restarts_timer(def, before.face(s), in.face_event, in.face_input);
+    if (entered || restarted) timer_left_[i] = knowledge_->timers.of(now);
+  }
+}
+
+std::vector<RobotEvent> Robot::tick() {
+  std::vector<RobotEvent> due;
+  if (!in_organism_ || disassembling_) return due;
+  for (Side s : organisms::kAllSides) {
+    int& left = timer_left_[static_cast<int>(s)];
+    if (left == 0 || --left > 0) continue;
+    OrganismInput in;
+    in.event = OrganismEvent::Face;
+    in.side = s;
+    in.face_event = expiry_event(face_timer(knowledge_->protocol, organism_.face(s)));
+    due.push_back(RobotEvent::of(in));
+  }
+  return due;
+}
+
+const KnownShape& Robot::known_shape() const { return knowledge_->shapes[static_cast<std::size_t>(shape_)]; }
+
 Repeats Robot::repeats() const { return in_organism_ ? Repeats{} : newcomer_repeats(knowledge_->protocol, swarm_); }
 
 std::string Robot::describe() const {
-  return in_organism_ ? model::describe(organism_, knowledge_->protocol.strategy, &knowledge_->target)
+  if (disassembling_) return model::describe(disassembly_);
+  return in_organism_ ? model::describe(organism_, knowledge_->protocol.strategy, &known_shape().tree)
                       : model::describe(swarm_);
 }
 
@@ -88,6 +174,15 @@ EventWords words_of(const RobotEvent& e) {
   EventWords w;
   switch (e.type) {
     case RobotEvent::Type::BecomeSeed: w.name = "become-seed"; break;
+    case RobotEvent::Type::Disassembly: {
+      const DisassemblyEvent de = e.disassembly.event;
+      w.name = std::string(event_name(de));
+      if (de == DisassemblyEvent::UnDockedReceived || de == DisassemblyEvent::ChildLinkLost) {
+        w.face = std::string(face_word(e.disassembly.side));
+      }
+      if (e.disassembly.from_child) w.name += ":from-child";
+      break;
+    }
     case RobotEvent::Type::Newcomer: w.name = std::string(event_name(e.newcomer)); break;
     case RobotEvent::Type::Organism:
       switch (e.organism.event) {
@@ -124,6 +219,23 @@ std::optional<RobotEvent> event_from_words(const EventWords& w) {
   for (int i = 0; i < kNewcomerEvents; ++i) {
     const auto e = static_cast<NewcomerEvent>(i);
     if (event_name(e) == w.name) return RobotEvent::of(e);
+  }
+  {
+    std::string_view name = w.name;
+    const std::string_view child_suffix = ":from-child";
+    const bool from_child = name.ends_with(child_suffix);
+    if (from_child) name.remove_suffix(child_suffix.size());
+    for (int i = 0; i < kDisassemblyEvents; ++i) {
+      const auto de = static_cast<DisassemblyEvent>(i);
+      if (event_name(de) != name) continue;
+      DisassemblyInput d{de, Side::Back, from_child};
+      if (de == DisassemblyEvent::UnDockedReceived || de == DisassemblyEvent::ChildLinkLost) {
+        const auto s = side_from_word(w.face);
+        if (!s) return std::nullopt;
+        d.side = *s;
+      }
+      return RobotEvent::of(d);
+    }
   }
   OrganismInput in;
   if (w.name == "decide") {

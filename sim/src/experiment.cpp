@@ -13,6 +13,7 @@ const char* event_name(ExperimentEvent::Kind k) {
     case ExperimentEvent::Kind::RobotDocked: return "robot-docked";
     case ExperimentEvent::Kind::ShapeFinished: return "shape-finished";
     case ExperimentEvent::Kind::DisassemblyStarted: return "disassembly-started";
+    case ExperimentEvent::Kind::RobotUndocked: return "robot-undocked";
     case ExperimentEvent::Kind::DisassemblyDone: return "disassembly-done";
     case ExperimentEvent::Kind::RobotDied: return "robot-died";
   }
@@ -46,9 +47,14 @@ class FreeRobotDeath final : public FaultInjector {
 };
 }  // namespace
 
-Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {
+Experiment::Experiment(ExperimentConfig config)
+    : config_(std::move(config)),
+      shapes_(config_.shapes.empty() ? std::vector<organisms::Tree>{config_.target} : config_.shapes),
+      shape_rng_(config_.seed ^ 0x54a9e5ull) {
   world_ = std::make_unique<World>(config_.def, config_.seed);
-  shared_.knowledge = model::Knowledge::of(config_.protocol, config_.target);
+  model::FaceTimerSteps timers;
+  timers.inrange_silence = config_.def.inrange_silence_steps;
+  shared_.knowledge = model::Knowledge::of(config_.protocol, shapes_, timers);
   shared_.bus = &bus_;
   // The placement has its own stream, so the world's seeded draws are untouched.
   std::mt19937_64 rng(config_.seed ^ 0x5eed5eed5eedull);
@@ -83,19 +89,34 @@ Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {
 
 Experiment::~Experiment() = default;
 
+// The seed chooses its shape at random (paper s. 5); the draw is the
+// environment's, from a stream of its own, so a set of one shape draws
+// nothing and the same seed gives the same shapes.
 void Experiment::start_cycle() {
   ++cycle_;
   CycleResult c;
   c.cycle = cycle_;
+  if (shapes_.size() > 1) {
+    c.shape = static_cast<int>(uniform01(shape_rng_) * static_cast<double>(shapes_.size()));
+    if (c.shape >= static_cast<int>(shapes_.size())) c.shape = static_cast<int>(shapes_.size()) - 1;
+  }
   cycles_.push_back(c);
   shared_.socket_taken = false;
   shared_.seed = kNoBody;
+  shared_.shape = c.shape;
   docked_ = 0;
+  disassembling_ = false;
   world_->set_socket_beacons(0x0f);
 }
 
+int Experiment::shape_size() const {
+  return static_cast<int>(shapes_[static_cast<std::size_t>(cycles_.back().shape)].size());
+}
+
 void Experiment::emit(ExperimentEvent::Kind k, BodyId robot) {
-  events_.push_back({k, world_->time_s(), cycle_, robot, docked_});
+  ExperimentEvent e{k, world_->time_s(), cycle_, robot, docked_};
+  if (k == ExperimentEvent::Kind::SeedChosen || k == ExperimentEvent::Kind::ShapeFinished) e.shape = cycles_.back().shape;
+  events_.push_back(e);
   if (on_event_) on_event_(events_.back());
 }
 
@@ -105,6 +126,9 @@ ExperimentTotals Experiment::totals() const {
     t.dockings += c->counters().dockings;
     t.expellings += c->counters().expellings;
     t.recoveries += c->counters().recoveries;
+    t.undockings += c->counters().undockings;
+    t.undocked_heard += c->counters().undocked_heard;
+    t.children_lost += c->counters().children_lost;
   }
   return t;
 }
@@ -147,14 +171,19 @@ void Experiment::observe() {
         emit(ExperimentEvent::Kind::RobotDocked, id);
       }
     }
+    if (!now && in_organism_[id]) {
+      // The core took it back to the swarm (table 2, #6).
+      --docked_;
+      ++c.undockings;
+      emit(ExperimentEvent::Kind::RobotUndocked, id);
+    }
     in_organism_[id] = now;
     if (!dead_[id] && world_->dead(id)) {
       dead_[id] = true;
       emit(ExperimentEvent::Kind::RobotDied, id);
     }
   }
-  const auto size = static_cast<int>(config_.target.size());
-  if (!c.finished_s && docked_ >= size) {
+  if (!c.finished_s && docked_ >= shape_size()) {
     bool informed = true;
     for (const ProtocolController* p : controllers_) {
       if (p->robot().in_organism() && !p->robot().organism().informed) informed = false;
@@ -165,41 +194,30 @@ void Experiment::observe() {
       disassembly_step_ = world_->steps() + static_cast<std::uint64_t>(config_.hold_s / config_.def.control_period_s);
     }
   }
-  // Disassembly (section 5): once the shape has been held, the organism
-  // comes apart leaves first, as the paper's robots undock from the
-  // outside in. Every undocking_steps (one lock's opening time) each robot
-  // with no robot docked on its back, left or right opens its front lock
-  // and goes back to the swarm with a fresh controller (it backs off
-  // first); the seed leaves the socket last. The protocol core has no
-  // Disassembly state, so this ordering is the experiment's, not a rule
-  // of the core.
-  if (disassembly_step_ && world_->steps() == *disassembly_step_) emit(ExperimentEvent::Kind::DisassemblyStarted);
-  const auto undock = static_cast<std::uint64_t>(config_.def.undocking_steps);
-  if (disassembly_step_ && world_->steps() > *disassembly_step_ && (world_->steps() - *disassembly_step_) % undock == 0) {
-    std::vector<BodyId> leaves;
+  // Disassembly (section 5): once the shape has been held, "all robots in
+  // the organism are switched to state Disassembly" (the environment's
+  // decision, as the seed's is). What happens then is the protocol core's:
+  // each robot waits for its children's MSG-UnDocked, undocks, backs off
+  // and tells its parent, so the organism comes apart leaves first and the
+  // seed leaves the socket last. The cycle ends when no robot is left in
+  // organism mode; the socket then lights up for the next one.
+  if (disassembly_step_ && world_->steps() == *disassembly_step_) {
+    emit(ExperimentEvent::Kind::DisassemblyStarted);
     for (BodyId id = 0; id < controllers_.size(); ++id) {
-      if (!in_organism_[id]) continue;
-      bool leaf = true;
-      for (Face f : {Face::left, Face::back, Face::right}) leaf = leaf && world_->link(id, f).latch != LatchState::closed;
-      if (leaf) leaves.push_back(id);
+      if (in_organism_[id]) controllers_[id]->order_disassembly();
     }
-    for (BodyId id : leaves) {
-      const FaceLink& front = world_->link(id, Face::front);
-      if (front.latch == LatchState::closed) world_->unweld(front.partner, front.partner_face);
-      controllers_[id]->reset(&shared_);
-      in_organism_[id] = false;
-      --docked_;
-    }
-    if (docked_ <= 0) {
-      docked_ = 0;
-      c.disassembled_s = world_->time_s();
-      emit(ExperimentEvent::Kind::DisassemblyDone);
-      disassembly_step_.reset();
-      if (cycle_ >= config_.cycles) {
-        done_ = true;
-      } else {
-        start_cycle();
-      }
+    disassembly_step_.reset();
+    disassembling_ = true;
+  }
+  if (disassembling_ && docked_ <= 0) {
+    docked_ = 0;
+    disassembling_ = false;
+    c.disassembled_s = world_->time_s();
+    emit(ExperimentEvent::Kind::DisassemblyDone);
+    if (cycle_ >= config_.cycles) {
+      done_ = true;
+    } else {
+      start_cycle();
     }
   }
 }

@@ -9,7 +9,11 @@ FaultRates fault_rates(const model::FaultSet& faults) {
   for (int k = 0; k < model::kMessageKinds; ++k) {
     const auto m = static_cast<model::Message>(k);
     if (model::is_bus_message(m) || m == model::Message::None) continue;
-    if (faults.ir_loss_all || faults.loses(m)) r.world.loss[kind_of(m)] = kIrLossRate;
+    // The checker's release exchange is one step: `ir-loss:release` loses
+    // the acknowledgement too. `ir-loss` loses every IR kind, MSG-UnDocked
+    // included, although the checker, which explores assembly only, never sends it.
+    const bool release_ack = m == model::Message::ReleaseAck && faults.loses(model::Message::Release);
+    if (faults.ir_loss_all || faults.loses(m) || release_ack) r.world.loss[kind_of(m)] = kIrLossRate;
   }
   if (faults.crosstalk) r.world.crosstalk = kCrosstalkRate;
   if (faults.dock_fail) r.world.lock_failure = kLockFailureRate;

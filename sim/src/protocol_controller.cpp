@@ -18,8 +18,12 @@ using organisms::Side;
 constexpr int kRecruitmentGonePeriods = 3;      // LocateBeacon gives up after 3 missed MSG-Recruitment periods
 constexpr int kBeaconLostSteps = 20;            // Alignment: 2 s without any beacon on the detectors
 constexpr double kInPositionM = 0.03;           // a face's proximity sensors both see a robot within 3 cm
-constexpr std::uint64_t kGrantTimeoutSteps = 300;  // hardened T_g: 30 s without a word from the grantee
 constexpr std::uint64_t kSocketForgetSteps = 60;   // the socket's signal not heard for 6 s
+// Hardened T_u: a child's docking unit open this long (10 s) with no
+// MSG-UnDocked from it means the child left and its message was lost. A
+// child that leaves normally says so about 2.4 s (its back-off) after the
+// link opens.
+constexpr int kChildGoneSteps = 100;
 // A newcomer pressed flush in Docking whose lock has not started closing in
 // five docking times (10 s) is stuck: its stall detector fires (table 2, #11)
 // even though its wheels are still, because the docking skill holds them.
@@ -72,35 +76,48 @@ void Bus::set_loss(double chance, std::uint64_t seed) {
 
 ProtocolController::ProtocolController(const Shared* shared) : shared_(shared), robot_(shared->knowledge) {
   grantee_.fill(kNoBody);
+  child_at_.fill(kNoBody);
 }
 
-void ProtocolController::reset(const Shared* shared) {
-  shared_ = shared;
-  robot_ = model::Robot(shared->knowledge);
+// Back in the swarm after disassembly: the sensing memory of organism mode
+// goes (the core has already reset the robot's protocol state).
+void ProtocolController::forget_organism() {
   seed_ = false;
   seeking_ = Seeking::no;
   latch_seen_.fill(LatchState::open);
-  paused_.fill(false);
   lock_requested_.fill(false);
   docking_steps_ = 0;
   grantee_.fill(kNoBody);
-  pending_.clear();
+  child_at_.fill(kNoBody);
+  child_link_open_steps_.fill(0);
   beacon_missing_steps_ = 0;
   recover_running_ = false;
-  leaving_ = Leaving::pending;
 }
 
 model::RobotOutput ProtocolController::feed(const RobotEvent& e) { return robot_.handle(e); }
 
-void ProtocolController::send(ControlOutput& out, Message m, FaceMask faces) {
+void ProtocolController::send(ControlOutput& out, Message m, FaceMask faces, BodyId to) {
   if (m == Message::None || faces == 0) return;
-  out.messages.push_back({kind_of(m), faces});
+  out.messages.push_back({kind_of(m), faces, to});
 }
 
 ControlOutput ProtocolController::control(const ControlInput& in) {
   ControlOutput out;
   for (Message m : pending_) send(out, m, bit(Face::front));
   pending_.clear();
+  if (disassembly_ordered_) {
+    disassembly_ordered_ = false;
+    if (robot_.in_organism() && !robot_.disassembling()) {
+      for (Face f : kFaces) {
+        const FaceLink& l = in.sensors.links[index(f)];
+        // Closed, or already opening: a leaf called earlier in this step may have started to undock.
+        child_at_[index(f)] = f != Face::front && l.latch != LatchState::open ? l.partner : kNoBody;
+      }
+      child_link_open_steps_.fill(0);
+      const model::RobotOutput o = feed(RobotEvent::of(model::DisassemblyInput{model::DisassemblyEvent::Required}));
+      if (o.handled) act_on(o.disassembly, in, out);
+    }
+  }
   if (leaving_ != Leaving::no && !robot_.in_organism()) {
     if (in.sensors.links[index(Face::front)].latch != LatchState::open) {  // wait for our lock to open
       out.state = std::string(model::to_string(robot_.swarm().state));
@@ -139,7 +156,7 @@ void ProtocolController::seek_socket(const ControlInput& in, ControlOutput& out)
   if (front.latch == LatchState::closed && front.partner == shared_->socket) {
     seed_ = true;
     seeking_ = Seeking::no;
-    feed(RobotEvent::become_seed());
+    feed(RobotEvent::become_seed(shared_->shape));
     latch_seen_.fill(LatchState::open);
     organism_step(in, out);
     return;
@@ -228,11 +245,11 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
         }
         break;
       case Message::Grant:
-        // IR is directional: a grant heard on the front channel is taken as ours.
-        if (has(m.channels, Face::front)) act_on(feed(RobotEvent::of(NewcomerEvent::Granted)), in, out);
+        // Addressed: a robot beside the grantee overhears it and lets it be.
+        if (m.message.to == in.self) act_on(feed(RobotEvent::of(NewcomerEvent::Granted)), in, out);
         break;
-      case Message::Release:  // the recruiter's acknowledgement of our release, on whatever face it reaches
-        act_on(feed(RobotEvent::of(NewcomerEvent::ReleaseAcked)), in, out);
+      case Message::ReleaseAck:  // on whatever face it reaches, but addressed to the robot that released
+        if (m.message.to == in.self) act_on(feed(RobotEvent::of(NewcomerEvent::ReleaseAcked)), in, out);
         break;
       default:
         break;
@@ -322,6 +339,10 @@ void ProtocolController::act_on(const model::RobotOutput& o, const ControlInput&
 }
 
 void ProtocolController::organism_step(const ControlInput& in, ControlOutput& out) {
+  if (robot_.disassembling()) {
+    disassembly_step(in, out);
+    return;
+  }
   const SensorReadings& s = in.sensors;
   const BodyId self = in.self;
   auto neighbour_face = [&](BodyId b) -> std::optional<Face> {
@@ -345,14 +366,10 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     const model::RobotOutput o = feed(RobotEvent::of(input, std::move(sequence)));
     if (!o.handled) return o;
     const model::OrganismStep& st = o.organism;
-    if (input.event == model::OrganismEvent::Face) {
+    if (input.event == model::OrganismEvent::Face && st.face.try_lock) {
       const Face f = face_of(input.side);
-      if (st.face.try_lock) {
-        out.latches.push_back({f, LatchRequest::Action::lock});
-        lock_requested_[index(f)] = true;
-      }
-      if (st.face.grant) send(out, Message::Grant, bit(f));
-      if (st.face.ack_release) send(out, Message::Release, bit(f));
+      out.latches.push_back({f, LatchRequest::Action::lock});
+      lock_requested_[index(f)] = true;
     }
     if (st.child_side) {
       const FaceLink& l = s.links[index(face_of(*st.child_side))];
@@ -402,12 +419,14 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
       const Face f = face_of(side);
       if (!has(m.channels, f)) continue;
       const bool from_grantee = m.message.sender == grantee_[index(f)];
-      if (from_grantee) grantee_heard_step_[index(f)] = in.step;
       const auto o = face_event(side, e, {face_in_position(s, f), from_grantee});
-      if (o.handled && o.organism.face.grant) {
+      if (!o.handled) continue;
+      // The grant and the acknowledgement answer the robot that spoke.
+      if (o.organism.face.grant) {
         grantee_[index(f)] = m.message.sender;
-        grantee_heard_step_[index(f)] = in.step;
+        send(out, Message::Grant, bit(f), m.message.sender);
       }
+      if (o.organism.face.ack_release) send(out, Message::ReleaseAck, bit(f), m.message.sender);
     }
   }
   // The locks this robot started: closed, or failed (back to open).
@@ -424,21 +443,9 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     lock_requested_[index(f)] = false;
     latch_seen_[index(f)] = now;
   }
-  // Timers: T_i while a face is paused, hardened T_g while it is reserved.
-  for (Side side : kSides) {
-    const Face f = face_of(side);
-    const model::Face& face = robot_.organism().face(side);
-    const bool paused = face.status == model::FaceStatus::Paused;
-    if (paused && !paused_[index(f)]) paused_since_[index(f)] = in.step;
-    paused_[index(f)] = paused;
-    if (paused && in.step - paused_since_[index(f)] >= static_cast<std::uint64_t>(in.def.inrange_silence_steps)) {
-      face_event(side, model::FaceEvent::TimerExpired);
-      paused_[index(f)] = false;
-    }
-    if (face.status == model::FaceStatus::Reserved && in.step - grantee_heard_step_[index(f)] >= kGrantTimeoutSteps) {
-      face_event(side, model::FaceEvent::GrantTimeout);
-    }
-  }
+  // Timers (T_i while a face is paused, hardened T_g while it is reserved):
+  // the core runs them; one tick per control period.
+  for (const RobotEvent& due : robot_.tick()) handle(due.organism);
   // Decide every control step (table 2, #9).
   handle(model::OrganismInput{});
   // Beacons, MSG-Recruitment and (hardened) MSG-Expelling per face, from the core's faces.
@@ -455,6 +462,68 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     send(out, Message::Expelling, expel);
   }
   out.state = std::string(model::to_string(robot_.organism().state()));
+}
+
+// Disassembly (table 2, #5 and #6): the core decides when to unlock, back
+// off and send MSG-UnDocked; this senses what it needs (MSG-UnDocked heard
+// on a face and from whom, the links of the docking units, the back-off done)
+// and acts (the unlock request, the back-off skill, the message).
+void ProtocolController::disassembly_step(const ControlInput& in, ControlOutput& out) {
+  using model::DisassemblyEvent;
+  const SensorReadings& s = in.sensors;
+  (void)shared_->bus->take(in.self);  // nothing on the bus concerns a disassembling robot
+  auto feed_disassembly = [&](model::DisassemblyInput d) {
+    const model::RobotOutput o = feed(RobotEvent::of(d));
+    if (!o.handled) return;
+    if (d.event == DisassemblyEvent::UnDockedReceived) ++counters_.undocked_heard;
+    if (d.event == DisassemblyEvent::ChildLinkLost) ++counters_.children_lost;
+    act_on(o.disassembly, in, out);
+  };
+  for (const HeardMessage& m : s.messages) {
+    if (static_cast<Message>(m.message.kind) != Message::UnDocked) continue;
+    for (Side side : kSides) {
+      const Face f = face_of(side);
+      if (!has(m.channels, f) || !robot_.disassembling()) continue;
+      feed_disassembly({DisassemblyEvent::UnDockedReceived, side, m.message.sender == child_at_[index(f)]});
+    }
+  }
+  for (Side side : kSides) {
+    const Face f = face_of(side);
+    int& open_steps = child_link_open_steps_[index(f)];
+    const bool waiting = robot_.disassembling() && robot_.disassembly().child_on(side);
+    open_steps = waiting && s.links[index(f)].latch == LatchState::open ? open_steps + 1 : 0;
+    if (open_steps >= kChildGoneSteps) {
+      open_steps = 0;
+      feed_disassembly({DisassemblyEvent::ChildLinkLost, side});
+    }
+  }
+  if (robot_.disassembling()) {
+    switch (robot_.disassembly().phase) {
+      case model::DisassemblyPhase::Unlocking:
+        if (s.links[index(Face::front)].latch == LatchState::open) feed_disassembly({DisassemblyEvent::FrontUnlocked});
+        break;
+      case model::DisassemblyPhase::BackingOff:
+        if (back_off_.done()) feed_disassembly({DisassemblyEvent::BackedOff});
+        break;
+      case model::DisassemblyPhase::Waiting:
+        break;
+    }
+  }
+  if (robot_.disassembling() && robot_.disassembly().phase == model::DisassemblyPhase::BackingOff) {
+    out.wheels = back_off_.step(in.def);
+  }
+  out.state = robot_.in_organism() ? "Disassembly" : std::string(model::to_string(robot_.swarm().state));
+}
+
+void ProtocolController::act_on(const model::DisassemblyStep& d, const ControlInput& in, ControlOutput& out) {
+  if (d.unlock_front) out.latches.push_back({Face::front, LatchRequest::Action::unlock});
+  if (d.back_off) back_off_.start(in.def);
+  // MSG-UnDocked goes out of the front, which still faces the robot it was docked to.
+  send(out, d.sent, bit(Face::front));
+  if (d.leaves_organism) {
+    ++counters_.undockings;
+    forget_organism();
+  }
 }
 
 }  // namespace morphcheck::sim

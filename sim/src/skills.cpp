@@ -135,6 +135,16 @@ bool StallDetector::update(const WheelSpeeds& commanded, const SensorReadings& s
   return stuck_steps_ >= patience;
 }
 
+void BackOff::start(const SimDef& def, double distance_m) {
+  steps_left_ = static_cast<int>(std::lround(distance_m / def.wander_speed_mps / def.control_period_s));
+}
+
+WheelSpeeds BackOff::step(const SimDef& def) {
+  if (steps_left_ == 0) return WheelSpeeds{};
+  --steps_left_;
+  return differential(-def.wander_speed_mps, 0.0, def);
+}
+
 void Recover::start(const SimDef& def, std::mt19937_64& rng) {
   back_steps_left_ = 20;  // 20 steps back at the wandering speed: 5 cm
   const double angle = uniform(rng, kPi / 2, kPi) * (uniform01(rng) < 0.5 ? -1.0 : 1.0);

@@ -138,7 +138,7 @@ void World::step() {
     r.wheels = out.wheels;
     r.beacons = out.beacons;
     r.state = std::move(out.state);
-    for (const OutgoingMessage& m : out.messages) send(id, m.kind, m.faces);
+    for (const OutgoingMessage& m : out.messages) send(id, m.kind, m.faces, m.to);
     for (const LatchRequest& l : out.latches) request_latch(w, id, l);
   }
   // Physics.
@@ -206,10 +206,10 @@ Alignment World::alignment(BodyId newcomer, BodyId body, Face face) const {
 void World::set_wheels(BodyId robot, WheelSpeeds wheels) { state_->bodies.at(robot).wheels = wheels; }
 void World::set_beacons(BodyId robot, FaceMask faces) { state_->bodies.at(robot).beacons = faces; }
 
-void World::send(BodyId sender, MessageKind kind, FaceMask faces) {
+void World::send(BodyId sender, MessageKind kind, FaceMask faces, BodyId to) {
   if (state_->bodies.at(sender).dead) return;
   for (Face f : kFaces) {
-    if (has(faces, f)) state_->outbox.push_back(IrMessage{kind, sender, f});
+    if (has(faces, f)) state_->outbox.push_back(IrMessage{kind, sender, f, to});
   }
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
@@ -57,6 +58,72 @@ TEST(SimulateCommand, TextPrintsEventsAndASummary) {
   EXPECT_NE(r.out.find("dockings 1"), std::string::npos) << r.out;
 }
 
+// A new shape each cycle, as the paper's seed chooses one: seed 4 draws B0,
+// then BB00. The JSON names each cycle's shape, the seed-chosen event says
+// which the seed chose, every child's MSG-UnDocked freed a face of its
+// parent, and the same seed prints the same bytes.
+const std::vector<std::string> kTwoShapes = {"simulate", "--shape", "B0,BB00", "--robots", "20", "--seed", "4",
+                                             "--cycles", "2", "--time-limit", "3600"};
+
+TEST(SimulateCommand, EachCycleItsOwnShapeFromTheSeededStream) {
+  const CommandResult r = run_morphcheck(with(kTwoShapes, {"--json"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_TRUE(j["config"]["random_shapes"].get<bool>());
+  ASSERT_EQ(j["config"]["shapes"].size(), 2u);
+  EXPECT_EQ(j["config"]["shapes"][1]["sequence"], "BB00");
+  ASSERT_EQ(j["cycles"].size(), 2u);
+  EXPECT_EQ(j["cycles"][0]["shape"], "B0");
+  EXPECT_EQ(j["cycles"][1]["shape"], "BB00");
+  EXPECT_EQ(j["cycles"][1]["shape_robots"], 3);
+  EXPECT_TRUE(j["all_finished"].get<bool>()) << r.out;
+  EXPECT_EQ(j["cycles"][0]["undockings"], 2);
+  EXPECT_EQ(j["cycles"][1]["undockings"], 3);
+  EXPECT_EQ(j["totals"]["undocked_heard"], 1 + 2);  // every child's MSG-UnDocked, through the core
+  std::vector<std::string> chosen;
+  int undocked = 0;
+  for (const json& e : j["events"]) {
+    if (e["event"] == "seed-chosen") chosen.push_back(e["shape"]);
+    if (e["event"] == "robot-undocked") ++undocked;
+  }
+  EXPECT_EQ(chosen, (std::vector<std::string>{"B0", "BB00"}));
+  EXPECT_EQ(undocked, 5);
+  EXPECT_EQ(run_morphcheck(with(kTwoShapes, {"--json"})).out, r.out);
+  const CommandResult text = run_morphcheck(kTwoShapes);
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("it chose BB00 (3 robots)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("cycle 2 (BB00, 3 robots)"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("undocked (0 left in the organism)"), std::string::npos) << text.out;
+}
+
+TEST(SimulateCommand, OneShapeMeansTheSameShapeEveryCycle) {
+  const CommandResult r = run_morphcheck(
+      {"simulate", "--shape", "B0", "--robots", "20", "--seed", "3", "--cycles", "2", "--time-limit", "3600", "--json"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_FALSE(j["config"]["random_shapes"].get<bool>());
+  ASSERT_EQ(j["cycles"].size(), 2u);
+  for (const json& c : j["cycles"]) EXPECT_EQ(c["shape"], "B0");
+}
+
+// `random` is the library's shapes the strategy can grow; `random:N` every
+// tree of 2..N robots it can grow (3 + 12 for N = 3 minus those that cannot).
+TEST(SimulateCommand, RandomShapeSets) {
+  const CommandResult lib = run_morphcheck({"simulate", "--shape", "random", "--time-limit", "1", "--json"});
+  ASSERT_EQ(lib.exit_code, 0) << lib.err;
+  const json l = json::parse(lib.out);
+  std::vector<std::string> names;
+  for (const json& s : l["config"]["shapes"]) names.push_back(s["name"]);
+  EXPECT_NE(std::find(names.begin(), names.end(), "organism2"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "snake"), names.end());
+  const CommandResult trees = run_morphcheck({"simulate", "--shape", "random:3", "--time-limit", "1", "--json"});
+  ASSERT_EQ(trees.exit_code, 0) << trees.err;
+  const json t = json::parse(trees.out);
+  EXPECT_GE(t["config"]["shapes"].size(), 10u);
+  EXPECT_LE(t["config"]["shapes"].size(), 15u);
+  for (const json& s : t["config"]["shapes"]) EXPECT_LE(s["robots"].get<int>(), 3);
+}
+
 TEST(SimulateCommand, BadInputExitsWithTwo) {
   const std::vector<std::vector<std::string>> bad = {
       {"simulate", "--shape", "B0", "--strategy", "both"},
@@ -67,6 +134,12 @@ TEST(SimulateCommand, BadInputExitsWithTwo) {
       {"simulate", "--shape", "no-such-shape"},
       {"simulate", "--shape", "B0", "--svg-at", "ten"},
       {"simulate", "--shape", "B0", "--time-limit", "-1"},
+      {"simulate", "--shape", "random:1"},
+      {"simulate", "--shape", "random:9"},
+      {"simulate", "--shape", "random:two"},
+      {"simulate", "--shape", "B0,,BB00"},
+      {"simulate", "--shape", "B0,no-such-shape"},
+      {"simulate", "--shape", "B0,organism2", "--robots", "5"},
       {"simulate"},
   };
   for (const auto& args : bad) {

@@ -71,6 +71,92 @@ TEST(ProtocolScenario, TwoCyclesAssembleTwice) {
   EXPECT_GT(*e.cycles()[1].seed_s, *e.cycles()[0].disassembled_s);
 }
 
+// Disassembly is the core's (table 2, #5 and #6): the experiment only
+// switches the organism to Disassembly; each robot then waits for its
+// children's MSG-UnDocked, undocks, backs off and tells its parent. Every
+// child's message frees a face of its parent, so the chain comes apart
+// leaves first and the seed leaves the socket last.
+TEST(ProtocolScenario, DisassemblyIsTheCoresByMsgUnDocked) {
+  for (model::Variant variant : {model::Variant::Paper, model::Variant::Hardened}) {
+    ExperimentConfig c = small(model::Strategy::SingleEntry);
+    c.protocol.variant = variant;
+    Experiment e(c);
+    e.run();
+    ASSERT_TRUE(e.cycles().front().disassembled_s.has_value()) << "time " << e.world().time_s();
+    const ExperimentTotals t = e.totals();
+    EXPECT_EQ(t.undockings, 3);
+    EXPECT_EQ(t.undocked_heard, 2);  // the child's and the grandchild's
+    EXPECT_EQ(t.children_lost, 0);
+    EXPECT_EQ(e.cycles().front().undockings, 3);
+    BodyId seed = kNoBody;
+    std::vector<BodyId> undocked;
+    for (const ExperimentEvent& ev : e.events()) {
+      if (ev.kind == ExperimentEvent::Kind::SeedChosen) seed = ev.robot;
+      if (ev.kind == ExperimentEvent::Kind::RobotUndocked) undocked.push_back(ev.robot);
+    }
+    ASSERT_EQ(undocked.size(), 3u);
+    EXPECT_EQ(undocked.back(), seed);
+    // The first to go was the last to dock: the leaf.
+    BodyId last_docked = kNoBody;
+    for (const ExperimentEvent& ev : e.events()) {
+      if (ev.kind == ExperimentEvent::Kind::RobotDocked) last_docked = ev.robot;
+    }
+    EXPECT_EQ(undocked.front(), last_docked);
+    for (BodyId id = 0; id < static_cast<BodyId>(c.robots); ++id) {
+      EXPECT_FALSE(e.controller(id).robot().in_organism()) << id;
+      for (Face f : kFaces) EXPECT_EQ(e.world().link(id, f).latch, LatchState::open) << id;
+    }
+  }
+}
+
+ExperimentConfig two_shapes(std::uint64_t seed) {
+  ExperimentConfig c = small(model::Strategy::MultipleEntries, seed);
+  c.shapes = {organisms::resolve_shape("BB00").tree, organisms::resolve_shape("B0L0").tree};
+  c.cycles = 2;
+  return c;
+}
+
+// The paper's seed chooses a new shape each cycle: here from {BB00, B0L0},
+// drawn from the run's own stream. Seed 8 draws BB00 and then B0L0: the
+// swarm assembles the chain, the core takes it apart, and the next seed
+// grows the other shape (its robots learn it from the organism information).
+TEST(ProtocolScenario, ANewShapeInTheNextCycle) {
+  Experiment e(two_shapes(8));
+  e.run();
+  ASSERT_EQ(e.cycles().size(), 2u);
+  EXPECT_EQ(e.cycles()[0].shape, 0);
+  EXPECT_EQ(e.cycles()[1].shape, 1);
+  for (const CycleResult& c : e.cycles()) {
+    EXPECT_TRUE(c.finished_s.has_value()) << "cycle " << c.cycle << ", time " << e.world().time_s();
+    EXPECT_TRUE(c.disassembled_s.has_value()) << "cycle " << c.cycle;
+    EXPECT_EQ(c.dockings, 2);
+    EXPECT_EQ(c.undockings, 3);
+  }
+  EXPECT_EQ(e.totals().undocked_heard, 4);
+  // Cycle 2 grew B0L0: the seed has a child on its back and one on its left.
+  int seen = 0;
+  Experiment again(two_shapes(8));
+  again.run([&](const ExperimentEvent& ev) {
+    if (ev.kind != ExperimentEvent::Kind::ShapeFinished || ev.cycle != 2) return;
+    EXPECT_EQ(ev.shape, 1);
+    for (BodyId id = 0; id < 8; ++id) {
+      const model::Robot& r = again.controller(id).robot();
+      if (!r.in_organism() || !again.controller(id).is_seed()) continue;
+      ++seen;
+      EXPECT_EQ(r.shape(), 1);
+      EXPECT_EQ(r.organism().face(organisms::Side::Back).status, model::FaceStatus::Filled);
+      EXPECT_EQ(r.organism().face(organisms::Side::Left).status, model::FaceStatus::Filled);
+    }
+  });
+  EXPECT_EQ(seen, 1);
+  // The same seed, the same shapes and the same trajectory; another seed another.
+  EXPECT_EQ(again.world().trajectory_hash(), e.world().trajectory_hash());
+  EXPECT_EQ(again.events().size(), e.events().size());
+  Experiment other(two_shapes(10));
+  other.run();
+  EXPECT_NE(other.world().trajectory_hash(), e.world().trajectory_hash());
+}
+
 /// Beacons lit on organism robots when the shape is finished.
 int beacons_lit_at_finish(model::Mutation mutation) {
   ExperimentConfig c = small(model::Strategy::MultipleEntries);

@@ -18,8 +18,10 @@ enum class Message : std::uint8_t {
   Release,          // IR, hardened only: a granted robot gave up
   NewRobotAttached, // bus, propagated through the organism
   OrganismInfo,     // bus: the handover to a newly docked robot
+  ReleaseAck,       // IR, hardened only: the recruiter confirms a release, to its sender (a kind of its own,
+                    // so a robot that is releasing never takes another robot's MSG-Release for its answer)
 };
-inline constexpr int kMessageKinds = 10;
+inline constexpr int kMessageKinds = 11;
 
 std::string_view to_string(Message m);
 /// The model.md spelling, e.g. "MSG-InRange".

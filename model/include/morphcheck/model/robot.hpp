@@ -10,33 +10,51 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "morphcheck/model/disassembly.hpp"
+#include "morphcheck/model/face_timers.hpp"
 #include "morphcheck/model/newcomer.hpp"
 #include "morphcheck/model/organism_robot.hpp"
 
 namespace morphcheck::model {
 
+/// One of the pre-defined shapes every robot stores, with its node lists.
+struct KnownShape {
+  organisms::Tree tree;
+  SingleEntryPlan plan;
+};
+
 /// What every robot stores before it starts (paper §4.2: all robots hold
-/// the same information about the organism).
+/// the same information about the organism; §5: the seed chooses one shape
+/// of a set of pre-defined structures). `target` and `plan` are shape 0.
 struct Knowledge {
   ProtocolDef protocol;
   organisms::Tree target;
   SingleEntryPlan plan;
+  std::vector<KnownShape> shapes;   // at least one; shapes[0] is target
+  FaceTimerSteps timers;            // how long T_i and T_g run, in ticks
   static std::shared_ptr<const Knowledge> of(const ProtocolDef& def, const organisms::Tree& target);
+  /// A set of shapes to choose from (not empty).
+  static std::shared_ptr<const Knowledge> of(const ProtocolDef& def, const std::vector<organisms::Tree>& shapes,
+                                             FaceTimerSteps timers = {});
 };
 
-/// One event for one robot: a swarm-mode event, an organism-mode event, or
-/// the seed decision (table 2, #13).
+/// One event for one robot: a swarm-mode event, an organism-mode event, the
+/// seed decision (table 2, #13) or a disassembly event (#5, #6).
 struct RobotEvent {
-  enum class Type : std::uint8_t { Newcomer, Organism, BecomeSeed };
+  enum class Type : std::uint8_t { Newcomer, Organism, BecomeSeed, Disassembly };
   Type type = Type::Newcomer;
   NewcomerEvent newcomer = NewcomerEvent::HeardRecruitment;
   OrganismInput organism;
   std::string sequence;  // InfoReceived, multiple entries: the sequence as it came over the bus
+  DisassemblyInput disassembly;
+  int shape = 0;         // BecomeSeed: which of the known shapes the seed chose
 
   static RobotEvent of(NewcomerEvent e) { RobotEvent r; r.type = Type::Newcomer; r.newcomer = e; return r; }
   static RobotEvent of(const OrganismInput& in, std::string sequence = {});
-  static RobotEvent become_seed() { RobotEvent r; r.type = Type::BecomeSeed; return r; }
+  static RobotEvent of(const DisassemblyInput& in) { RobotEvent r; r.type = Type::Disassembly; r.disassembly = in; return r; }
+  static RobotEvent become_seed(int shape = 0) { RobotEvent r; r.type = Type::BecomeSeed; r.shape = shape; return r; }
 };
 
 /// The words a trace uses for an event: a name ("heard-in-range"), the face
@@ -57,6 +75,7 @@ struct RobotOutput {
   Message sent = Message::None;  // swarm mode: the IR message this step sent
   bool joined = false;           // the robot docked and is now in organism mode
   OrganismStep organism;         // organism mode: faces, lock, grant, bus messages (views into this robot)
+  DisassemblyStep disassembly;   // Disassembly: unlock, back off, MSG-UnDocked, back to the swarm
 };
 
 class Robot {
@@ -64,10 +83,23 @@ class Robot {
   explicit Robot(std::shared_ptr<const Knowledge> knowledge);
 
   RobotOutput handle(const RobotEvent& event);
+  /// One control period passes: the face timers the core runs count down;
+  /// the ones that run out are returned as the events they fire, for the
+  /// caller to handle (face_timers.hpp says which timer runs when).
+  std::vector<RobotEvent> tick();
 
   bool in_organism() const { return in_organism_; }
   const Newcomer& swarm() const { return swarm_; }
   const OrganismRobot& organism() const { return organism_; }
+  /// Organism mode, switched to Disassembly (organism events are then not handled).
+  bool disassembling() const { return disassembling_; }
+  const Disassembling& disassembly() const { return disassembly_; }
+  /// Organism mode: which of the known shapes its organism grows (the seed's
+  /// choice, handed down with the organism information).
+  int shape() const { return shape_; }
+  const KnownShape& known_shape() const;
+  /// Ticks left on a face's timer; 0 when it runs none.
+  int timer_left(Side s) const { return timer_left_[static_cast<int>(s)]; }
   /// Swarm mode: what it keeps repeating now.
   Repeats repeats() const;
   /// Its local state in the words traces use.
@@ -79,6 +111,11 @@ class Robot {
   Newcomer swarm_;
   OrganismRobot organism_;
   std::string sequence_;  // the storage organism_.sequence views
+  bool disassembling_ = false;
+  Disassembling disassembly_;
+  int shape_ = 0;
+  std::array<int, organisms::kSideCount> timer_left_{};
+  void update_timers(const OrganismRobot& before, const OrganismInput& in, bool handled);
 };
 
 }  // namespace morphcheck::model

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,10 @@
 namespace morphcheck::sim {
 
 struct ExperimentConfig {
-  organisms::Tree target;
+  organisms::Tree target;               // the shape, every cycle, when `shapes` is empty
+  /// The set of pre-defined shapes each cycle's seed chooses one of at
+  /// random (paper s. 5), drawn from the run's seeded stream; empty: target.
+  std::vector<organisms::Tree> shapes;
   model::ProtocolDef protocol;
   int robots = 40;
   std::uint64_t seed = 1;
@@ -34,22 +38,27 @@ struct ExperimentConfig {
 };
 
 struct ExperimentEvent {
-  enum class Kind : std::uint8_t { SeedChosen, RobotDocked, ShapeFinished, DisassemblyStarted, DisassemblyDone, RobotDied };
+  enum class Kind : std::uint8_t {
+    SeedChosen, RobotDocked, ShapeFinished, DisassemblyStarted, RobotUndocked, DisassemblyDone, RobotDied
+  };
   Kind kind = Kind::SeedChosen;
   double time_s = 0.0;
   int cycle = 0;
   BodyId robot = kNoBody;
   int docked = 0;   // robots in the organism after the event
+  int shape = -1;   // SeedChosen, ShapeFinished: the cycle's shape (index into the experiment's shapes)
 };
 const char* event_name(ExperimentEvent::Kind k);
 
 struct CycleResult {
   int cycle = 0;
+  int shape = 0;                         // index into the experiment's shapes()
   std::optional<double> seed_s;          // the seed docked onto the socket
   std::optional<double> first_dock_s;    // the first robot docked onto the seed
   std::optional<double> finished_s;      // every robot of the shape docked and informed
   std::optional<double> disassembled_s;
   int dockings = 0;
+  int undockings = 0;                    // robots the core took back to the swarm in this cycle's disassembly
   /// Completion time as the paper measures it: from the seed's docking to the end.
   std::optional<double> completion_s() const {
     if (!seed_s || !finished_s) return std::nullopt;
@@ -61,6 +70,9 @@ struct ExperimentTotals {
   int dockings = 0;
   int expellings = 0;
   int recoveries = 0;
+  int undockings = 0;
+  int undocked_heard = 0;   // faces freed by a child's MSG-UnDocked
+  int children_lost = 0;    // hardened: faces freed by T_u
 };
 
 class Experiment {
@@ -77,6 +89,8 @@ class Experiment {
   World& world() { return *world_; }
   const World& world() const { return *world_; }
   const ExperimentConfig& config() const { return config_; }
+  /// The shapes cycles choose from: config().shapes, or config().target alone.
+  const std::vector<organisms::Tree>& shapes() const { return shapes_; }
   const std::vector<ExperimentEvent>& events() const { return events_; }
   const std::vector<CycleResult>& cycles() const { return cycles_; }
   ExperimentTotals totals() const;
@@ -90,7 +104,11 @@ class Experiment {
   void start_cycle();
   void observe();
 
+  int shape_size() const;
+
   ExperimentConfig config_;
+  std::vector<organisms::Tree> shapes_;
+  std::mt19937_64 shape_rng_;                       // the cycles' shape choices: their own stream
   std::unique_ptr<World> world_;
   std::unique_ptr<RandomFaults> faults_;
   std::unique_ptr<FaultInjector> free_only_;   // death strikes free robots only, as in the checker
@@ -105,7 +123,8 @@ class Experiment {
   int cycle_ = 0;
   int docked_ = 0;
   bool done_ = false;
-  std::optional<std::uint64_t> disassembly_step_;   // step at which the welds are removed
+  std::optional<std::uint64_t> disassembly_step_;   // step at which the organism is switched to Disassembly
+  bool disassembling_ = false;
   std::function<void(const ExperimentEvent&)> on_event_;
 };
 

@@ -16,6 +16,10 @@ struct IrMessage {
   MessageKind kind = 0;
   BodyId sender = kNoBody;
   Face face = Face::front;     // the sender's face whose LED sent it
+  /// The robot it is addressed to (hardened MSG-Grant and the release
+  /// acknowledgement), or kNoBody for everyone who hears it. Every robot in
+  /// reach still hears it; the address only tells it whether it is meant.
+  BodyId to = kNoBody;
 };
 
 /// A message as one robot heard it: on which of its channels (faces).
@@ -29,6 +33,7 @@ struct HeardMessage {
 struct OutgoingMessage {
   MessageKind kind = 0;
   FaceMask faces = 0;
+  BodyId to = kNoBody;         // the addressee, or kNoBody
 };
 
 }  // namespace morphcheck::sim

@@ -3,8 +3,9 @@
 // protocol core the checker explores). It turns sensor readings into core
 // events and the core's outputs into motion, beacons, IR messages, lock
 // requests and bus messages. It decides nothing about protocol states: every
-// state change comes from model::Robot::handle; what lives here is sensing
-// (thresholds, timers, which face heard what) and acting (skills per state).
+// state change comes from model::Robot::handle (the face timers run in the
+// facade, ticked once a period); what lives here is sensing (thresholds,
+// which face heard what, from whom) and acting (skills per state).
 #include <array>
 #include <cstdint>
 #include <memory>
@@ -56,6 +57,9 @@ struct ProtocolCounters {
   int dockings = 0;        // LockSensed handled: this robot joined
   int expellings = 0;      // HeardExpelling handled
   int recoveries = 0;      // Stalled handled
+  int undockings = 0;      // Disassembly: the core took this robot back to the swarm
+  int undocked_heard = 0;  // Disassembly: a child's MSG-UnDocked freed one of this robot's faces
+  int children_lost = 0;   // Disassembly, hardened: a face freed by T_u, its child's MSG-UnDocked lost
 };
 
 class ProtocolController final : public RobotController {
@@ -66,6 +70,8 @@ class ProtocolController final : public RobotController {
     BodyId socket = kNoBody;
     bool socket_taken = false;     // set by the owner once a seed has docked onto the socket
     BodyId seed = kNoBody;         // ... and which robot that was (the first lock to close)
+    int shape = 0;                 // which of the known shapes this cycle's seed chooses (paper s. 5:
+                                   // at random; the owner draws it from the run's seeded stream)
   };
   explicit ProtocolController(const Shared* shared);
 
@@ -74,18 +80,23 @@ class ProtocolController final : public RobotController {
   const model::Robot& robot() const { return robot_; }
   bool is_seed() const { return seed_; }
   const ProtocolCounters& counters() const { return counters_; }
-  /// Disassembly: the robot goes back to the swarm with a fresh facade
-  /// (for the next shape), backing off first.
-  void reset(const Shared* shared);
+  /// The environment switches the organism to Disassembly (paper s. 5:
+  /// "all robots in the organism are switched to state Disassembly"): at
+  /// its next control step an organism robot hands the core its
+  /// `disassembly-required` event; the core does the rest.
+  void order_disassembly() { disassembly_ordered_ = true; }
 
  private:
   enum class Seeking : std::uint8_t { no, socket, docking };
   model::RobotOutput feed(const model::RobotEvent& e);
   void swarm_step(const ControlInput& in, ControlOutput& out);
   void organism_step(const ControlInput& in, ControlOutput& out);
+  void disassembly_step(const ControlInput& in, ControlOutput& out);
+  void act_on(const model::DisassemblyStep& d, const ControlInput& in, ControlOutput& out);
+  void forget_organism();
   void seek_socket(const ControlInput& in, ControlOutput& out);
   void act_on(const model::RobotOutput& o, const ControlInput& in, ControlOutput& out);
-  void send(ControlOutput& out, model::Message m, FaceMask faces);
+  void send(ControlOutput& out, model::Message m, FaceMask faces, BodyId to = kNoBody);
 
   const Shared* shared_;
   model::Robot robot_;
@@ -104,15 +115,20 @@ class ProtocolController final : public RobotController {
   // way to the socket, the robot backs off and turns before anything else.
   enum class Leaving : std::uint8_t { no, pending, running };
   Leaving leaving_ = Leaving::no;
-  // Organism mode: per face (sim Face index) the latch seen last step, the
-  // T_i timer and the hardened grantee.
+  // Organism mode: per face (sim Face index) the latch seen last step and
+  // the hardened grantee (whom MSG-Grant and the release acknowledgement
+  // are addressed to, and whose messages are from_grantee).
   std::array<LatchState, kFaceCount> latch_seen_{};
   std::array<bool, kFaceCount> lock_requested_{};   // a lock asked for last step
   int docking_steps_ = 0;                           // steps in Docking without a lock closing on us
-  std::array<std::uint64_t, kFaceCount> paused_since_{};
-  std::array<bool, kFaceCount> paused_{};
   std::array<BodyId, kFaceCount> grantee_{};
-  std::array<std::uint64_t, kFaceCount> grantee_heard_step_{};
+  // Disassembly: who was docked on each face when it began (MSG-UnDocked
+  // from them is from_child), how long each such face's link has been open,
+  // and the back-off manoeuvre.
+  bool disassembly_ordered_ = false;
+  std::array<BodyId, kFaceCount> child_at_{};
+  std::array<int, kFaceCount> child_link_open_steps_{};
+  BackOff back_off_;
   std::vector<model::Message> pending_;   // one-shot messages to send at the next step
   ProtocolCounters counters_;
 };

@@ -61,6 +61,19 @@ class StallDetector {
   int stuck_steps_ = 0;
 };
 
+/// Disassembly: back straight away from the face the robot was docked to,
+/// so its front still faces that robot when it says it has left; done()
+/// when it has gone `distance_m`.
+class BackOff {
+ public:
+  void start(const SimDef& def, double distance_m = 0.06);
+  WheelSpeeds step(const SimDef& def);
+  bool done() const { return steps_left_ == 0; }
+
+ private:
+  int steps_left_ = 0;
+};
+
 /// Recover: back off, then turn by a random angle; done() when finished.
 class Recover {
  public:

@@ -84,7 +84,7 @@ class World {
   void set_wheels(BodyId robot, WheelSpeeds wheels);
   void set_beacons(BodyId robot, FaceMask faces);
   /// Queues a message; robots hear it in the readings of the next step.
-  void send(BodyId sender, MessageKind kind, FaceMask faces);
+  void send(BodyId sender, MessageKind kind, FaceMask faces, BodyId to = kNoBody);
   /// Locks newcomer's front to body's face at once, moving the newcomer to
   /// the exact docked pose. False if either face is already in use.
   bool weld(BodyId body, Face face, BodyId newcomer);
