@@ -226,7 +226,7 @@ void run(const SimulateOptions& o) {
                         {"first_dock_s", optional_json(c.first_dock_s)}, {"finished_s", optional_json(c.finished_s)},
                         {"completion_s", optional_json(c.completion_s())},
                         {"disassembled_s", optional_json(c.disassembled_s)}, {"dockings", c.dockings},
-                        {"undockings", c.undockings}});
+                        {"undockings", c.undockings}, {"premature_undockings", c.premature_undockings}});
     }
     out["cycles"] = cycles;
     out["all_finished"] = all_finished;

@@ -175,6 +175,12 @@ void Experiment::observe() {
       // The core took it back to the swarm (table 2, #6).
       --docked_;
       ++c.undockings;
+      for (Face f : {Face::left, Face::back, Face::right}) {
+        if (world_->link(id, f).latch == LatchState::closed) {
+          ++c.premature_undockings;
+          break;
+        }
+      }
       emit(ExperimentEvent::Kind::RobotUndocked, id);
     }
     in_organism_[id] = now;

@@ -109,6 +109,28 @@ TEST(ProtocolScenario, DisassemblyIsTheCoresByMsgUnDocked) {
   }
 }
 
+/// Robots that left the organism with a child still welded to them.
+int premature_undockings(model::Variant variant) {
+  ExperimentConfig c = small(model::Strategy::MultipleEntries);
+  c.target = organisms::resolve_shape("organism2").tree;
+  c.robots = 16;
+  c.protocol.variant = variant;
+  Experiment e(c);
+  e.run();
+  EXPECT_TRUE(e.cycles().front().disassembled_s.has_value()) << model::to_string(variant);
+  return e.cycles().front().premature_undockings;
+}
+
+// The variants' disassembly rules differ, and physics shows it: under
+// `paper` a 1-byte MSG-UnDocked names no sender, so organism 2's robot 6
+// hears a leaf's MSG-UnDocked on the diagonal, takes it for its own child's
+// and undocks with robot 7 still welded to its back; `hardened` frees a
+// face only on its own child's message and takes the organism apart in order.
+TEST(ProtocolScenario, AnOverheardMsgUnDockedLetsAPaperRobotGoBeforeItsChild) {
+  EXPECT_GT(premature_undockings(model::Variant::Paper), 0);
+  EXPECT_EQ(premature_undockings(model::Variant::Hardened), 0);
+}
+
 ExperimentConfig two_shapes(std::uint64_t seed) {
   ExperimentConfig c = small(model::Strategy::MultipleEntries, seed);
   c.shapes = {organisms::resolve_shape("BB00").tree, organisms::resolve_shape("B0L0").tree};

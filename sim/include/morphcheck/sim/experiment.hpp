@@ -59,6 +59,10 @@ struct CycleResult {
   std::optional<double> disassembled_s;
   int dockings = 0;
   int undockings = 0;                    // robots the core took back to the swarm in this cycle's disassembly
+  /// ... of which with a robot still welded to their back, left or right:
+  /// the core let a robot go before its children (a fact of the world the
+  /// experiment observes, not a rule it applies).
+  int premature_undockings = 0;
   /// Completion time as the paper measures it: from the seed's docking to the end.
   std::optional<double> completion_s() const {
     if (!seed_s || !finished_s) return std::nullopt;
