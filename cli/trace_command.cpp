@@ -1,49 +1,70 @@
-// `morphcheck trace FILE`: prints a counterexample file as steps a person
-// can follow, with the organism drawn whenever it changes.
+// `morphcheck trace FILE`: checks that a counterexample file is a run of the
+// model it names (reports/trace_verify.hpp), then prints it as steps a
+// person can follow, with the organism drawn whenever it changes. A file
+// that is not such a run is refused (exit 2) before anything is printed, so
+// that what is printed is evidence; --no-verify prints any well-formed file.
 //
-// Checking the trace against the model (every step a transition of the
-// instance the trace names) is pending (issue 10, item 5); until then the
-// file is only checked for its format, and --no-verify is accepted so that
-// scripts can already ask for printing without that check.
+// Exit codes: 0 printed (verified, or --no-verify); 2 bad input (the format,
+// or a step that is not a transition, or an end that violates nothing);
+// 3 printed, but a limit stopped the check of the end (unverified).
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <iostream>
 #include <memory>
 
 #include "bounded_read.hpp"
 #include "commands.hpp"
 #include "morphcheck/reports/trace.hpp"
+#include "morphcheck/reports/trace_verify.hpp"
+#include "option_checks.hpp"
 #include "text_escape.hpp"
 
 namespace morphcheck::cli {
 
 namespace {
 
+constexpr int kExitUnverified = 3;  // as `check` stopped at a limit: nothing claimed
+
 struct TraceOptions {
   std::string file;
   bool no_verify = false;
+  std::uint64_t verify_max_states = reports::TraceVerifyLimits{}.max_states;
 };
 
 int run_trace(const TraceOptions& o) {
   const std::string text = read_input_file(o.file, "trace file");
   try {
-    std::cout << reports::trace_to_text(reports::trace_from_json(text, o.file));
+    const reports::Trace trace = reports::trace_from_json(text, o.file);
+    if (o.no_verify) {
+      std::cout << reports::trace_to_text(trace);
+      return kExitSuccess;
+    }
+    reports::TraceVerifyLimits limits;
+    limits.max_states = o.verify_max_states;
+    const reports::TraceVerification v = reports::verify_trace(trace, o.file, limits);
+    std::cout << reports::trace_to_text(trace) << v.summary << "\n";
+    return v.complete ? kExitSuccess : kExitUnverified;
   } catch (const reports::TraceFormatError& e) {
     fmt::print(stderr, "{}\n", escape_text(e.what(), true));
     return kExitBadInput;
   }
-  return kExitSuccess;
 }
 
 }  // namespace
 
 void register_trace_command(CLI::App& app) {
   auto options = std::make_shared<TraceOptions>();
-  CLI::App* cmd = app.add_subcommand("trace", "Print a counterexample trace (JSON) as text");
+  CLI::App* cmd = app.add_subcommand("trace", "Check a counterexample trace (JSON) against its model and print it as text");
   cmd->add_option("file", options->file, "A trace written by `morphcheck check --trace`")->required();
   cmd->add_flag("--no-verify", options->no_verify,
-                "Print without checking the steps against the model (that check is not implemented yet)");
+                "Print without checking that the steps are a run of the model ending in a violation");
+  cmd->add_option("--verify-max-states", options->verify_max_states,
+                  "always-assemblable: states explored from the last state to show the shape unreachable; "
+                  "beyond it the trace is printed as unverified (exit 3)")
+      ->check(unsigned_integer(1, UINT64_MAX))
+      ->capture_default_str();
   cmd->callback([options] { set_exit_code(run_trace(*options)); });
 }
 

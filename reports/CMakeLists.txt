@@ -2,6 +2,8 @@ morphcheck_add_library(reports
   SOURCES
     src/check_report.cpp
     src/trace_builder.cpp
+    src/trace_step_writer.cpp
+    src/trace_verify.cpp
     src/trace_json.cpp
     src/trace_text.cpp
     src/liveness_report.cpp

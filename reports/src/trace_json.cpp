@@ -208,6 +208,7 @@ std::string trace_to_json(const Trace& t) {
               {"faults", t.config.faults},
               {"socket", t.config.socket},
               {"jostling", t.config.jostling},
+              {"stalled_keep_cell", t.config.stalled_keep_cell},
               {"world", t.config.world},
               {"property", t.config.property}};
   json steps = json::array();
@@ -269,6 +270,7 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
   }
   const int version = v.get<int>();
   Trace t;
+  t.version = version;
   const json& c = r.object(r.member(doc, "", "configuration"), "/configuration");
   const std::string cp = "/configuration";
   t.config.shape = r.required_string(c, cp, "shape");
@@ -284,6 +286,7 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
   t.config.faults = r.required_string(c, cp, "faults");
   t.config.socket = r.optional_boolean(c, cp, "socket", true);
   t.config.jostling = r.optional_boolean(c, cp, "jostling", true);
+  t.config.stalled_keep_cell = r.optional_boolean(c, cp, "stalled_keep_cell", true);
   // Version 1 traces were all written in the world now called permissive.
   t.config.world = version >= 2 ? r.word(r.member(c, cp, "world"), cp + "/world", kWorlds) : "permissive";
   t.config.property = r.word(r.member(c, cp, "property"), cp + "/property", kProperties);

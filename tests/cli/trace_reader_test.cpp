@@ -27,10 +27,13 @@ const json& base_trace() {
   return doc;
 }
 
-/// Runs `trace` on the text; returns the result.
-CommandResult trace_text(const std::string& text, const std::string& name = "t.json") {
+/// Runs `trace` on the text; returns the result. Edited traces are no runs
+/// of their model: `verify` false prints them (--no-verify), to test the
+/// printing of what the reader accepts.
+CommandResult trace_text(const std::string& text, bool verify = true, const std::string& name = "t.json") {
   const auto file = scratch(name);
   write_text(file, text);
+  if (!verify) return run_morphcheck({"trace", "--no-verify", file.string()});
   return run_morphcheck({"trace", file.string()});
 }
 
@@ -144,7 +147,12 @@ TEST(TraceReader, Version1FilesAreStillReadAsThePermissiveWorld) {
   for (json& step : v1["steps"]) step.erase("inputs");
   const reports::Trace t = reports::trace_from_json(v1.dump(), "v1.json");
   EXPECT_EQ(t.config.world, "permissive");
-  EXPECT_EQ(trace_text(v1.dump()).exit_code, 0);
+  EXPECT_EQ(trace_text(v1.dump(), false).exit_code, 0);
+  // Verified as a run of the permissive world, without inputs to compare:
+  // with one robot, B0's deadlock is the same in both worlds.
+  const CommandResult verified = trace_text(v1.dump());
+  EXPECT_EQ(verified.exit_code, 0) << verified.err;
+  EXPECT_NE(verified.out.find("\nverified: "), std::string::npos) << verified.out;
   json v2 = base_trace();
   v2["configuration"].erase("world");
   expect_error(v2, "/configuration: missing \"world\"");
@@ -177,22 +185,28 @@ TEST(TraceReader, CraftedCoordinatesAreNotDrawn) {
   for (const long long x : {2147483647LL, -2147483648LL, 3000LL}) {
     json doc = edited("/initial_cells/0/x", x);
     doc["initial_cells"][0]["y"] = x;
-    const CommandResult r = trace_text(doc.dump());
+    const CommandResult r = trace_text(doc.dump(), false);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_LT(r.out.size(), 4000u);
     EXPECT_NE(r.out.find("    (not drawn: the cells span "), std::string::npos) << r.out;
   }
   json doc = edited("/initial_cells/0/x", 3000);
   doc["initial_cells"][0]["y"] = 3000;
-  EXPECT_NE(trace_text(doc.dump()).out.find("    (not drawn: the cells span 3001 x 3000 squares; 1 robot cover at most 3 x 3)\n"),
+  EXPECT_NE(trace_text(doc.dump(), false).out.find("    (not drawn: the cells span 3001 x 3000 squares; 1 robot cover at most 3 x 3)\n"),
             std::string::npos);
+  // Verified, the seed is not where the model has it: refused, not drawn.
+  const CommandResult verified = trace_text(doc.dump());
+  EXPECT_EQ(verified.exit_code, 2);
+  EXPECT_EQ(verified.out, "");
+  EXPECT_NE(verified.err.find("/initial_cells: the initial organism: expected 0 at (0, 0) facing N, found 0 at (3000, 3000) facing N"),
+            std::string::npos) << verified.err;
 }
 
 TEST(TraceReader, ControlBytesAreEscapedWhenPrinted) {
   json doc = edited("/steps/0/event", "beep\x1b[2J\r\x07 done");
   doc["steps"][0]["robot"] = std::string("r\0x", 3);
   doc["violation"] = "\x1b]0;title\x07";
-  const CommandResult r = trace_text(doc.dump());
+  const CommandResult r = trace_text(doc.dump(), false);
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
   EXPECT_EQ(r.out.find('\r'), std::string::npos);
@@ -200,6 +214,12 @@ TEST(TraceReader, ControlBytesAreEscapedWhenPrinted) {
   EXPECT_NE(r.out.find("beep\\x1b[2J\\x0d\\x07 done"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("r\\x00x"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("violation: \\x1b]0;title\\x07\n"), std::string::npos) << r.out;
+  // Verified, the edited step is refused, and the message is escaped too.
+  const CommandResult v = trace_text(doc.dump());
+  EXPECT_EQ(v.exit_code, 2);
+  EXPECT_NE(v.err.find("/steps/0: step 0 is not a transition of the model from the initial state: robot \"r\\x00x\" has no step there"),
+            std::string::npos) << v.err;
+  EXPECT_EQ(v.err.find('\x1b'), std::string::npos);
 }
 
 TEST(TraceReader, ControlBytesInErrorsAreEscaped) {
@@ -209,11 +229,14 @@ TEST(TraceReader, ControlBytesInErrorsAreEscaped) {
   EXPECT_EQ(r.err.find('\x1b'), std::string::npos);
 }
 
-TEST(TraceReader, NoVerifyIsAccepted) {
+TEST(TraceReader, NoVerifyPrintsWithoutCheckingTheModel) {
   const auto file = scratch("nv.json");
-  write_text(file, base_trace().dump());
+  write_text(file, edited("/steps/1/after", "Teleported").dump());
   const CommandResult r = run_morphcheck({"trace", "--no-verify", file.string()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("Teleported"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("verified"), std::string::npos) << r.out;
+  EXPECT_EQ(run_morphcheck({"trace", file.string()}).exit_code, 2);
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ if ! command -v "$cxx" >/dev/null; then
 fi
 flags=(-std=c++20 -O2 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
        -Iorganisms/include -Ireports/include -Ichecker/include -Imodel/include -Iproperties/include)
-organisms=(organisms/src/sequence.cpp organisms/src/tree.cpp organisms/src/shape_file.cpp)
+organisms=(organisms/src/sequence.cpp organisms/src/tree.cpp organisms/src/shape_file.cpp organisms/src/text_escape.cpp)
 build() {  # name sources...
   local name=$1; shift
   if [[ ! -x $out/fuzz_$name || -n $(find tests/fuzz "$@" -newer "$out/fuzz_$name" -name '*.[ch]pp' | head -1) ]]; then
@@ -31,14 +31,20 @@ build() {  # name sources...
 }
 build sequence tests/fuzz/fuzz_sequence.cpp "${organisms[@]}"
 build shape_file tests/fuzz/fuzz_shape_file.cpp "${organisms[@]}"
-build trace tests/fuzz/fuzz_trace.cpp reports/src/trace_json.cpp reports/src/trace_text.cpp
+build trace tests/fuzz/fuzz_trace.cpp reports/src/trace_json.cpp reports/src/trace_text.cpp organisms/src/text_escape.cpp
+# The verifier rebuilds the model: every model and property source, and the
+# checker's ProtocolSystem (no engine).
+build trace_verify tests/fuzz/fuzz_trace_verify.cpp reports/src/trace_{json,text,step_writer,verify}.cpp \
+  organisms/src/*.cpp model/src/*.cpp properties/src/*.cpp checker/src/protocol_system*.cpp
 
-for name in sequence shape_file trace; do
+for name in ${FUZZ_READERS:-sequence shape_file trace trace_verify}; do
   corpus=$out/corpus_$name
   mkdir -p "$corpus"
   echo "== fuzz_$name: ${seconds}s"
-  # The seeds in the tree stay read-only; new inputs go to build/fuzz.
+  # The seeds in the tree stay read-only; new inputs go to build/fuzz. The
+  # verifier starts from the trace reader's seeds.
+  seeds=../../tests/fuzz/seeds/${name%_verify}
   (cd "$out" && ./fuzz_$name -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -jobs="$jobs" -workers="$jobs" -print_final_stats=1 \
-      "corpus_$name" "../../tests/fuzz/seeds/$name" 2>&1 | tail -n 20)
+      "corpus_$name" "$seeds" 2>&1 | tail -n 20)
 done

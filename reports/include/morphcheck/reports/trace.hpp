@@ -1,9 +1,11 @@
 #pragma once
 // Counterexample traces (model.md §5): the versioned JSON a tool reads and
 // the text a person follows. Everything a reader needs is in the file; it
-// never needs the model that wrote it.
+// never needs the model that wrote it (trace_verify.hpp rebuilds the model
+// to check that the file is a run of it).
 
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -61,11 +63,13 @@ struct TraceConfig {
   std::string faults;
   bool socket = true;
   bool jostling = true;
+  bool stalled_keep_cell = true;     // optional in version 2 (absent: true, the only value before it was written)
   std::string world = "exclusive";   // version 2; a version-1 trace was written in today's "permissive" world
   std::string property;
 };
 
 struct Trace {
+  int version = kTraceVersion;       // as read; version 1 steps have no inputs
   TraceConfig config;
   std::vector<TraceCell> initial_cells;
   std::vector<TraceStep> steps;

@@ -1,0 +1,159 @@
+// verify_trace on the counterexamples the engines find, built and written
+// as `check --trace` writes them and read back: each verifies. Edited
+// copies are refused, with the step and what differs named. The command
+// line side is tests/cli/trace_verify_cli_test.cpp.
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "check_fixture.hpp"
+#include "morphcheck/checker/liveness.hpp"
+#include "morphcheck/reports/liveness_report.hpp"
+#include "morphcheck/reports/trace.hpp"
+#include "morphcheck/reports/trace_builder.hpp"
+#include "morphcheck/reports/trace_verify.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using properties::PropertyId;
+
+/// The trace as a file holds it: written to JSON and read back.
+reports::Trace through_json(const reports::Trace& t) {
+  return reports::trace_from_json(reports::trace_to_json(t), "t.json");
+}
+
+/// Every safety counterexample of the run verifies; returns how many.
+int expect_all_verify(const CheckRun& run, const std::string& shape) {
+  int n = 0;
+  for (const auto& o : run.result.outcomes) {
+    if (o.verdict != checker::Verdict::Violated || !o.trace) continue;
+    const auto p = static_cast<PropertyId>(o.property);
+    SCOPED_TRACE(std::string(properties::info(p).name));
+    const reports::Trace t = through_json(reports::build_trace(*run.system, *o.trace, p, shape));
+    const reports::TraceVerification v = reports::verify_trace(t, "t.json");
+    EXPECT_TRUE(v.complete) << v.summary;
+    EXPECT_TRUE(v.summary.starts_with("verified: ")) << v.summary;
+    ++n;
+  }
+  return n;
+}
+
+TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
+  struct Case {
+    const char* name;
+    RunSpec spec;
+    int violated;  // properties with a counterexample (pinned: the test must see them)
+  };
+  const Case cases[] = {
+      {"organism2 K=2 permissive, multiple", {.shape = "organism2", .free_robots = 2, .world = kPermissive}, 3},
+      {"organism2 K=2 permissive, single", {.shape = "organism2", .strategy = kSingle, .free_robots = 2, .world = kPermissive}, 3},
+      {"organism1 K=2 exclusive", {.shape = "organism1", .free_robots = 2}, 2},
+      {"B0 ir-loss (deadlock)", {.shape = "B0", .faults = "ir-loss"}, 1},
+      {"organism2 beacon-stays-on", {.shape = "organism2", .mutation = model::Mutation::BeaconStaysOn}, 1},
+      {"organism2 wrong-branch", {.shape = "organism2", .mutation = model::Mutation::WrongBranch}, 2},
+      {"organism2 single, id-off-by-one", {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::IdOffByOne}, 2},
+      {"BL00 K=2 stall, stalled robots leave their cell",
+       {.shape = "BL00", .free_robots = 2, .faults = "stall", .stalled_keep_cell = false}, 2},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const CheckRun run = run_check(c.spec);
+    EXPECT_EQ(expect_all_verify(run, c.spec.shape), c.violated);
+  }
+}
+
+TEST(TraceVerify, LivenessCounterexamplesVerify) {
+  struct Case {
+    const char* name;
+    RunSpec spec;
+    checker::Fairness fairness;
+  };
+  const Case cases[] = {
+      {"B0 lost docking-ready", {.shape = "B0", .faults = "ir-loss:docking-ready"}, checker::Fairness::Weak},
+      {"BL00 hardened K=2 (stalls for ever)", {.shape = "BL00", .variant = model::Variant::Hardened, .free_robots = 2},
+       checker::Fairness::Weak},
+      {"B0 K=2 no fairness", {.shape = "B0", .free_robots = 2, .jostling = false}, checker::Fairness::None},
+  };
+  int lassos = 0;
+  int paths = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    // The safety search is not wanted, only the model: one state of it.
+    CheckRun run = run_check({.shape = c.spec.shape, .variant = c.spec.variant, .free_robots = c.spec.free_robots,
+                              .faults = c.spec.faults, .max_states = 1, .jostling = c.spec.jostling});
+    checker::LivenessDef what;
+    what.fairness = c.fairness;
+    const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
+    for (const checker::LivenessOutcome& o : r.outcomes) {
+      if (o.verdict != checker::Verdict::Violated || !o.trace) continue;
+      SCOPED_TRACE(o.property);
+      const reports::Trace t = through_json(reports::build_liveness_trace(*run.system, o, c.spec.shape));
+      (t.loop_start ? lassos : paths) += 1;
+      const reports::TraceVerification v = reports::verify_trace(t, "t.json");
+      EXPECT_TRUE(v.complete) << v.summary;
+      EXPECT_TRUE(v.summary.starts_with("verified: ")) << v.summary;
+    }
+  }
+  EXPECT_GE(lassos, 2);
+  EXPECT_GE(paths, 2);
+}
+
+/// The B0 deadlock under IR loss, as a file holds it.
+reports::Trace deadlock_trace() {
+  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss"});
+  const auto& o = run.outcome(PropertyId::NoDeadlock);
+  return through_json(reports::build_trace(*run.system, *o.trace, PropertyId::NoDeadlock, "B0"));
+}
+
+std::string refusal(const reports::Trace& t) {
+  try {
+    const reports::TraceVerification v = reports::verify_trace(t, "t.json");
+    return "accepted: " + v.summary;
+  } catch (const reports::TraceMismatchError& e) {
+    return e.what();
+  }
+}
+
+TEST(TraceVerify, AnEditedStateNamesTheStepAndBothStates) {
+  reports::Trace t = deadlock_trace();
+  ASSERT_GE(t.steps.size(), 3u);
+  const std::string was = t.steps[2].after;
+  t.steps[2].after = "Docking";
+  ASSERT_NE(was, "Docking");
+  EXPECT_EQ(refusal(t), "t.json: error: /steps/2: step 2 is not a transition of the model from the state step 1 left: "
+                        "robot " + t.steps[2].robot + "'s state after: expected \"" + was + "\", found \"Docking\"");
+}
+
+TEST(TraceVerify, ARemovedStepIsFoundAtTheStepThatNoLongerFollows) {
+  reports::Trace t = deadlock_trace();
+  ASSERT_GE(t.steps.size(), 3u);
+  t.steps.erase(t.steps.begin() + 1);
+  for (std::size_t i = 0; i < t.steps.size(); ++i) t.steps[i].index = static_cast<int>(i);
+  EXPECT_TRUE(refusal(t).starts_with("t.json: error: /steps/1: step 1 is not a transition of the model from the state "
+                                     "step 0 left: "))
+      << refusal(t);
+}
+
+TEST(TraceVerify, AShortenedTraceDoesNotEndInADeadlock) {
+  reports::Trace t = deadlock_trace();
+  t.steps.pop_back();
+  EXPECT_TRUE(refusal(t).starts_with("t.json: error: /configuration/property: the trace does not end in a violation "
+                                     "of \"no-deadlock\": the last state does not violate no-deadlock: "))
+      << refusal(t);
+}
+
+TEST(TraceVerify, AnotherPropertyOrReasonIsRefused) {
+  reports::Trace t = deadlock_trace();
+  t.config.property = "no-double-docking";
+  EXPECT_EQ(refusal(t), "t.json: error: /configuration/property: the trace does not end in a violation of "
+                        "\"no-double-docking\": neither the last state nor the last step violates no-double-docking");
+  reports::Trace r = deadlock_trace();
+  const std::string was = r.violation;
+  r.violation = "it exploded";
+  EXPECT_EQ(refusal(r), "t.json: error: /violation: the reason: expected \"" + was + "\", found \"it exploded\"");
+}
+
+}  // namespace
+}  // namespace morphcheck::testing
