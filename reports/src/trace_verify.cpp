@@ -374,8 +374,8 @@ class Verifier {
     const std::string head = fmt::format("step {} is not a transition of the model from {}", i, step_origin(i));
     if (truncated_) {
       // Not a refusal we can stand by: some candidate runs were dropped.
-      throw LimitReached(fmt::format("step {} matches none of the {} candidate runs kept (the limit); runs beyond it "
-                                     "were not followed", i, limits_.max_runs));
+      throw LimitReached{fmt::format("step {} matches none of the {} candidate runs kept (the limit); runs beyond it "
+                                     "were not followed", i, limits_.max_runs)};
     }
     if (!any_successor) f_.fail(path, head + ": no step is possible there");
     if (nearest.agreeing == 0) {
@@ -529,8 +529,8 @@ class Verifier {
 
   [[noreturn]] void refuse_end(const Refusal& why) const {
     if (truncated_) {
-      throw LimitReached(fmt::format("no run among the {} candidates kept (the limit) ends in a violation; runs "
-                                     "beyond it were not followed", limits_.max_runs));
+      throw LimitReached{fmt::format("no run among the {} candidates kept (the limit) ends in a violation; runs "
+                                     "beyond it were not followed", limits_.max_runs)};
     }
     if (why.path == "/configuration/property") {
       f_.fail(why.path, fmt::format("the trace does not end in a violation of {}: {}", quoted(t_.config.property), why.what));

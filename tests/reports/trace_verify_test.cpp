@@ -100,6 +100,25 @@ TEST(TraceVerify, LivenessCounterexamplesVerify) {
   EXPECT_GE(paths, 2);
 }
 
+TEST(TraceVerify, AValidTraceIsNeverRefusedForWantOfCandidateRuns) {
+  // Two robots in one local state are interchangeable, so several runs may
+  // read alike; with room for one candidate run at a time the verifier may
+  // only say "unverified: limit", never that a valid trace is wrong.
+  const CheckRun run = run_check({.shape = "organism2", .free_robots = 2, .world = kPermissive});
+  reports::TraceVerifyLimits one;
+  one.max_runs = 1;
+  int checked = 0;
+  for (const auto& o : run.result.outcomes) {
+    if (o.verdict != checker::Verdict::Violated || !o.trace) continue;
+    const auto p = static_cast<PropertyId>(o.property);
+    const reports::Trace t = through_json(reports::build_trace(*run.system, *o.trace, p, "organism2"));
+    const reports::TraceVerification v = reports::verify_trace(t, "t.json", one);
+    EXPECT_TRUE(v.summary.starts_with(v.complete ? "verified: " : "unverified: limit: ")) << v.summary;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 /// The B0 deadlock under IR loss, as a file holds it.
 reports::Trace deadlock_trace() {
   const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss"});
