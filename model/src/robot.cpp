@@ -57,12 +57,19 @@ RobotOutput Robot::handle(const RobotEvent& e) {
       // A disassembling robot neither recruits nor counts newcomers.
       if (!in_organism_ || disassembling_) break;
       OrganismInput in = e.organism;
+      const bool hardened = def.variant == Variant::Hardened;
       if (in.event == OrganismEvent::InfoReceived) {
-        if (organism_.informed) break;
+        // Hardened: every copy is acknowledged, so the recruiter stops repeating it.
+        if (organism_.informed) {
+          out.ack_info = hardened;
+          out.handled = hardened;
+          break;
+        }
         // The handover names the shape the seed chose (paper §4.2: the
         // organism index); an index this robot does not know is no info.
         const int index = in.handover.info.organism_index;
         if (index < 0 || index >= static_cast<int>(knowledge_->shapes.size())) break;
+        out.ack_info = hardened;
         shape_ = index;
         if (def.strategy == Strategy::MultipleEntries) {
           // The robot keeps its own copy of what came over the bus.
@@ -76,7 +83,17 @@ RobotOutput Robot::handle(const RobotEvent& e) {
       update_timers(before, in, out.organism.handled);
       if (!out.organism.handled) break;
       out.handled = true;
-      if (out.organism.child_side) out.organism.to_child.info.organism_index = shape_;
+      if (out.organism.child_side) {
+        out.organism.to_child.info.organism_index = shape_;
+        if (hardened) unacked_[static_cast<int>(*out.organism.child_side)] = out.organism.to_child;
+      }
+      break;
+    }
+    case RobotEvent::Type::InfoAcked: {
+      auto& pending = unacked_[static_cast<int>(e.acked)];
+      if (!in_organism_ || !pending) break;
+      pending.reset();
+      out.handled = true;
       break;
     }
     case RobotEvent::Type::Disassembly: {
@@ -102,6 +119,7 @@ RobotOutput Robot::handle(const RobotEvent& e) {
         disassembly_ = {};
         organism_ = {};
         timer_left_ = {};
+        unacked_ = {};
         swarm_ = Newcomer{};
         sequence_.clear();
         shape_ = 0;
@@ -174,6 +192,10 @@ EventWords words_of(const RobotEvent& e) {
   EventWords w;
   switch (e.type) {
     case RobotEvent::Type::BecomeSeed: w.name = "become-seed"; break;
+    case RobotEvent::Type::InfoAcked:
+      w.name = "organism-info-acked";
+      w.face = std::string(face_word(e.acked));
+      break;
     case RobotEvent::Type::Disassembly: {
       const DisassemblyEvent de = e.disassembly.event;
       w.name = std::string(event_name(de));
@@ -238,6 +260,11 @@ std::optional<RobotEvent> event_from_words(const EventWords& w) {
     }
   }
   OrganismInput in;
+  if (w.name == "organism-info-acked") {
+    const auto s = side_from_word(w.face);
+    if (!s) return std::nullopt;
+    return RobotEvent::info_acked(*s);
+  }
   if (w.name == "decide") {
     in.event = OrganismEvent::Decide;
     return RobotEvent::of(in);

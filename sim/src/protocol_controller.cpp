@@ -387,7 +387,12 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
       input.event = model::OrganismEvent::InfoReceived;
       input.handover.info = m.info;
       input.handover.sequence = m.sequence;
-      handle(input, m.sequence);
+      if (handle(input, m.sequence).ack_info) shared_->bus->post(m.from, {BusMessage::Kind::InfoAck, self, {}, {}});
+    } else if (m.kind == BusMessage::Kind::InfoAck) {
+      const auto f = neighbour_face(m.from);
+      for (Side side : kSides) {
+        if (f && face_of(side) == *f) feed(RobotEvent::info_acked(side));
+      }
     } else {
       const auto f = neighbour_face(m.from);
       if (!f) continue;
@@ -460,6 +465,13 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
   if (in.step % period == 0) {
     send(out, Message::Recruitment, recruit);
     send(out, Message::Expelling, expel);
+    // Hardened: the handover goes again until the child acknowledges it.
+    for (Side side : kSides) {
+      const auto& h = robot_.repeated_handover(side);
+      const FaceLink& l = s.links[index(face_of(side))];
+      if (!h || l.latch != LatchState::closed) continue;
+      shared_->bus->post(l.partner, {BusMessage::Kind::OrganismInfo, self, h->info, std::string(h->sequence)});
+    }
   }
   out.state = std::string(model::to_string(robot_.organism().state()));
 }

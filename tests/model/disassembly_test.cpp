@@ -199,6 +199,48 @@ TEST(DisassemblyFacade, TheNextCycleGrowsTheShapeTheSeedChose) {
   }
 }
 
+// Hardened repeats the organism information until the child acknowledges
+// it (docs/protocol-variants.md, "Retransmission"); the paper sends it once.
+TEST(OrganismRepeats, HardenedRepeatsTheHandoverUntilAcknowledged) {
+  const auto tree = organisms::parse_sequence("B0");
+  for (const ProtocolDef& def : {kPaper, kHardened}) {
+    const bool hardened = def.variant == Variant::Hardened;
+    const auto k = Knowledge::of(def, {tree});
+    Robot seed(k), child(k);
+    seed.handle(RobotEvent::become_seed());
+    seed.handle(RobotEvent::of(OrganismInput{}));
+    OrganismInput in;
+    in.event = OrganismEvent::Face;
+    in.side = Side::Back;
+    in.face_event = FaceEvent::InRangeReceived;
+    seed.handle(RobotEvent::of(in));
+    in.face_event = FaceEvent::DockingReadyReceived;
+    in.face_input.from_grantee = true;
+    seed.handle(RobotEvent::of(in));
+    in.face_event = FaceEvent::LockClosed;
+    const RobotOutput closed = seed.handle(RobotEvent::of(in));
+    ASSERT_TRUE(closed.organism.child_side.has_value()) << to_string(def.variant);
+    EXPECT_EQ(seed.repeated_handover(Side::Back).has_value(), hardened);
+    child.handle(RobotEvent::of(NewcomerEvent::HeardRecruitment));
+    child.handle(RobotEvent::of(NewcomerEvent::BeaconSeen));
+    child.handle(RobotEvent::of(NewcomerEvent::Granted));
+    child.handle(RobotEvent::of(NewcomerEvent::Aligned));
+    ASSERT_TRUE(child.handle(RobotEvent::of(NewcomerEvent::LockSensed)).joined);
+    OrganismInput info;
+    info.event = OrganismEvent::InfoReceived;
+    info.handover.info = closed.organism.to_child.info;
+    const std::string seq(closed.organism.to_child.sequence);
+    EXPECT_EQ(child.handle(RobotEvent::of(info, seq)).ack_info, hardened);
+    // A repeat that arrives after the first copy is acknowledged again, and changes nothing.
+    const RobotOutput again = child.handle(RobotEvent::of(info, seq));
+    EXPECT_EQ(again.ack_info, hardened);
+    EXPECT_TRUE(child.organism().informed);
+    EXPECT_EQ(seed.handle(RobotEvent::info_acked(Side::Back)).handled, hardened);
+    EXPECT_FALSE(seed.repeated_handover(Side::Back).has_value());
+    EXPECT_FALSE(seed.handle(RobotEvent::info_acked(Side::Back)).handled);
+  }
+}
+
 // The face timers are the core's: the facade starts T_i when a face pauses,
 // restarts it on the next MSG-InRange, and fires TimerExpired when it runs out.
 TEST(FaceTimers, TheFacadeRunsTiAsTheCoreSays) {

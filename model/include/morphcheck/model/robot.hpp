@@ -43,18 +43,20 @@ struct Knowledge {
 /// One event for one robot: a swarm-mode event, an organism-mode event, the
 /// seed decision (table 2, #13) or a disassembly event (#5, #6).
 struct RobotEvent {
-  enum class Type : std::uint8_t { Newcomer, Organism, BecomeSeed, Disassembly };
+  enum class Type : std::uint8_t { Newcomer, Organism, BecomeSeed, Disassembly, InfoAcked };
   Type type = Type::Newcomer;
   NewcomerEvent newcomer = NewcomerEvent::HeardRecruitment;
   OrganismInput organism;
   std::string sequence;  // InfoReceived, multiple entries: the sequence as it came over the bus
   DisassemblyInput disassembly;
   int shape = 0;         // BecomeSeed: which of the known shapes the seed chose
+  Side acked = Side::Back;  // InfoAcked (hardened): the face whose child acknowledged its information
 
   static RobotEvent of(NewcomerEvent e) { RobotEvent r; r.type = Type::Newcomer; r.newcomer = e; return r; }
   static RobotEvent of(const OrganismInput& in, std::string sequence = {});
   static RobotEvent of(const DisassemblyInput& in) { RobotEvent r; r.type = Type::Disassembly; r.disassembly = in; return r; }
   static RobotEvent become_seed(int shape = 0) { RobotEvent r; r.type = Type::BecomeSeed; r.shape = shape; return r; }
+  static RobotEvent info_acked(Side s) { RobotEvent r; r.type = Type::InfoAcked; r.acked = s; return r; }
 };
 
 /// The words a trace uses for an event: a name ("heard-in-range"), the face
@@ -76,6 +78,7 @@ struct RobotOutput {
   bool joined = false;           // the robot docked and is now in organism mode
   OrganismStep organism;         // organism mode: faces, lock, grant, bus messages (views into this robot)
   DisassemblyStep disassembly;   // Disassembly: unlock, back off, MSG-UnDocked, back to the swarm
+  bool ack_info = false;         // hardened: acknowledge the organism information just heard, to its sender
 };
 
 class Robot {
@@ -98,6 +101,10 @@ class Robot {
   /// choice, handed down with the organism information).
   int shape() const { return shape_; }
   const KnownShape& known_shape() const;
+  /// Hardened, organism mode: the handover it keeps repeating to the child
+  /// on this face until the child acknowledges it (docs/protocol-variants.md,
+  /// "Retransmission"); nullopt when there is none.
+  const std::optional<Handover>& repeated_handover(Side s) const { return unacked_[static_cast<int>(s)]; }
   /// Ticks left on a face's timer; 0 when it runs none.
   int timer_left(Side s) const { return timer_left_[static_cast<int>(s)]; }
   /// Swarm mode: what it keeps repeating now.
@@ -115,6 +122,7 @@ class Robot {
   Disassembling disassembly_;
   int shape_ = 0;
   std::array<int, organisms::kSideCount> timer_left_{};
+  std::array<std::optional<Handover>, organisms::kSideCount> unacked_{};
   void update_timers(const OrganismRobot& before, const OrganismInput& in, bool handled);
 };
 

@@ -26,7 +26,11 @@ inline constexpr MessageKind kSocketSignal = 200;
 /// A message on the bus between two welded robots (model.md §2: bus
 /// messages). Carried by the controller layer, delivered at the next step.
 struct BusMessage {
-  enum class Kind : std::uint8_t { NewRobotAttached, OrganismInfo };
+  enum class Kind : std::uint8_t {
+    NewRobotAttached,
+    OrganismInfo,
+    InfoAck,   // hardened: the child acknowledges its organism information
+  };
   Kind kind = Kind::NewRobotAttached;
   BodyId from = kNoBody;
   model::OrganismInfo info;   // OrganismInfo, single entry
