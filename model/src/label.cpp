@@ -7,7 +7,7 @@ std::uint64_t Label::pack() const {
          (std::uint64_t{delivered} << 32) | (std::uint64_t{lock_closed} << 33) | (std::uint64_t{phantom} << 34) |
          (std::uint64_t{stale} << 35) | (std::uint64_t{crosstalk} << 36) | (std::uint64_t{in_position} << 37) |
          (static_cast<std::uint64_t>(message) << 38) | (std::uint64_t{lost_link} << 42) |
-         (std::uint64_t{crosstalk_site} << 48) | (std::uint64_t{pushed & 0xf} << 56);
+         (std::uint64_t{crosstalk_site} << 48) | ((std::uint64_t{pushed} & 0xf) << 56);
 }
 
 Label Label::unpack(std::uint64_t bits) {
