@@ -44,13 +44,17 @@ checker::PropertyMask safety_mask(const LivenessSelection& selection) {
 std::optional<checker::LivenessResult> run_liveness(const checker::ProtocolSystem& system, const checker::CheckDef& def,
                                                     const LivenessSelection& selection, bool metrics) {
   if (!selection.any()) return std::nullopt;
+  return checker::check_liveness(system, def, liveness_def(selection, def, metrics));
+}
+
+checker::LivenessDef liveness_def(const LivenessSelection& selection, const checker::CheckDef& def, bool metrics) {
   checker::LivenessDef what;
   what.always_assemblable = selection.always_assemblable;
   what.eventually_assembled = selection.eventually_assembled;
   what.fairness = selection.fairness;
   what.metrics = metrics;
   what.want_traces = def.want_traces;
-  return checker::check_liveness(system, def, what);
+  return what;
 }
 
 }  // namespace morphcheck::cli

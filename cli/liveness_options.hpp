@@ -29,6 +29,8 @@ checker::PropertyMask safety_mask(const LivenessSelection& selection);
 /// Runs the liveness engine when the selection asks for it.
 std::optional<checker::LivenessResult> run_liveness(const checker::ProtocolSystem& system, const checker::CheckDef& def,
                                                     const LivenessSelection& selection, bool metrics = true);
+/// What the liveness engine is asked, from the selection and the search's def.
+checker::LivenessDef liveness_def(const LivenessSelection& selection, const checker::CheckDef& def, bool metrics);
 
 inline constexpr const char* kFairnessHelp =
     "Fairness for eventually-assembled: none, weak or strong, per robot and kind of step (docs/checker.md)";

@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "instance_options.hpp"
 #include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/liveness.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/shape_analysis.hpp"
@@ -78,8 +79,17 @@ void run_sweep_case(const organisms::Tree& tree, const SweepCaseDef& sd, checker
   def.threads = 1;
   def.want_traces = true;  // a violated case needs its sentence; the replay costs only then
   def.on_progress = nullptr;
-  const checker::CheckResult safety = checker::breadth_first_search(system, def);
-  const std::optional<checker::LivenessResult> live = run_liveness(system, def, sd.liveness, false);
+  // With a liveness property, one exploration decides safety and liveness
+  // (the liveness engine's graph); without, the breadth-first engine alone.
+  checker::CheckResult safety;
+  std::optional<checker::LivenessResult> live;
+  if (sd.liveness.any()) {
+    checker::SafetyAndLiveness both = checker::check_safety_and_liveness(system, def, liveness_def(sd.liveness, def, false));
+    safety = std::move(both.safety);
+    live = std::move(both.liveness);
+  } else {
+    safety = checker::breadth_first_search(system, def);
+  }
 
   c.states = safety.stats.states;
   std::string incomplete_reason = safety.incomplete_reason;

@@ -8,7 +8,9 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/range/iterator_range.hpp>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,13 +33,41 @@ using CsrGraph = boost::compressed_sparse_row_graph<boost::directedS, boost::no_
 using VertexId = std::uint32_t;
 inline constexpr VertexId kNoVertex = ~VertexId{0};
 
+/// What the exploration keeps of each edge. always-assemblable needs only
+/// the targets: `lean` keeps them in two plain arrays (row starts and
+/// targets, 4 bytes an edge) and asks the system for neither the fairness
+/// class nor the round of a step; the full form builds the Boost CSR graph
+/// with an EdgeInfo per edge, for eventually-assembled and the metrics.
+enum class EdgeForm : std::uint8_t { Full, Lean };
+
+/// Safety on the same exploration (one pass for a sweep's safety and
+/// liveness, docs/checker.md "Sweeps"): the first state, in breadth-first
+/// id order, that violates each property, or the first violating step out
+/// of it; a state's own violations come before those of its steps, as in
+/// the breadth-first engine.
+struct SafetyWatch {
+  PropertyMask wanted = 0;        // the properties to decide
+  PropertyMask deadlock = 0;      // the bit that stands for no-deadlock (within wanted), or 0
+  struct Hit {
+    std::uint32_t state = 0;      // VertexId of the violating state (or the step's source)
+    std::optional<std::uint64_t> label;          // a step property: the violating step
+    std::vector<std::uint64_t> successor;        // ... and the state it leads to
+  };
+  std::array<std::optional<Hit>, 32> first;     // by property bit
+  PropertyMask violated = 0;
+};
+
 struct ExploredGraph {
   int words = 1;
+  EdgeForm form = EdgeForm::Full;
+  std::uint64_t transitions = 0;           // edges generated (with duplicates), as the BFS counts them
   std::vector<std::uint64_t> states;       // id * words .. : the state's words
   std::vector<VertexId> parent;            // breadth-first tree: kNoVertex for the initial state
   std::vector<std::uint64_t> parent_label; // the label of the tree edge into the state
   std::vector<std::uint8_t> goal;          // TransitionSystem::is_goal
-  CsrGraph graph;
+  CsrGraph graph;                          // EdgeForm::Full
+  std::vector<std::uint32_t> row;          // EdgeForm::Lean: out-edges of v are targets[row[v] .. row[v + 1])
+  std::vector<VertexId> targets;
   bool complete = false;                   // every reachable state was expanded
   std::string incomplete_reason;
   double seconds = 0;
@@ -45,12 +75,27 @@ struct ExploredGraph {
   std::size_t size() const { return goal.size(); }
   const std::uint64_t* state(VertexId v) const { return &states[static_cast<std::size_t>(v) * static_cast<std::size_t>(words)]; }
   std::size_t bytes() const;
+  std::size_t edge_count() const { return form == EdgeForm::Full ? boost::num_edges(graph) : targets.size(); }
+  /// f(source, target) for every edge, in either form.
+  template <class F>
+  void for_each_edge(F&& f) const {
+    if (form == EdgeForm::Full) {
+      for (const auto& e : boost::make_iterator_range(boost::edges(graph))) f(boost::source(e, graph), boost::target(e, graph));
+      return;
+    }
+    for (VertexId v = 0; v + 1 < row.size(); ++v) {
+      for (std::uint32_t i = row[v]; i < row[v + 1]; ++i) f(v, targets[i]);
+    }
+  }
 };
 
 /// Breadth-first exploration of everything reachable, single-threaded,
 /// within def's state, memory and time limits (a limit leaves complete false
-/// and an empty graph).
-ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def);
+/// and no edges; the states and the tree found so far stay, for the traces
+/// of safety violations met before the stop). With `safety`, decides the
+/// safety properties on the way.
+ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def, EdgeForm form = EdgeForm::Full,
+                            SafetyWatch* safety = nullptr);
 
 /// A counterexample along `path` (vertex ids, consecutive ones joined by the
 /// labels in `labels`).

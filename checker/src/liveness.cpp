@@ -44,14 +44,12 @@ LivenessOutcome always_assemblable(const detail::ExploredGraph& g, const std::ve
   return o;
 }
 
-}  // namespace
-
-LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what) {
+/// The liveness verdicts on an explored graph.
+LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what) {
   LivenessResult r;
   r.fairness = what.fairness;
-  const detail::ExploredGraph g = detail::explore_graph(system, def);
   r.stats.states = g.parent.size();
-  r.stats.edges = boost::num_edges(g.graph);
+  r.stats.edges = g.edge_count();
   r.stats.graph_bytes = g.bytes();
   r.stats.seconds = g.seconds;
   r.exhausted = g.complete;
@@ -75,6 +73,75 @@ LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& de
   }
   if (what.metrics) r.metrics = detail::completion_metrics(g, dist);
   return r;
+}
+
+detail::EdgeForm form_for(const LivenessDef& what) {
+  return what.eventually_assembled || what.metrics ? detail::EdgeForm::Full : detail::EdgeForm::Lean;
+}
+
+std::uint32_t tree_depth(const detail::ExploredGraph& g, detail::VertexId v) {
+  std::uint32_t d = 0;
+  for (; g.parent[v] != detail::kNoVertex; v = g.parent[v]) ++d;
+  return d;
+}
+
+/// The breadth-first engine's result, from the hits the exploration noted.
+CheckResult safety_result(const TransitionSystem& system, const CheckDef& def, const detail::ExploredGraph& g,
+                          const detail::SafetyWatch& watch) {
+  CheckResult r;
+  r.exhausted = g.complete;
+  r.incomplete_reason = g.complete ? std::string{} : g.incomplete_reason;
+  r.stats.states = g.parent.size();
+  r.stats.transitions = g.transitions;
+  r.stats.depth = g.parent.empty() ? 0 : tree_depth(g, static_cast<detail::VertexId>(g.parent.size() - 1));
+  r.stats.seconds = g.seconds;
+  r.stats.bytes_per_state = static_cast<double>(g.bytes()) / static_cast<double>(std::max<std::size_t>(1, g.parent.size()));
+  r.stats.peak_memory_bytes = g.bytes();
+  r.stats.threads = 1;
+  r.stats.state_words = system.words();
+  for (int p = 0; p < 32; ++p) {
+    if (!(watch.wanted & (PropertyMask{1} << p))) continue;
+    PropertyOutcome o;
+    o.property = p;
+    const auto& hit = watch.first[static_cast<std::size_t>(p)];
+    if (hit) {
+      o.verdict = Verdict::Violated;
+      o.depth = tree_depth(g, hit->state);
+      if (def.want_traces) {
+        std::vector<detail::VertexId> path;
+        std::vector<std::uint64_t> labels;
+        detail::tree_path(g, hit->state, path, labels);
+        Counterexample cx = detail::make_counterexample(g, path, labels);
+        if (hit->label) {
+          cx.labels.push_back(*hit->label);
+          cx.states.push_back(hit->successor);
+          cx.ends_with_violating_step = true;
+        }
+        o.trace = std::move(cx);
+      }
+    } else {
+      o.verdict = g.complete ? Verdict::Holds : Verdict::Incomplete;
+    }
+    r.outcomes.push_back(std::move(o));
+  }
+  return r;
+}
+
+}  // namespace
+
+LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what) {
+  return decide(detail::explore_graph(system, def, form_for(what)), what);
+}
+
+SafetyAndLiveness check_safety_and_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what) {
+  detail::SafetyWatch watch;
+  watch.wanted = def.properties & system.properties();
+  watch.deadlock = system.deadlock_property() & watch.wanted;
+  const detail::ExploredGraph g = detail::explore_graph(system, def, form_for(what), &watch);
+  SafetyAndLiveness out;
+  out.safety = safety_result(system, def, g, watch);
+  out.liveness = decide(g, what);
+  return out;
 }
 
 }  // namespace morphcheck::checker

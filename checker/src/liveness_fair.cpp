@@ -246,8 +246,9 @@ FairRunResult find_unfinished_fair_run(const ExploredGraph& g, Fairness fairness
   const std::size_t loop_start = path.size() - 1;
   path.pop_back();
   fair_cycle(g, sets[set_of[entry]], entry, fairness, path, labels);
-  r.reason = fmt::format("from step {} a cycle of {} steps repeats for ever without finishing the shape{}", loop_start,
-                         labels.size() - loop_start,
+  const std::size_t cycle = labels.size() - loop_start;
+  r.reason = fmt::format("from step {} a cycle of {} step{} repeats for ever without finishing the shape{}", loop_start,
+                         cycle, cycle == 1 ? "" : "s",
                          fairness == Fairness::None ? ""
                          : fairness == Fairness::Weak ? ", and every step class enabled all along it is taken on it (weakly fair)"
                                                       : ", and every step class enabled on it is taken on it (strongly fair)");

@@ -12,15 +12,13 @@ namespace morphcheck::checker::detail {
 
 std::vector<VertexId> distance_to_goal(const ExploredGraph& g) {
   const std::size_t n = g.size();
-  // The reverse graph, as row starts and sources (the CSR graph is forward only).
+  // The reverse graph, as row starts and sources (the graph is forward only).
   std::vector<VertexId> start(n + 1, 0);
-  for (const auto& e : boost::make_iterator_range(boost::edges(g.graph))) ++start[boost::target(e, g.graph) + 1];
+  g.for_each_edge([&](VertexId, VertexId t) { ++start[t + 1]; });
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
   std::vector<VertexId> source(start.back());
   std::vector<VertexId> fill(start.begin(), start.end() - 1);
-  for (const auto& e : boost::make_iterator_range(boost::edges(g.graph))) {
-    source[fill[boost::target(e, g.graph)]++] = boost::source(e, g.graph);
-  }
+  g.for_each_edge([&](VertexId s, VertexId t) { source[fill[t]++] = s; });
   std::vector<VertexId> dist(n, kNoVertex);
   std::deque<VertexId> queue;
   for (VertexId v = 0; v < n; ++v) if (g.goal[v]) { dist[v] = 0; queue.push_back(v); }

@@ -11,6 +11,6 @@ morphcheck_add_test(check_cli_test
 target_include_directories(check_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
 
 morphcheck_add_test(liveness_test
-  SOURCES liveness_toy_test.cpp liveness_protocol_test.cpp
-  LIBS morphcheck::checker morphcheck::organisms
+  SOURCES liveness_toy_test.cpp liveness_protocol_test.cpp liveness_random_test.cpp liveness_single_pass_test.cpp
+  LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker liveness)

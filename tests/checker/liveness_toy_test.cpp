@@ -138,20 +138,40 @@ TEST(LivenessToy, ALassoWithAPrefix) {
   EXPECT_EQ(outcome(r, kAlwaysAssemblable).verdict, Verdict::Violated);
 }
 
-TEST(LivenessToy, KnownBugASelfLoopAfterAPrefixIsALasso) {
-  // Known bug, kept as a test: a state whose only step is a self-loop is
-  // reported as a run that stops (no loop_start) rather than as a lasso of
-  // one step. Found at the end of the session that built the engine; the
-  // verdict (violated) is right, the counterexample's shape is not.
-  GTEST_SKIP() << "known bug: self-loop lassos come out without loop_start";
-  // Self-loop after a prefix: a cycle of one step.
+TEST(LivenessToy, ASelfLoopAfterAPrefixIsALassoOfOneStep) {
+  // 0 -> 1, 1 -> 1 (the only step of 1), 0 -> 2 (goal). A state whose only
+  // step is a self-loop is a cycle (a strongly connected component of one
+  // state with an edge inside), not a run that stops: under every fairness
+  // the answer is a lasso of one step after a prefix of one. (Once filed as
+  // a known bug; it did not reproduce, and liveness_random_test.cpp checks
+  // self-loops against a brute force.)
   const ToySystem loop({{0, 1, 100}, {1, 1, 200}, {0, 2, 300}}, {2});
-  const LivenessResult rl = check(loop, Fairness::None);
-  const auto& l = outcome(rl, kEventuallyAssembled);
-  ASSERT_TRUE(l.trace && l.trace->loop_start);
-  EXPECT_EQ(*l.trace->loop_start, 1u);
-  EXPECT_EQ(l.trace->length(), 2u);
-  expect_real_run(loop, *l.trace);
+  for (Fairness f : {Fairness::None, Fairness::Weak, Fairness::Strong}) {
+    SCOPED_TRACE(to_string(f));
+    const LivenessResult rl = check(loop, f);
+    const auto& l = outcome(rl, kEventuallyAssembled);
+    ASSERT_EQ(l.verdict, Verdict::Violated);
+    ASSERT_TRUE(l.trace && l.trace->loop_start);
+    EXPECT_EQ(*l.trace->loop_start, 1u);
+    EXPECT_EQ(l.trace->length(), 2u);
+    EXPECT_EQ(l.trace->labels.back(), 200u);
+    expect_real_run(loop, *l.trace);
+    EXPECT_EQ(l.reason.find("stops"), std::string::npos) << l.reason;
+    EXPECT_NE(l.reason.find("a cycle of 1 step "), std::string::npos) << l.reason;
+  }
+  // At the initial state: the lasso is the self-loop alone.
+  const ToySystem at_start({{0, 0, 100}}, {});
+  const LivenessResult rs = check(at_start, Fairness::Strong);
+  const auto& s = outcome(rs, kEventuallyAssembled);
+  ASSERT_TRUE(s.trace && s.trace->loop_start);
+  EXPECT_EQ(*s.trace->loop_start, 0u);
+  EXPECT_EQ(s.trace->length(), 1u);
+  // A state without any step, beside the goal, is a run that stops.
+  const ToySystem stop({{0, 1, 100}, {0, 2, 300}}, {2});
+  const LivenessResult rd = check(stop, Fairness::None);
+  const auto& d = outcome(rd, kEventuallyAssembled);
+  ASSERT_TRUE(d.trace);
+  EXPECT_FALSE(d.trace->loop_start);
 }
 
 TEST(LivenessToy, ADeadEndViolatesWithAFiniteRun) {

@@ -77,4 +77,18 @@ struct LivenessResult {
 /// partial graph.
 LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what);
 
+struct SafetyAndLiveness {
+  CheckResult safety;       // def.properties, as breadth_first_search decides them
+  LivenessResult liveness;
+};
+
+/// One exploration for both (a sweep's case): the safety properties in
+/// def.properties are decided on the liveness engine's breadth-first
+/// exploration, single-threaded, with shortest counterexamples (the first
+/// violation in breadth-first order, so of the same length as
+/// breadth_first_search's, not always the same path), and the liveness
+/// properties on the graph it keeps. When neither eventually-assembled nor
+/// the metrics are asked, the graph keeps only its edges' targets.
+SafetyAndLiveness check_safety_and_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what);
+
 }  // namespace morphcheck::checker
