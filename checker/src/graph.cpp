@@ -16,57 +16,69 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 /// Open addressing over dense ids: the states themselves live once, in
-/// ExploredGraph::states. A slot holds id + 1 (0 = empty) in its low half
-/// and the top 32 bits of the state's hash in its high half: a probe
-/// compares the state's words only when the tags agree (almost always a
-/// true duplicate), so it seldom touches the state array, and the table
-/// grows without hashing the states again (the tag's top bits are the home
-/// slot). Exact, like the visited set: the tag only skips comparisons.
+/// ExploredGraph::states. A slot holds the state's first word, and id + 1
+/// (0 = empty) with the top 32 bits of the state's hash: a probe compares
+/// the first word and the tag in the slot itself, and reads the state array
+/// only for the other words of a longer state, so a one-word state costs one
+/// cache miss (the slot), which a batch of successors can overlap
+/// (prefetch). The table grows without hashing the states again: the tag's
+/// top bits are the home slot. Exact, like the visited set.
 class IdTable {
  public:
   IdTable(const std::vector<std::uint64_t>& states, int words) : states_(states), words_(words) { resize(10); }
 
-  /// The id of `state`, or the new id `next` after inserting it.
-  std::pair<VertexId, bool> insert(const std::uint64_t* state, VertexId next) {
-    if ((count_ + 1) * 4 > slots_.size() * 3) grow();
-    const auto tag = static_cast<std::uint32_t>(StateStore::hash(state, words_) >> 32);
+  static std::uint32_t tag_of(const std::uint64_t* state, int words) {
+    return static_cast<std::uint32_t>(StateStore::hash(state, words) >> 32);
+  }
+  void prefetch(std::uint32_t tag) const { __builtin_prefetch(&slots_[home(tag)]); }
+  /// Room for `n` more states without growing (so that prefetched slots stay put).
+  void reserve(std::size_t n) {
+    while ((count_ + n) * 4 > slots_.size() * 3) grow();
+  }
+
+  /// The id of `state` (whose tag is `tag`), or the new id `next` after
+  /// inserting it. Call reserve first.
+  std::pair<VertexId, bool> insert(const std::uint64_t* state, std::uint32_t tag, VertexId next) {
     std::size_t i = home(tag);
     for (;;) {
-      const std::uint64_t slot = slots_[i];
-      if (slot == 0) break;
-      if (static_cast<std::uint32_t>(slot >> 32) == tag) {
-        const VertexId id = static_cast<VertexId>(slot) - 1;
-        if (same(state, id)) return {id, false};
+      const Slot& slot = slots_[i];
+      if (slot.tag_id == 0) break;
+      if (slot.first == state[0] && static_cast<std::uint32_t>(slot.tag_id >> 32) == tag) {
+        const VertexId id = static_cast<VertexId>(slot.tag_id) - 1;
+        if (words_ == 1 || same_rest(state, id)) return {id, false};
       }
       i = (i + 1) & mask_;
     }
-    slots_[i] = (static_cast<std::uint64_t>(tag) << 32) | (static_cast<std::uint64_t>(next) + 1);
+    slots_[i] = {state[0], (static_cast<std::uint64_t>(tag) << 32) | (static_cast<std::uint64_t>(next) + 1)};
     ++count_;
     return {next, true};
   }
-  std::size_t bytes() const { return slots_.capacity() * sizeof(std::uint64_t); }
+  std::size_t bytes() const { return slots_.capacity() * sizeof(Slot); }
 
  private:
+  struct Slot {
+    std::uint64_t first = 0;
+    std::uint64_t tag_id = 0;
+  };
   std::size_t home(std::uint32_t tag) const { return static_cast<std::size_t>(tag) >> (32 - bits_); }
-  bool same(const std::uint64_t* state, VertexId id) const {
+  bool same_rest(const std::uint64_t* state, VertexId id) const {
     const std::uint64_t* stored = &states_[static_cast<std::size_t>(id) * static_cast<std::size_t>(words_)];
-    if (words_ == 1) return *stored == *state;
-    return std::equal(state, state + words_, stored);
+    return std::equal(state + 1, state + words_, stored + 1);
   }
   void resize(int bits) {
     bits_ = bits;
-    slots_.assign(std::size_t{1} << bits, 0);
+    slots_.assign(std::size_t{1} << bits, Slot{});
     mask_ = slots_.size() - 1;
   }
   void grow() {
     if (bits_ >= 32) throw std::length_error("the liveness graph's state table passed 2^32 slots");
-    std::vector<std::uint64_t> old;
+    std::vector<Slot> old;
     old.swap(slots_);
     resize(bits_ + 1);
-    for (std::uint64_t s : old) {
-      if (s == 0) continue;
-      std::size_t i = home(static_cast<std::uint32_t>(s >> 32));
-      while (slots_[i] != 0) i = (i + 1) & mask_;
+    for (const Slot& s : old) {
+      if (s.tag_id == 0) continue;
+      std::size_t i = home(static_cast<std::uint32_t>(s.tag_id >> 32));
+      while (slots_[i].tag_id != 0) i = (i + 1) & mask_;
       slots_[i] = s;
     }
   }
@@ -74,7 +86,7 @@ class IdTable {
   const std::vector<std::uint64_t>& states_;
   int words_;
   int bits_ = 0;
-  std::vector<std::uint64_t> slots_;
+  std::vector<Slot> slots_;
   std::size_t mask_ = 0;
   std::size_t count_ = 0;
 };
@@ -139,7 +151,8 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
 
   IdTable table(g.states, g.words);
   g.states = init;
-  table.insert(init.data(), 0);
+  table.reserve(1);
+  table.insert(init.data(), IdTable::tag_of(init.data(), g.words), 0);
   g.parent.push_back(kNoVertex);
   g.parent_label.push_back(0);
 
@@ -147,12 +160,58 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
   std::vector<EdgeInfo> infos;
   if (!full) g.row.push_back(0);
   auto expander = system.make_expander();
-  Successors succ(g.words);
   std::string stopped;
   auto edge_bytes = [&] { return vector_bytes(edges) + vector_bytes(infos) + vector_bytes(g.row) + vector_bytes(g.targets); };
   // States are expanded in id order, which is breadth-first order, so the
-  // edges come out sorted by source, as the CSR constructor wants.
-  for (std::size_t v = 0; v < g.parent.size(); ++v) {
+  // edges come out sorted by source, as the CSR constructor wants. One state
+  // is in flight: its successors are hashed and their slots prefetched, and
+  // they are inserted only after the next state is expanded, so the table's
+  // cache (and TLB) misses overlap the model's work. Breadth-first order is
+  // kept: the successors of v are inserted before those of v + 1.
+  struct Batch {
+    Successors succ;
+    std::vector<std::uint32_t> tags;
+    std::vector<std::uint64_t> source;
+    VertexId v = 0;
+    bool pending = false;
+    explicit Batch(int w) : succ(w) {}
+  };
+  Batch first_batch(g.words), second_batch(g.words);
+  Batch* ready = &first_batch;  // expanded, waiting to be inserted
+  Batch* next = &second_batch;  // the one being expanded
+  auto insert_batch = [&](Batch& b) {
+    b.pending = false;
+    const std::size_t n = b.succ.labels.size();
+    table.reserve(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      const std::uint64_t* s = &b.succ.states[j * uw];
+      const auto fresh_id = static_cast<VertexId>(g.parent.size());
+      if (g.parent.size() >= kNoVertex - 1 || edges.size() + g.targets.size() >= std::numeric_limits<std::uint32_t>::max() - 1) {
+        stopped = "the graph passed 2^32 states or edges";
+        return false;
+      }
+      g.states.insert(g.states.end(), s, s + uw);  // tentatively: the table compares against it
+      const auto [id, fresh] = table.insert(s, b.tags[j], fresh_id);
+      if (fresh) {
+        g.parent.push_back(b.v);
+        g.parent_label.push_back(b.succ.labels[j]);
+      } else {
+        g.states.resize(g.states.size() - uw);
+      }
+      if (full) {
+        edges.emplace_back(b.v, id);
+        infos.push_back({b.succ.labels[j], system.fairness_class(b.succ.labels[j]),
+                         static_cast<std::uint8_t>(system.round_weight(b.source.data(), b.succ.labels[j], s) ? 1 : 0)});
+      } else {
+        g.targets.push_back(id);
+      }
+    }
+    if (!full) g.row.push_back(static_cast<std::uint32_t>(g.targets.size()));
+    return true;
+  };
+  for (std::size_t v = 0;; ++v) {
+    if (v >= g.parent.size() && ready->pending && !insert_batch(*ready)) break;
+    if (v >= g.parent.size()) break;  // every state expanded
     if ((v & 1023) == 0 && v > 0) {
       const std::size_t used = vector_bytes(g.states) + table.bytes() + edge_bytes() + g.parent.size() * 13;
       if (def.max_memory_bytes && used > def.max_memory_bytes) { stopped = "memory limit reached"; break; }
@@ -163,55 +222,41 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
       }
       if (def.stop != nullptr && def.stop->load(std::memory_order_relaxed)) { stopped = "interrupted"; break; }
     }
-    succ.clear();
+    Batch& b = *next;
+    b.succ.clear();
     // Copy the state: inserting successors may move g.states.
-    std::copy_n(&g.states[v * uw], uw, init.begin());
+    b.source.assign(&g.states[v * uw], &g.states[v * uw] + uw);
+    b.v = static_cast<VertexId>(v);
     const PropertyMask undecided = safety ? safety->wanted & ~safety->violated : 0;
     Expansion e;
     try {
-      e = expander->expand(init.data(), succ, undecided);
+      e = expander->expand(b.source.data(), b.succ, undecided);
     } catch (const std::exception& ex) {
       // As in the breadth-first engine: a state the model cannot expand
       // (a model limitation) stops the exploration, and nothing is decided.
       stopped = ex.what();
       break;
     }
+    const std::size_t n = b.succ.labels.size();
     if (safety && undecided) {
       PropertyMask bad = e.state_violations;
-      if (succ.labels.empty() && !e.final) bad |= safety->deadlock;
-      note_hits(*safety, bad, static_cast<VertexId>(v), nullptr, nullptr, uw);
-      for (std::size_t j = 0; j < succ.labels.size(); ++j) {
-        if (succ.step_violations[j] & safety->wanted & ~safety->violated) {
-          note_hits(*safety, succ.step_violations[j], static_cast<VertexId>(v), &succ.labels[j], &succ.states[j * uw], uw);
+      if (n == 0 && !e.final) bad |= safety->deadlock;
+      note_hits(*safety, bad, b.v, nullptr, nullptr, uw);
+      for (std::size_t j = 0; j < n; ++j) {
+        if (b.succ.step_violations[j] & safety->wanted & ~safety->violated) {
+          note_hits(*safety, b.succ.step_violations[j], b.v, &b.succ.labels[j], &b.succ.states[j * uw], uw);
         }
       }
     }
-    g.transitions += succ.labels.size();
-    for (std::size_t j = 0; j < succ.labels.size(); ++j) {
-      const std::uint64_t* s = &succ.states[j * uw];
-      const auto next = static_cast<VertexId>(g.parent.size());
-      if (g.parent.size() >= kNoVertex - 1 || edges.size() + g.targets.size() >= std::numeric_limits<std::uint32_t>::max() - 1) {
-        stopped = "the graph passed 2^32 states or edges";
-        break;
-      }
-      g.states.insert(g.states.end(), s, s + uw);  // tentatively: the table compares against it
-      const auto [id, fresh] = table.insert(s, next);
-      if (fresh) {
-        g.parent.push_back(static_cast<VertexId>(v));
-        g.parent_label.push_back(succ.labels[j]);
-      } else {
-        g.states.resize(g.states.size() - uw);
-      }
-      if (full) {
-        edges.emplace_back(static_cast<VertexId>(v), id);
-        infos.push_back({succ.labels[j], system.fairness_class(succ.labels[j]),
-                         static_cast<std::uint8_t>(system.round_weight(init.data(), succ.labels[j], s) ? 1 : 0)});
-      } else {
-        g.targets.push_back(id);
-      }
+    g.transitions += n;
+    b.tags.resize(n);
+    for (std::size_t j = 0; j < n; ++j) {
+      b.tags[j] = IdTable::tag_of(&b.succ.states[j * uw], g.words);
+      table.prefetch(b.tags[j]);  // a hint: a table that grows meanwhile only wastes it
     }
-    if (!full) g.row.push_back(static_cast<std::uint32_t>(g.targets.size()));
-    if (!stopped.empty()) break;
+    b.pending = true;
+    if (ready->pending && !insert_batch(*ready)) break;
+    std::swap(ready, next);
     if (def.max_states && g.parent.size() > def.max_states) { stopped = "state limit reached"; break; }
   }
   g.seconds = std::chrono::duration<double>(Clock::now() - start).count();
