@@ -6,8 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <deque>
+#include <map>
+#include <set>
 
+#include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/liveness.hpp"
+#include "morphcheck/properties/property.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/resolve.hpp"
@@ -23,6 +28,7 @@ struct Spec {
   std::string faults = "none";
   Fairness fairness = Fairness::Weak;
   bool jostling = true;
+  model::WorldKind world = model::WorldKind::Exclusive;
 };
 
 struct LiveRun {
@@ -43,6 +49,7 @@ LiveRun run(const Spec& s) {
   inst.free_robots = s.free_robots;
   inst.faults = model::faults_for(inst.protocol, model::parse_faults(s.faults));  // as check builds it
   inst.jostling = s.jostling;
+  inst.world = s.world;
   LiveRun r;
   r.model = std::make_unique<model::AbstractModel>(std::move(inst));
   r.system = std::make_unique<ProtocolSystem>(*r.model);
@@ -77,6 +84,121 @@ void expect_model_run(const ProtocolSystem& sys, const Counterexample& cx) {
     EXPECT_EQ(cx.states.back(), cx.states[*cx.loop_start]);
   }
   for (const auto& s : cx.states) EXPECT_FALSE(sys.is_goal(s.data()));
+}
+
+/// The fairness classes of the steps enabled in a state.
+std::set<std::uint32_t> enabled_classes(const ProtocolSystem& sys, const std::vector<std::uint64_t>& state) {
+  struct Classes final : SuccessorVisitor {
+    const ProtocolSystem& sys;
+    std::set<std::uint32_t> out;
+    explicit Classes(const ProtocolSystem& s) : sys(s) {}
+    void operator()(const std::uint64_t*, std::uint64_t label, PropertyMask) override { out.insert(sys.fairness_class(label)); }
+  } c(sys);
+  sys.make_expander()->expand(state.data(), c, 0);
+  return c.out;
+}
+
+/// The classes the fairness owes on the cycle states[from..] and which of
+/// them the cycle never takes: weak, a class enabled in every state of the
+/// cycle; strong, in some state. Empty: the cycle repeated for ever is fair.
+std::set<std::uint32_t> starved_classes(const ProtocolSystem& sys, const Counterexample& cx, std::size_t from, Fairness f) {
+  std::set<std::uint32_t> taken, owed;
+  for (std::size_t i = from; i < cx.labels.size(); ++i) taken.insert(sys.fairness_class(cx.labels[i]));
+  for (std::size_t i = from; i < cx.labels.size(); ++i) {
+    const auto here = enabled_classes(sys, cx.states[i]);
+    if (f == Fairness::Strong || i == from) {
+      owed.insert(here.begin(), here.end());
+    } else {
+      std::erase_if(owed, [&](std::uint32_t c) { return here.count(c) == 0; });
+    }
+  }
+  if (f == Fairness::None) owed.clear();
+  std::set<std::uint32_t> starved;
+  for (std::uint32_t c : owed) if (!taken.count(c)) starved.insert(c);
+  return starved;
+}
+
+/// A lasso of eventually-assembled that is a real fair cycle of the model.
+void expect_fair_lasso(const ProtocolSystem& sys, const LivenessOutcome& o, Fairness f) {
+  ASSERT_EQ(o.verdict, Verdict::Violated);
+  ASSERT_TRUE(o.trace && o.trace->loop_start) << o.reason;
+  ASSERT_LT(*o.trace->loop_start, o.trace->length());
+  expect_model_run(sys, *o.trace);
+  EXPECT_TRUE(starved_classes(sys, *o.trace, *o.trace->loop_start, f).empty()) << "the cycle is not fair";
+}
+
+std::size_t count_kind(const Counterexample& cx, std::size_t from, model::StepKind kind) {
+  std::size_t n = 0;
+  for (std::size_t i = from; i < cx.labels.size(); ++i) n += model::Label::unpack(cx.labels[i]).kind == kind ? 1 : 0;
+  return n;
+}
+
+/// The shortest cycle of the model, off the goal, with at least `times`
+/// steps of `kind` on it, found by a breadth-first search over (state, how
+/// many such steps so far) from every state with such a step; as a
+/// counterexample whose states[0] is where the cycle starts (not the
+/// initial state), loop_start 0.
+std::optional<Counterexample> shortest_cycle_with(const ProtocolSystem& sys, model::StepKind kind, int times) {
+  using State = std::vector<std::uint64_t>;
+  std::map<State, std::vector<std::pair<State, std::uint64_t>>> graph;
+  std::deque<State> queue;
+  State init(static_cast<std::size_t>(sys.words()));
+  sys.initial_state(init.data());
+  graph[init];
+  queue.push_back(init);
+  auto ex = sys.make_expander();
+  while (!queue.empty()) {
+    const State u = queue.front();
+    queue.pop_front();
+    if (sys.is_goal(u.data())) continue;
+    struct Collect final : SuccessorVisitor {
+      int words;
+      std::vector<std::pair<State, std::uint64_t>> out;
+      explicit Collect(int w) : words(w) {}
+      void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override { out.emplace_back(State(s, s + words), label); }
+    } c(sys.words());
+    ex->expand(u.data(), c, 0);
+    for (const auto& [w, label] : c.out) {
+      if (sys.is_goal(w.data())) continue;
+      if (!graph.count(w)) { graph[w]; queue.push_back(w); }
+      graph[u].emplace_back(w, label);
+    }
+  }
+  std::optional<Counterexample> best;
+  for (const auto& [start, out] : graph) {
+    bool has = false;
+    for (const auto& e : out) has = has || model::Label::unpack(e.second).kind == kind;
+    if (!has) continue;
+    using Node = std::pair<State, int>;
+    std::map<Node, std::pair<Node, std::uint64_t>> prev;
+    std::deque<Node> q{{start, 0}};
+    std::optional<Node> found;
+    while (!q.empty() && !found) {
+      const Node n = q.front();
+      q.pop_front();
+      for (const auto& [w, label] : graph[n.first]) {
+        const Node m{w, std::min(times, n.second + (model::Label::unpack(label).kind == kind ? 1 : 0))};
+        if (prev.count(m)) continue;
+        prev[m] = {n, label};
+        if (m.first == start && m.second == times) { found = m; break; }
+        q.push_back(m);
+      }
+    }
+    if (!found) continue;
+    Counterexample cx;
+    for (Node n = *found;;) {
+      cx.states.push_back(n.first);
+      const auto it = prev.find(n);
+      if (it == prev.end() || (n.first == start && n.second == 0)) break;
+      cx.labels.push_back(it->second.second);
+      n = it->second.first;
+    }
+    std::reverse(cx.states.begin(), cx.states.end());
+    std::reverse(cx.labels.begin(), cx.labels.end());
+    cx.loop_start = 0;
+    if (!best || cx.length() < best->length()) best = std::move(cx);
+  }
+  return best;
 }
 
 TEST(LivenessProtocol, B0FaultFreeFinishesUnderWeakFairness) {
@@ -156,6 +278,146 @@ TEST(LivenessProtocol, MultipleEntriesDockInFewerRoundsThanSingleEntry) {
   ASSERT_TRUE(single.result.metrics.fewest_rounds && multiple.result.metrics.fewest_rounds);
   EXPECT_EQ(*single.result.metrics.fewest_rounds, 2u);
   EXPECT_EQ(*multiple.result.metrics.fewest_rounds, 1u);
+}
+
+TEST(LivenessProtocol, LostDockingReadyWithACompetitorIsALivelockInTheWorldWithBodies) {
+  // B0, paper, K = 2, MSG-DockingReady may be lost. The robot whose message
+  // was lost waits in Docking at the docking position for ever; its body
+  // blocks the site, so the competitor keeps hearing MSG-Recruitment and
+  // giving up (a collision): a livelock, not a deadlock.
+  const Spec lost{.free_robots = 2, .faults = "ir-loss:docking-ready", .jostling = false};
+  for (Fairness f : {Fairness::Weak, Fairness::Strong}) {
+    SCOPED_TRACE(to_string(f));
+    Spec spec = lost;
+    spec.fairness = f;
+    const LiveRun r = run(spec);
+    ASSERT_TRUE(r.result.exhausted);
+    const auto& always = r.outcome(kAlwaysAssemblable);
+    ASSERT_EQ(always.verdict, Verdict::Violated);
+    ASSERT_EQ(always.trace->length(), 4u);
+    EXPECT_FALSE(model::Label::unpack(always.trace->labels.back()).delivered) << "the fourth step loses MSG-DockingReady";
+    const auto& o = r.outcome(kEventuallyAssembled);
+    expect_fair_lasso(*r.system, o, f);
+    EXPECT_EQ(o.trace->length(), 8u);
+    EXPECT_EQ(*o.trace->loop_start, 6u);
+    EXPECT_FALSE(model::Label::unpack(o.trace->labels[3]).delivered) << "the prefix loses MSG-DockingReady";
+    // On the cycle only the competitor moves: it hears the face and gives up.
+    EXPECT_EQ(count_kind(*o.trace, 6, model::StepKind::HearRecruitment), 1u);
+    EXPECT_EQ(count_kind(*o.trace, 6, model::StepKind::LeaveLocate), 1u);
+    // No deadlock: there is always a step.
+    CheckDef def;
+    def.properties = properties::bit(properties::PropertyId::NoDeadlock);
+    const CheckResult safety = breadth_first_search(*r.system, def);
+    ASSERT_TRUE(safety.exhausted);
+    EXPECT_EQ(safety.outcomes.at(0).verdict, Verdict::Holds);
+  }
+  // Without bodies (the permissive world) the same loss is a deadlock: the
+  // unfinished run stops.
+  Spec permissive = lost;
+  permissive.world = model::WorldKind::Permissive;
+  permissive.fairness = Fairness::Strong;
+  const LiveRun p = run(permissive);
+  const auto& stop = p.outcome(kEventuallyAssembled);
+  ASSERT_EQ(stop.verdict, Verdict::Violated);
+  ASSERT_TRUE(stop.trace);
+  EXPECT_FALSE(stop.trace->loop_start);
+  EXPECT_EQ(stop.trace->length(), 9u);
+  expect_model_run(*p.system, *stop.trace);
+}
+
+TEST(LivenessProtocol, LostDockingReadyWithJostlingPinnedFigures) {
+  // The same instance with jostling (the default): always-assemblable fails
+  // in 4 steps; the fair lassos are 11 steps (weak) and 30 steps (strong),
+  // both from step 1. (no-deadlock fails too here, for another reason: a
+  // lock may close on a robot that stalled at the docking position, and the
+  // paper's controller joins only from Docking.)
+  const std::pair<Fairness, std::size_t> figures[] = {{Fairness::Weak, 11}, {Fairness::Strong, 30}};
+  for (const auto& [f, length] : figures) {
+    SCOPED_TRACE(to_string(f));
+    const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready", .fairness = f});
+    EXPECT_EQ(r.outcome(kAlwaysAssemblable).trace->length(), 4u);
+    const auto& o = r.outcome(kEventuallyAssembled);
+    expect_fair_lasso(*r.system, o, f);
+    EXPECT_EQ(o.trace->length(), length);
+    EXPECT_EQ(*o.trace->loop_start, 1u);
+  }
+}
+
+TEST(LivenessProtocol, MutualExpellingCyclesExistButAreUnfairWithoutJostling) {
+  // Paper, B0, K = 2, no jostling, no faults: the two robots can expel each
+  // other for ever (each aligns, hears the other's MSG-Expelling and goes
+  // back to flocking). That cycle is real, but some robot is aligning in
+  // every state of it and its Aligned step (one class: free robots are
+  // anonymous, so "the robot in Alignment at this face") is never taken:
+  // weak fairness rules it out, and so eventually-assembled holds under weak
+  // and strong fairness and fails only without fairness.
+  const Spec spec{.free_robots = 2, .jostling = false};
+  const LiveRun none = run({.free_robots = 2, .fairness = Fairness::None, .jostling = false});
+  const auto cycle = shortest_cycle_with(*none.system, model::StepKind::HearExpelling, 2);
+  ASSERT_TRUE(cycle);
+  ASSERT_EQ(cycle->states.back(), cycle->states.front());
+  EXPECT_EQ(cycle->length(), 6u);  // twice: align beside the other, be expelled, look for the beacon again
+  auto ex = none.system->make_expander();
+  for (std::size_t i = 0; i < cycle->labels.size(); ++i) {
+    struct Collect final : SuccessorVisitor {
+      int words;
+      std::vector<std::pair<std::vector<std::uint64_t>, std::uint64_t>> out;
+      explicit Collect(int w) : words(w) {}
+      void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
+        out.emplace_back(std::vector<std::uint64_t>(s, s + words), label);
+      }
+    } c(none.system->words());
+    ex->expand(cycle->states[i].data(), c, 0);
+    EXPECT_NE(std::find(c.out.begin(), c.out.end(), std::make_pair(cycle->states[i + 1], cycle->labels[i])), c.out.end())
+        << "step " << i << " is not a transition";
+    EXPECT_FALSE(none.system->is_goal(cycle->states[i].data()));
+  }
+  EXPECT_EQ(count_kind(*cycle, 0, model::StepKind::HearExpelling), 2u);
+  const auto starved = starved_classes(*none.system, *cycle, 0, Fairness::Weak);
+  ASSERT_FALSE(starved.empty());
+  const auto align_class = static_cast<std::uint32_t>(model::StepKind::Align) << 24;
+  EXPECT_TRUE(std::any_of(starved.begin(), starved.end(), [&](std::uint32_t c) { return (c & 0xff000000u) == align_class; }))
+      << "the starved class is an Aligned step";
+  EXPECT_EQ(none.outcome(kEventuallyAssembled).verdict, Verdict::Violated);
+  for (Fairness f : {Fairness::Weak, Fairness::Strong}) {
+    Spec fair = spec;
+    fair.fairness = f;
+    EXPECT_EQ(run(fair).outcome(kEventuallyAssembled).verdict, Verdict::Holds) << to_string(f);
+  }
+}
+
+TEST(LivenessProtocol, WithJostlingTheHardenedFaceExpelsWhileItsGranteeStalls) {
+  // Hardened, B0, K = 2, with jostling: the face is granted to one robot,
+  // the other is expelled, the grantee stalls and releases, and round it
+  // goes. The stall is the grantee's own step, taken on the cycle, so the
+  // cycle is fair even under strong fairness.
+  const std::pair<Fairness, std::size_t> figures[] = {{Fairness::Weak, 10}, {Fairness::Strong, 56}};
+  for (const auto& [f, length] : figures) {
+    SCOPED_TRACE(to_string(f));
+    const LiveRun r = run({.variant = model::Variant::Hardened, .free_robots = 2, .fairness = f});
+    const auto& o = r.outcome(kEventuallyAssembled);
+    expect_fair_lasso(*r.system, o, f);
+    EXPECT_EQ(o.trace->length(), length);
+    EXPECT_EQ(*o.trace->loop_start, 1u);
+    EXPECT_GE(count_kind(*o.trace, 1, model::StepKind::HearExpelling), 1u);
+    EXPECT_GE(count_kind(*o.trace, 1, model::StepKind::Stall), 1u);
+    EXPECT_GE(count_kind(*o.trace, 1, model::StepKind::ReceiveRelease), 1u);
+  }
+}
+
+TEST(LivenessProtocol, HardenedVariantFinishesUnderWeakFairnessInBothStrategies) {
+  // The documented assumption (--no-jostling, weak fairness), both
+  // strategies, organism 1 and organism 2, K = 2, no faults.
+  for (auto strategy : {model::Strategy::SingleEntry, model::Strategy::MultipleEntries}) {
+    for (const char* shape : {"organism1", "organism2"}) {
+      SCOPED_TRACE(std::string(shape) + " " + std::string(model::to_string(strategy)));
+      const LiveRun r = run({.shape = shape, .strategy = strategy, .variant = model::Variant::Hardened, .free_robots = 2,
+                             .jostling = false});
+      ASSERT_TRUE(r.result.exhausted);
+      EXPECT_EQ(r.outcome(kEventuallyAssembled).verdict, Verdict::Holds);
+      EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds);
+    }
+  }
 }
 
 }  // namespace
