@@ -102,6 +102,7 @@ RobotOutput Robot::handle(const RobotEvent& e) {
         if (disassembling_) break;
         organism_ = stop_recruiting(organism_);
         timer_left_ = {};
+        unacked_ = {};  // the organism is done growing: no handover is repeated
         out.disassembly = begin_disassembly(def, organism_);
         disassembling_ = true;
       } else {
