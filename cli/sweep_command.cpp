@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 #include <unistd.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <chrono>
 #include <cstdio>
@@ -175,8 +178,20 @@ class SweepProgress {
   std::chrono::steady_clock::time_point last_{};
 };
 
+/// A sweep runs thousands of searches one after the other, each growing
+/// and freeing its tables: keep freed memory in the heap for the next case
+/// instead of handing it back to the kernel (and faulting it in again).
+/// Measured: a fifth of the CPU time of a K = 2 sweep (docs/performance.md).
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
+}
+
 int run_sweep(const SweepOptions& o) {
   if (o.shapes_file.empty() == (o.max_robots == 0)) throw InputError("give exactly one of --max-robots N and --shapes FILE");
+  keep_freed_memory();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<ShapeEntry> shapes = shape_list(o);
   const auto [shard, shards] = parse_shard(o.shard);

@@ -15,6 +15,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+
 /// Open addressing over dense ids: the states themselves live once, in
 /// ExploredGraph::states. A slot holds the state's first word, and id + 1
 /// (0 = empty) with the top 32 bits of the state's hash: a probe compares
@@ -72,7 +73,7 @@ class IdTable {
   }
   void grow() {
     if (bits_ >= 32) throw std::length_error("the liveness graph's state table passed 2^32 slots");
-    std::vector<Slot> old;
+    std::vector<Slot, HugePageAllocator<Slot>> old;
     old.swap(slots_);
     resize(bits_ + 1);
     for (const Slot& s : old) {
@@ -86,7 +87,7 @@ class IdTable {
   const std::vector<std::uint64_t>& states_;
   int words_;
   int bits_ = 0;
-  std::vector<Slot> slots_;
+  std::vector<Slot, HugePageAllocator<Slot>> slots_;
   std::size_t mask_ = 0;
   std::size_t count_ = 0;
 };

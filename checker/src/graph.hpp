@@ -8,7 +8,11 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/range/iterator_range.hpp>
 
+#include <sys/mman.h>
+
 #include <array>
+#include <cstdlib>
+#include <new>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,6 +23,40 @@
 #include "morphcheck/checker/transition_system.hpp"
 
 namespace morphcheck::checker::detail {
+
+/// Tables of 2 MiB and more are aligned to 2 MiB and offered to the kernel
+/// for transparent huge pages (madvise): the id table is probed at random,
+/// and on this virtual machine a probe's TLB miss costs more than its cache
+/// miss (docs/performance.md, "Sweeps and liveness").
+template <class T>
+struct HugePageAllocator {
+  using value_type = T;
+  static constexpr std::size_t kHuge = std::size_t{2} << 20;
+  HugePageAllocator() = default;
+  template <class U>
+  HugePageAllocator(const HugePageAllocator<U>&) {}
+  T* allocate(std::size_t n) {
+    const std::size_t bytes = n * sizeof(T);
+    if (bytes < kHuge) return static_cast<T*>(::operator new(bytes));
+    const std::size_t rounded = (bytes + kHuge - 1) / kHuge * kHuge;
+    void* p = std::aligned_alloc(kHuge, rounded);
+    if (p == nullptr) throw std::bad_alloc();
+    ::madvise(p, rounded, MADV_HUGEPAGE);
+    return static_cast<T*>(p);
+  }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < kHuge) {
+      ::operator delete(p);
+    } else {
+      std::free(p);
+    }
+  }
+  friend bool operator==(const HugePageAllocator&, const HugePageAllocator&) { return true; }
+};
+
+/// A vector of T whose large buffers ask for huge pages.
+template <class T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
 
 struct EdgeInfo {
   std::uint64_t label = 0;

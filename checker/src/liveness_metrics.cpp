@@ -13,11 +13,11 @@ namespace morphcheck::checker::detail {
 std::vector<VertexId> distance_to_goal(const ExploredGraph& g) {
   const std::size_t n = g.size();
   // The reverse graph, as row starts and sources (the graph is forward only).
-  std::vector<VertexId> start(n + 1, 0);
+  HugeVector<VertexId> start(n + 1, 0);
   g.for_each_edge([&](VertexId, VertexId t) { ++start[t + 1]; });
   for (std::size_t v = 0; v < n; ++v) start[v + 1] += start[v];
-  std::vector<VertexId> source(start.back());
-  std::vector<VertexId> fill(start.begin(), start.end() - 1);
+  HugeVector<VertexId> source(start.back());
+  HugeVector<VertexId> fill(start.begin(), start.end() - 1);
   g.for_each_edge([&](VertexId s, VertexId t) { source[fill[t]++] = s; });
   std::vector<VertexId> dist(n, kNoVertex);
   std::deque<VertexId> queue;
