@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -20,6 +21,7 @@
 
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/model/describe.hpp"
 #include "morphcheck/organisms/sequence.hpp"
 #include "morphcheck/organisms/shape_library.hpp"
 #include "morphcheck/organisms/text_escape.hpp"
@@ -469,9 +471,17 @@ class Verifier {
                                                 "so the steps from {} are no cycle", start, start)};
           continue;
         }
+        const std::string_view fairness = claimed_fairness();
+        if (const auto starved = unserved_class(r, start, fairness)) {
+          refusal = {"/violation", fmt::format("the cycle from step {} is not {} fair as the trace says: a step of "
+                                               "{} is enabled {} on it and never taken", start, fairness, *starved,
+                                               fairness == "weakly" ? "all along" : "somewhere")};
+          continue;
+        }
         return {true, fmt::format("verified: {} steps of the model from its initial state; steps {} to {} are a cycle "
-                                  "that never finishes the shape (fairness is not checked)",
-                                  t_.steps.size(), start, t_.steps.size() - 1)};
+                                  "that never finishes the shape{}",
+                                  t_.steps.size(), start, t_.steps.size() - 1,
+                                  fairness.empty() ? "" : fmt::format(" and is {} fair", fairness))};
       }
       const Ending end = expand(r.states.back(), 0);
       if (!end.successors.steps.empty()) {
@@ -483,6 +493,53 @@ class Verifier {
                                 "possible and the shape is not finished", t_.steps.size())};
     }
     refuse_end(refusal);
+  }
+
+  /// The fairness the checker's sentence on a lasso claims
+  /// (checker/src/liveness_fair.cpp): "weakly", "strongly" or "" (none).
+  std::string_view claimed_fairness() const {
+    if (t_.violation.ends_with("(weakly fair)")) return "weakly";
+    if (t_.violation.ends_with("(strongly fair)")) return "strongly";
+    return "";
+  }
+
+  /// A fairness class the cycle of r (states from `start` on) owes and never
+  /// serves, named by the robot whose step it is: weakly, one enabled in
+  /// every state of the cycle; strongly, one enabled in any. The classes are
+  /// the checker's (ProtocolSystem::fairness_class).
+  std::optional<std::string> unserved_class(const Run& r, std::size_t start, std::string_view fairness) const {
+    if (fairness.empty()) return std::nullopt;
+    std::set<std::uint32_t> taken;
+    for (std::size_t i = start; i < r.labels.size(); ++i) taken.insert(system_.fairness_class(r.labels[i]));
+    struct Enabled {
+      std::size_t states = 0;   // cycle states in which the class is enabled
+      std::size_t where = 0;    // one of them, and a step of the class there
+      std::uint64_t label = 0;
+    };
+    std::map<std::uint32_t, Enabled> enabled;
+    const std::size_t cycle = r.states.size() - 1 - start;  // the last state repeats the first
+    for (std::size_t i = start; i + 1 < r.states.size(); ++i) {
+      const Ending e = expand(r.states[i], 0);
+      std::set<std::uint32_t> here;
+      for (const auto& [label, violations] : e.successors.steps) {
+        const std::uint32_t c = system_.fairness_class(label);
+        if (!here.insert(c).second) continue;
+        Enabled& en = enabled.try_emplace(c, Enabled{0, i, label}).first->second;
+        ++en.states;
+      }
+    }
+    for (const auto& [c, en] : enabled) {
+      const bool owed = fairness == "weakly" ? en.states == cycle : true;
+      if (!owed || taken.count(c)) continue;
+      model::Decoded d;
+      model_.decode(r.states[en.where].data(), d);
+      const model::Label label = model::Label::unpack(en.label);
+      const bool free = model::taken_by_free_robot(label.kind);
+      const std::string who = free ? "a free robot" : model_.instance().target.display_name(label.actor);
+      const model::StepNote note = model::describe_step(model_, d, label, who);
+      return organisms::escape_text(fmt::format("{} ({})", who, note.event));
+    }
+    return std::nullopt;
   }
 
   /// AG EF goal is violated where no goal state is reachable: explores from

@@ -32,10 +32,16 @@ build() {  # name sources...
 build sequence tests/fuzz/fuzz_sequence.cpp "${organisms[@]}"
 build shape_file tests/fuzz/fuzz_shape_file.cpp "${organisms[@]}"
 build trace tests/fuzz/fuzz_trace.cpp reports/src/trace_json.cpp reports/src/trace_text.cpp organisms/src/text_escape.cpp
-# The verifier rebuilds the model: every model and property source, and the
-# checker's ProtocolSystem (no engine).
+# The verifier rebuilds the model: every organisms, model and property
+# source, the shape library (embedded as CMake does it), and the checker's
+# ProtocolSystem (no engine). A few minutes to build.
+shapes=$(ls organisms/shapes/*.shape | tr '\n' ';')
+if [[ ! -f $out/shape_library_data.cpp || -n $(find organisms/shapes -newer "$out/shape_library_data.cpp" | head -1) ]]; then
+  cmake "-DOUTPUT=$out/shape_library_data.cpp" "-DSHAPES=${shapes%;}" -P organisms/cmake/embed_shapes.cmake
+fi
+flags+=(-Iorganisms/src)
 build trace_verify tests/fuzz/fuzz_trace_verify.cpp reports/src/trace_{json,text,step_writer,verify}.cpp \
-  organisms/src/*.cpp model/src/*.cpp properties/src/*.cpp checker/src/protocol_system*.cpp
+  organisms/src/*.cpp "$out/shape_library_data.cpp" model/src/*.cpp properties/src/*.cpp checker/src/protocol_system*.cpp
 
 for name in ${FUZZ_READERS:-sequence shape_file trace trace_verify}; do
   corpus=$out/corpus_$name

@@ -135,6 +135,25 @@ std::string refusal(const reports::Trace& t) {
   }
 }
 
+TEST(TraceVerify, ALassoMustBeAsFairAsItsSentenceSays) {
+  // Two robots taking turns at B0 for ever: a cycle without fairness. Weak
+  // fairness rules every such cycle out (LivenessProtocol tests), so the
+  // same cycle claimed weakly fair is refused, and the class it starves named.
+  CheckRun run = run_check({.shape = "B0", .free_robots = 2, .max_states = 1, .jostling = false});
+  checker::LivenessDef what;
+  what.fairness = checker::Fairness::None;
+  const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
+  const checker::LivenessOutcome* lasso = nullptr;
+  for (const auto& o : r.outcomes) if (o.property == checker::kEventuallyAssembled) lasso = &o;
+  ASSERT_TRUE(lasso && lasso->trace && lasso->trace->loop_start);
+  reports::Trace t = through_json(reports::build_liveness_trace(*run.system, *lasso, "B0"));
+  EXPECT_TRUE(reports::verify_trace(t, "t.json").summary.ends_with("a cycle that never finishes the shape"));
+  t.violation += ", and every step class enabled all along it is taken on it (weakly fair)";
+  EXPECT_TRUE(refusal(t).starts_with("t.json: error: /violation: the cycle from step " + std::to_string(*t.loop_start) +
+                                     " is not weakly fair as the trace says: a step of "))
+      << refusal(t);
+}
+
 TEST(TraceVerify, AnEditedStateNamesTheStepAndBothStates) {
   reports::Trace t = deadlock_trace();
   ASSERT_GE(t.steps.size(), 3u);
