@@ -11,7 +11,7 @@ class ProtocolExpander final : public Expander {
   Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit, PropertyMask undecided) override {
     const model::AbstractModel& m = sys_.model();
     m.decode(state, decoded_);
-    const std::uint64_t open = m.open_sites(decoded_, cache_);
+    const std::uint64_t open = m.open_sites(decoded_);
     Expansion e;
     e.state_violations = sys_.evaluator().state_violations(decoded_, open, undecided);
     Forward forward{sys_.evaluator(), decoded_, open, visit};
@@ -39,7 +39,6 @@ class ProtocolExpander final : public Expander {
 
   const ProtocolSystem& sys_;
   model::Decoded decoded_;
-  model::GeometryCache cache_;
 };
 
 }  // namespace

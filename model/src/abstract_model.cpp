@@ -38,6 +38,7 @@ AbstractModel::AbstractModel(Instance instance)
   if (instance_.free_robots < 1 || instance_.free_robots > kMaxFreeRobots) {
     throw ModelError(fmt::format("--free-robots must be between 1 and {}, got {}", kMaxFreeRobots, instance_.free_robots));
   }
+  build_face_table();
   build_sites();
   std::vector<organisms::SiteGeometry> geometry;
   for (const Site& s : sites_) geometry.push_back(s.geometry);
@@ -50,6 +51,28 @@ AbstractModel::AbstractModel(Instance instance)
                            instance_.protocol.variant == Variant::Paper && instance_.faults.bus_loss;
   if (tracks_sync) {
     for (std::size_t i = 0; i < n; ++i) sync_fields_.push_back(codec_.add(1));
+  }
+  for (std::size_t s = 0; s < sites_.size(); ++s) {
+    const NodeId child = sites_[s].child;
+    const bool docks_here = child != organisms::kNoNode && node_site_[child] == static_cast<int>(s);
+    site_child_bit_.push_back(docks_here ? 1u << child : 0u);
+  }
+}
+
+void AbstractModel::build_face_table() {
+  constexpr int kStatuses = static_cast<int>(FaceStatus::Filled) + 1;
+  face_table_.resize(face_table_index(Face{FaceStatus::Filled, true}, FaceEvent{kFaceEvents - 1}, FaceInput{true, true}) + 1);
+  for (int status = 0; status < kStatuses; ++status) {
+    for (int beacon = 0; beacon < 2; ++beacon) {
+      for (int event = 0; event < kFaceEvents; ++event) {
+        for (int flags = 0; flags < 4; ++flags) {
+          const Face face{static_cast<FaceStatus>(status), beacon != 0};
+          const FaceInput input{(flags & 2) != 0, (flags & 1) != 0};
+          const auto ev = static_cast<FaceEvent>(event);
+          face_table_[face_table_index(face, ev, input)] = face_step(instance_.protocol, face, ev, input);
+        }
+      }
+    }
   }
 }
 
@@ -166,9 +189,14 @@ void AbstractModel::build_codebooks() {
     for (ChildPhase p : phases) site_book_.push_back(SiteState{Face{FaceStatus::Filled, beacon != 0}, false, false, p});
   }
   site_index_.assign(kSiteKeys, 0xff);
+  std::vector<std::uint32_t> cores;  // face and child phase, as site_key packs them
   for (std::size_t i = 0; i < site_book_.size(); ++i) {
     site_index_[site_key(site_book_[i])] = static_cast<std::uint8_t>(i);
     const SiteState& st = site_book_[i];
+    const std::uint32_t core = site_key(SiteState{st.face, false, false, st.child});
+    auto it = std::find(cores.begin(), cores.end(), core);
+    if (it == cores.end()) it = cores.insert(cores.end(), core);
+    site_core_.push_back(static_cast<std::uint8_t>(it - cores.begin()));
     site_has_robot_.push_back(st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom);
     site_inert_.push_back(st.face.status == FaceStatus::Closed ||
                           (st.face.status == FaceStatus::Filled && st.child != ChildPhase::AwaitInfo));
@@ -233,7 +261,9 @@ void AbstractModel::initial_state(std::uint64_t* out) const {
 void AbstractModel::decode(const std::uint64_t* words, Decoded& out) const {
   std::copy(words, words + codec_.words(), out.words.begin());
   for (std::size_t s = 0; s < site_fields_.size(); ++s) {
-    out.site_code[s] = static_cast<std::uint8_t>(StateCodec::get(words, site_fields_[s]));
+    const auto code = static_cast<std::uint8_t>(StateCodec::get(words, site_fields_[s]));
+    out.site_code[s] = code;
+    out.site_core[s] = site_core_[code];
   }
   StateCodec::get_group(words, free_group_, out.free_code.data());
   out.out_of_sync = 0;
@@ -288,24 +318,12 @@ OrganismRobot AbstractModel::organism_robot(const Decoded& d, NodeId node, int c
 
 std::uint32_t AbstractModel::present_nodes(const Decoded& d) const {
   std::uint32_t present = 1;
-  for (std::size_t s = 0; s < sites_.size(); ++s) {
-    const NodeId child = sites_[s].child;
-    if (child != organisms::kNoNode && node_site_[child] == static_cast<int>(s) && site_has_robot_[d.site_code[s]]) {
-      present |= 1u << child;
-    }
-  }
+  // Branch-free: asked for every state.
+  for (std::size_t s = 0; s < sites_.size(); ++s) present |= site_child_bit_[s] & (0u - site_has_robot_[d.site_code[s]]);
   return present;
 }
 
-std::uint64_t AbstractModel::open_sites(const Decoded& d, GeometryCache& cache) const {
-  const std::uint32_t occupied = present_nodes(d);
-  const std::size_t way = (occupied * 2654435761u) % GeometryCache::kWays;
-  if (cache.key[way] == occupied + 1) return cache.value[way];
-  if (const auto it = cache.all.find(occupied); it != cache.all.end()) {
-    cache.key[way] = occupied + 1;
-    cache.value[way] = it->second;
-    return it->second;
-  }
+std::uint64_t AbstractModel::geometric_open_sites(std::uint32_t occupied) const {
   organisms::Occupancy grid = organisms::Occupancy::for_layout(layout_);
   for (NodeId node = 0; node < instance_.target.size(); ++node) {
     if (occupied & (1u << node)) grid.occupy(layout_.placement(node).cell);
@@ -314,9 +332,6 @@ std::uint64_t AbstractModel::open_sites(const Decoded& d, GeometryCache& cache) 
   for (std::size_t s = 0; s < sites_.size(); ++s) {
     if (grid.site_open(sites_[s].geometry)) open |= std::uint64_t{1} << s;
   }
-  cache.all.emplace(occupied, open);
-  cache.key[way] = occupied + 1;
-  cache.value[way] = open;
   return open;
 }
 

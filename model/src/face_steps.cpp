@@ -19,7 +19,7 @@ void AbstractModel::face_steps(StepContext& c) const {
     // a closing lock reaches the rest of the robot), so the face's core
     // function is asked directly: the search asks it millions of times.
     auto face_only = [&](FaceEvent ev, FaceInput in, SiteState base, const Label& label) {
-      const FaceStep fs = face_step(c.def, st.face, ev, in);
+      const FaceStep& fs = tabulated_face_step(st.face, ev, in);
       if (fs.handled && fs.try_lock) {
         lock_steps(c, s, base, ev, in, label);
         return;

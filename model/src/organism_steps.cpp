@@ -3,10 +3,16 @@
 // each robot does is its organism_step; this file only carries the events
 // the core's outputs ask for to the robots they reach.
 
+#include <algorithm>
 #include <array>
+#include <cstring>
 #include <optional>
+#include <type_traits>
+#include <utility>
+#include <unordered_map>
 
 #include "morphcheck/model/model_limitation.hpp"
+#include "organism_facts.hpp"
 #include "step_context.hpp"
 
 namespace morphcheck::model {
@@ -21,10 +27,14 @@ void AbstractModel::store_organism_robot(StepContext& c, NodeId node, const Orga
     ns.face = after.face(side);
     c.b.set_site(t, ns);
   }
+  check_node_memory(node, after);
+}
+
+void AbstractModel::check_node_memory(NodeId node, const OrganismRobot& after) const {
   // The rest of a robot's memory is a fixed function of its node in every
   // run the model represents; a run that leaves it is beyond the model.
   if (!after.informed) return;
-  if (c.def.strategy == Strategy::SingleEntry) {
+  if (instance_.protocol.strategy == Strategy::SingleEntry) {
     if (after.id != node_identity_[node]) {
       throw ModelLimitation("a robot would take an ID that differs from the one its node gets in the fault-free "
                             "order; the abstract model does not represent such runs");
@@ -96,17 +106,67 @@ void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const Organis
   }
 }
 
+namespace {
+
+/// The recruiter's two core steps at a lock (the face event heard, then the
+/// lock closing), memoised per thread: they are a pure function of the
+/// recruiter's local state, which is a function of its node, the faces and
+/// child phases of its sites (Decoded::site_core), the count and its sync
+/// bit; the search closes the same few locks in many states.
+struct LockMemo {
+  static constexpr int kBits = 10;
+  struct Entry {
+    std::uint64_t model = 0;  // 0: empty (serials start at 1)
+    std::uint64_t key = 0;
+    OrganismStep heard;
+    OrganismStep closed;
+  };
+  std::vector<Entry> entries = std::vector<Entry>(std::size_t{1} << kBits);
+};
+
+static_assert(std::is_trivially_copyable_v<OrganismStep>);
+static_assert(kFaceEvents <= 8, "the lock memo's key holds a face event in three bits");
+
+}  // namespace
+
+std::uint64_t AbstractModel::robot_state_key(const Decoded& d, NodeId node, int count) const {
+  // Node (5 bits), the faces and child phases of its three face sites and
+  // its own site (8 bits each), its sync bit, then the count (6 bits): 44 bits.
+  std::uint64_t key = node;
+  for (int t : node_face_site_[node]) key = (key << 8) | (t < 0 ? 0xffu : d.site_core[static_cast<std::size_t>(t)]);
+  const int own = node_site_[node];
+  key = (key << 8) | (own < 0 ? 0xffu : d.site_core[static_cast<std::size_t>(own)]);
+  key = (key << 1) | ((d.out_of_sync >> node) & 1u);
+  return key | (static_cast<std::uint64_t>(count) << 38);
+}
+
+std::pair<OrganismStep, OrganismStep> AbstractModel::lock_core_steps(const StepContext& c, int s, FaceEvent ev,
+                                                                    FaceInput in) const {
+  // The recruiter's local state, then the site (6 bits), the event (3) and its input (2).
+  std::uint64_t key = robot_state_key(c.d, sites_[s].recruiter, c.count);
+  key |= static_cast<std::uint64_t>(s) << 44 | static_cast<std::uint64_t>(ev) << 50 |
+         std::uint64_t{in.in_position} << 53 | std::uint64_t{in.from_grantee} << 54;
+  thread_local LockMemo memo;
+  LockMemo::Entry& e = memo.entries[(key * 0x9E3779B97F4A7C15ull) >> (64 - LockMemo::kBits)];
+  if (e.model != serial_ || e.key != key) {
+    e.heard = c.face_event(s, ev, in);
+    e.closed = organism_step(c.def, plan_, e.heard.next, c.face_input(s, FaceEvent::LockClosed, {}));
+    e.model = serial_;
+    e.key = key;
+  }
+  return {e.heard, e.closed};
+}
+
 void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, FaceEvent ev, FaceInput in,
                                const Label& label) const {
   const Site& site = sites_[s];
-  const OrganismStep heard = c.face_event(s, ev, in);
+  const auto [heard, closed] = lock_core_steps(c, s, ev, in);
   // The latch closes on the body in docking pose at c(s), if there is one:
   // a robot docking there, or (bodies on) one that stalled there.
   const int target = c.pose_slot[s];
   const OrganismRobot& recruiter_before = c.robot(site.recruiter);
-  OrganismRobot after_heard = heard.next;
+  const OrganismRobot& after_heard = heard.next;
   const OrganismInput closed_in = c.face_input(s, FaceEvent::LockClosed, {});
-  const OrganismStep closed = organism_step(c.def, plan_, after_heard, closed_in);
   if (!closed.handled) throw std::logic_error("a lock started on a face that cannot close it");
 
   if (c.def.strategy == Strategy::SingleEntry && site.child != organisms::kNoNode) {
@@ -187,74 +247,156 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
 
 namespace {
 
-/// The core's answer to Decide, memoised per thread: the step is a pure
-/// function of the robot's local state, and almost every state asks the same
-/// few questions of every robot. The key is the part of the local state that
-/// varies for one node (its faces, whether it is informed, its count); the
-/// rest (ID, sequence) is a fixed function of the node.
-struct DecideMemo {
-  static constexpr std::size_t kWays = 4096;
+/// The per-thread memo of OrganismFacts: direct-mapped, keyed exactly by
+/// the model's serial (a model built later may reuse a freed one's address)
+/// and the state's organism part (Decoded::site_core and the sync bits).
+struct OrganismFactsMemo {
+  static constexpr int kBits = 13;
+  static constexpr std::size_t kKeyWords = kMaxSites / 8;
+  using Key = std::array<std::uint64_t, kKeyWords>;  // Decoded::site_core, eight sites a word
   struct Entry {
-    std::uint64_t key = ~std::uint64_t{0};
+    std::uint64_t model = 0;  // 0: empty (serials start at 1)
+    std::uint32_t sync = 0;
+    Key key{};
+    OrganismFacts facts;
+  };
+  std::vector<Entry> entries = std::vector<Entry>(std::size_t{1} << kBits);
+  // The grid rule per set of docked nodes, for the model last asked.
+  std::uint64_t geometry_model = 0;
+  std::unordered_map<std::uint32_t, std::uint64_t> open_by_occupancy;
+};
+
+thread_local OrganismFactsMemo organism_memo;
+
+/// The core's answer to Decide per robot local state (robot_state_key).
+struct DecideMemo {
+  static constexpr int kBits = 12;
+  struct Entry {
+    std::uint64_t model = 0;  // 0: empty (serials start at 1)
+    std::uint64_t key = 0;
     bool handled = false;
     std::array<Face, organisms::kSideCount> faces{};
     Side first = Side::Back;
   };
-  std::uint64_t model = 0;  // AbstractModel::serial(): addresses are reused
-  std::array<Entry, kWays> entries{};
+  std::vector<Entry> entries = std::vector<Entry>(std::size_t{1} << kBits);
 };
-
-/// The robot's local state for Decide is a function of its node, its sites'
-/// codes, the organism's count and its sync bit, so those are the key.
-std::uint64_t decide_key(NodeId node, const std::array<int, organisms::kSideCount>& sites, const Decoded& d, int count) {
-  std::uint64_t key = node;
-  for (int t : sites) key = (key << 8) | (t < 0 ? 0xffu : d.site_code[static_cast<std::size_t>(t)]);
-  key = (key << 7) | static_cast<std::uint64_t>(count & 0x7f);
-  return (key << 1) | ((d.out_of_sync >> node) & 1u);
-}
 
 }  // namespace
 
-void AbstractModel::recruitment_starts(StepContext& c) const {
-  // Every organism robot, informed and in organism mode, asks the core
-  // whether recruitment is required now (table 2, #9).
-  thread_local DecideMemo memo;
-  if (memo.model != serial_) {
-    memo = DecideMemo{};
-    memo.model = serial_;
+OrganismFacts AbstractModel::compute_organism_facts(const Decoded& d) const {
+  OrganismFacts f;
+  const int count = organism_count(d);
+  f.count = static_cast<std::uint8_t>(count);
+  f.off_target = off_target(d);
+  f.complete = complete(d);
+  OrganismFactsMemo& memo = organism_memo;
+  if (memo.geometry_model != serial_) {
+    memo.open_by_occupancy.clear();
+    memo.geometry_model = serial_;
   }
+  const std::uint32_t occupied = present_nodes(d);
+  auto [it, fresh] = memo.open_by_occupancy.try_emplace(occupied, 0);
+  if (fresh) it->second = geometric_open_sites(occupied);
+  f.open = it->second;
+  f.starts_known = true;
+  // Every organism robot, informed and in organism mode, asks the core
+  // whether recruitment is required now (table 2, #9). The answer is a
+  // pure function of the robot's local state, memoised per thread too:
+  // organism parts differ mostly in robots other than the one asked.
+  thread_local DecideMemo decided;
   for (NodeId robot = 0; robot < instance_.target.size(); ++robot) {
-    if (!c.in_organism(robot)) continue;
-    // Informedness is part of the site code of the robot's own site.
-    const int own = node_site_[robot];
-    const std::uint64_t key = decide_key(robot, node_face_site_[robot], c.d, c.count) ^
-                              (own < 0 ? 0 : static_cast<std::uint64_t>(c.d.site_code[static_cast<std::size_t>(own)]) << 56);
-    DecideMemo::Entry& e = memo.entries[(key * 0x9E3779B97F4A7C15ull) >> 52];
-    if (e.key == key && !e.handled && !c.b.recording()) continue;  // asked before: nothing to do
-    const OrganismRobot& before = c.robot(robot);
-    if (!before.informed) continue;
-    OrganismInput in;
-    in.event = OrganismEvent::Decide;
-    if (e.key != key || c.b.recording()) {
-      const OrganismStep step = organism_step(c.def, plan_, before, in);
+    if (!node_present(d, robot)) continue;
+    const std::uint64_t key = robot_state_key(d, robot, count);
+    DecideMemo::Entry& e = decided.entries[(key * 0x9E3779B97F4A7C15ull) >> (64 - DecideMemo::kBits)];
+    if (e.model != serial_ || e.key != key) {
+      const OrganismRobot before = organism_robot(d, robot, count);
+      OrganismInput in;
+      in.event = OrganismEvent::Decide;
+      const OrganismStep step = before.informed ? organism_step(instance_.protocol, plan_, before, in) : OrganismStep{};
+      if (step.handled) check_node_memory(robot, step.next);
+      e.model = serial_;
       e.key = key;
       e.handled = step.handled;
       e.faces = step.next.faces;
       if (step.handled) e.first = *step.opened.begin();
-      if (step.handled && c.b.recording()) {
-        c.b.begin();
-        c.note_robot(robot, in, step);
-        store_organism_robot(c, robot, before, step.next);
-        c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(face_site(robot, e.first)), robot});
-        continue;
-      }
     }
     if (!e.handled) continue;
-    OrganismRobot after = before;
-    after.faces = e.faces;
+    if (f.starts == OrganismFacts::kMaxStarts) {
+      f.starts_known = false;
+      return f;
+    }
+    RecruitmentStart& start = f.start[f.starts++];
+    start.robot = robot;
+    start.label_site = static_cast<std::uint8_t>(face_site(robot, e.first));
+    for (Side side : organisms::kAllSides) {
+      const int t = node_face_site_[robot][static_cast<int>(side)];
+      const Face before = t < 0 ? Face{} : site(d, t).face;
+      if (e.faces[static_cast<int>(side)] == before) continue;
+      if (t < 0) throw std::logic_error("the protocol core opened a face the model has no site for");
+      // Only the face changes: the messages in flight stay with the state
+      // (StepContext applies the change to each state's own record).
+      start.site[start.changes] = static_cast<std::uint8_t>(t);
+      start.face[start.changes] = e.faces[static_cast<int>(side)];
+      ++start.changes;
+    }
+  }
+  return f;
+}
+
+const OrganismFacts& AbstractModel::organism_facts(const Decoded& d) const {
+  OrganismFactsMemo& memo = organism_memo;
+  const std::size_t n = sites_.size();
+  const std::size_t words = (n + 7) / 8;
+  OrganismFactsMemo::Key key;
+  std::uint64_t h = serial_ * 0x9E3779B97F4A7C15ull ^ d.out_of_sync;
+  for (std::size_t w = 0; w < words; ++w) {
+    std::memcpy(&key[w], d.site_core.data() + 8 * w, 8);
+    if (8 * (w + 1) > n) key[w] &= ~std::uint64_t{0} >> (64 - 8 * (n - 8 * w));  // only this model's sites
+    h = (h ^ key[w]) * 0xBF58476D1CE4E5B9ull;
+  }
+  OrganismFactsMemo::Entry& e = memo.entries[(h ^ (h >> 31)) >> (64 - OrganismFactsMemo::kBits)];
+  bool hit = e.model == serial_ && e.sync == d.out_of_sync;
+  for (std::size_t w = 0; hit && w < words; ++w) hit = e.key[w] == key[w];
+  if (!hit) {
+    e.facts = compute_organism_facts(d);
+    e.model = serial_;
+    e.sync = d.out_of_sync;
+    std::copy(key.begin(), key.begin() + static_cast<std::ptrdiff_t>(words), e.key.begin());
+  }
+  return e.facts;
+}
+
+std::uint64_t AbstractModel::open_sites(const Decoded& d) const { return organism_facts(d).open; }
+
+void AbstractModel::recruitment_starts(StepContext& c) const {
+  if (c.facts.starts_known && !c.b.recording()) {
+    for (int i = 0; i < c.facts.starts; ++i) {
+      const RecruitmentStart& start = c.facts.start[i];
+      if (!c.in_organism(start.robot)) continue;  // latched, but its controller has not noticed
+      c.b.begin();
+      for (int k = 0; k < start.changes; ++k) {
+        SiteState ns = site(c.d, start.site[k]);
+        ns.face = start.face[k];
+        c.b.set_site(start.site[k], ns);
+      }
+      c.b.emit(Label{StepKind::StartRecruitment, start.label_site, start.robot});
+    }
+    return;
+  }
+  // Traces (which record every core input) and the rare organism part with
+  // more starts than the memo holds ask the core robot by robot.
+  for (NodeId robot = 0; robot < instance_.target.size(); ++robot) {
+    if (!c.in_organism(robot)) continue;
+    const OrganismRobot& before = c.robot(robot);
+    if (!before.informed) continue;
+    OrganismInput in;
+    in.event = OrganismEvent::Decide;
+    const OrganismStep step = organism_step(c.def, plan_, before, in);
+    if (!step.handled) continue;
     c.b.begin();
-    store_organism_robot(c, robot, before, after);
-    c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(face_site(robot, e.first)), robot});
+    c.note_robot(robot, in, step);
+    store_organism_robot(c, robot, before, step.next);
+    c.b.emit(Label{StepKind::StartRecruitment, static_cast<std::uint8_t>(face_site(robot, *step.opened.begin())), robot});
   }
 }
 

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "morphcheck/model/abstract_model.hpp"
+#include "organism_facts.hpp"
 
 namespace morphcheck::model {
 
@@ -32,7 +33,8 @@ class SuccessorBuilder {
   void note_organism(NodeId node, const RobotEvent& e, std::string after) {
     inputs_.push_back(CoreInput{false, 0, node, e, std::move(after)});
   }
-  void set_site(int s, const SiteState& st) { StateCodec::set(words_.data(), m_.site_fields_[s], m_.site_code(st)); }
+  void set_site(int s, const SiteState& st) { set_site_code(s, m_.site_code(st)); }
+  void set_site_code(int s, std::uint8_t code) { StateCodec::set(words_.data(), m_.site_fields_[s], code); }
   void set_free(int slot, const FreeRobot& f) { free_[slot] = m_.free_code(f); free_touched_ = true; }
   void set_free_code(int slot, std::uint16_t code) { free_[slot] = code; free_touched_ = true; }
   void clear_free(int slot) { free_[slot] = 0; free_touched_ = true; }
@@ -93,10 +95,12 @@ static_assert(std::is_trivially_destructible_v<OrganismRobot>);
 /// One state being expanded: its decoded form, which sites are open, who
 /// is near each face, and which sites free bodies obstruct.
 struct StepContext {
-  StepContext(const AbstractModel& model, const Decoded& decoded, std::uint64_t open_sites, SuccessorSink& sink);
+  StepContext(const AbstractModel& model, const Decoded& decoded, const OrganismFacts& organism, std::uint64_t open_sites,
+              SuccessorSink& sink);
 
   const AbstractModel& m;
   const Decoded& d;
+  OrganismFacts facts;  // what the organism part determines (a copy: the memo may be overwritten meanwhile)
   std::uint64_t open;
   SuccessorBuilder b;
   const ProtocolDef& def;

@@ -7,10 +7,11 @@
 
 namespace morphcheck::model {
 
-StepContext::StepContext(const AbstractModel& model, const Decoded& decoded, std::uint64_t open_sites, SuccessorSink& sink)
-    : m(model), d(decoded), open(open_sites), b(model, decoded, sink), def(model.protocol()),
+StepContext::StepContext(const AbstractModel& model, const Decoded& decoded, const OrganismFacts& organism,
+                         std::uint64_t open_sites, SuccessorSink& sink)
+    : m(model), d(decoded), facts(organism), open(open_sites), b(model, decoded, sink), def(model.protocol()),
       faults(model.instance().faults), world(model.world()), paper(def.variant == Variant::Paper),
-      sites(static_cast<int>(model.sites().size())), slots(model.free_slots()), count(model.organism_count(decoded)) {
+      sites(static_cast<int>(model.sites().size())), slots(model.free_slots()), count(organism.count) {
   pose_slot.fill(-1);
   for (int i = 0; i < slots; ++i) {
     const FreeRobot& f = m.free_robot(d.free_code[i]);
@@ -51,8 +52,9 @@ OrganismInput StepContext::face_input(int s, FaceEvent ev, FaceInput in) const {
 }
 
 void AbstractModel::successors(const Decoded& d, std::uint64_t open, SuccessorSink& sink) const {
-  if (complete(d) || off_target(d)) return;
-  StepContext c(*this, d, open, sink);
+  const OrganismFacts facts = organism_facts(d);
+  if (facts.complete || facts.off_target) return;
+  StepContext c(*this, d, facts, open, sink);
   free_robot_steps(c);
   face_steps(c);
   recruitment_starts(c);

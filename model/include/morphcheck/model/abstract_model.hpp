@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "morphcheck/model/instance.hpp"
@@ -44,6 +45,9 @@ struct Site {
 struct Decoded {
   StateWords words{};
   std::array<std::uint8_t, kMaxSites> site_code{};
+  /// Per site, its record without the messages in flight to it (its face
+  /// and child phase): the organism robots' local states are made of these.
+  std::array<std::uint8_t, kMaxSites> site_core{};
   std::array<std::uint16_t, kMaxFreeRobots + 1> free_code{};  // sorted, largest first; 0 = empty slot
   std::uint32_t out_of_sync = 0;  // single entry, bus-loss: robots that missed a MSG-NewRobotAttached
 };
@@ -70,16 +74,12 @@ class SuccessorSink {
   virtual void inputs(const std::vector<CoreInput>&) {}
 };
 
-/// Per-thread memo of the geometric open-site rule, keyed by occupied nodes:
-/// a direct-mapped table in front of a map, since few occupancies recur.
-struct GeometryCache {
-  static constexpr std::size_t kWays = 4096;
-  std::array<std::uint32_t, kWays> key{};   // occupied mask + 1; 0 = empty way
-  std::array<std::uint64_t, kWays> value{};
-  std::unordered_map<std::uint32_t, std::uint64_t> all;
-};
+/// No longer needed: open_sites memoises per thread. Kept until every
+/// caller has moved to open_sites(d).
+struct GeometryCache {};
 
 struct StepContext;
+struct OrganismFacts;
 
 class AbstractModel {
  public:
@@ -127,8 +127,10 @@ class AbstractModel {
   int find_site(NodeId recruiter, Side side) const;
   /// Robots in the organism as the organism counts them (the seed included).
   int organism_count(const Decoded& d) const;
-  /// Bit s set: site s is open by the grid rule, given the robots docked now.
-  std::uint64_t open_sites(const Decoded& d, GeometryCache& cache) const;
+  /// Bit s set: site s is open by the grid rule, given the robots docked now
+  /// (memoised per thread with the rest of the organism part's facts).
+  std::uint64_t open_sites(const Decoded& d) const;
+  std::uint64_t open_sites(const Decoded& d, GeometryCache&) const { return open_sites(d); }
   /// Target node d has a robot docked (its site filled with a real robot).
   bool node_present(const Decoded& d, NodeId node) const;
   /// Mask of the target nodes with a robot docked (bit 0, the seed, always set).
@@ -139,6 +141,13 @@ class AbstractModel {
   bool complete(const Decoded& d) const;
   /// A robot locked at a face the target does not have: the model stops there.
   bool off_target(const Decoded& d) const;
+
+  /// The recruiting face's core step (face_step), looked up in a table
+  /// built at construction for every face record, event and sensor input:
+  /// the step is pure, and the search asks it millions of times.
+  const FaceStep& tabulated_face_step(const Face& face, FaceEvent event, FaceInput input) const {
+    return face_table_[face_table_index(face, event, input)];
+  }
 
   /// Calls sink once per transition enabled in d; `open` is open_sites(d).
   void successors(const Decoded& d, std::uint64_t open, SuccessorSink& sink) const;
@@ -152,13 +161,33 @@ class AbstractModel {
   /// pushes, what the organism is told; `base` is the site record with the
   /// message that triggered it consumed.
   void lock_steps(StepContext& c, int s, const SiteState& base, FaceEvent ev, FaceInput in, const Label& label) const;
+  /// A key that determines organism robot `node`'s local state in d (the
+  /// per-thread memos of the core's answers use it).
+  std::uint64_t robot_state_key(const Decoded& d, NodeId node, int count) const;
+  /// The recruiter's core steps for that lock: the event heard, then the lock closing (memoised per thread).
+  std::pair<OrganismStep, OrganismStep> lock_core_steps(const StepContext& c, int s, FaceEvent ev, FaceInput in) const;
   /// MSG-NewRobotAttached from `origin`, passed on as the core asks; the
   /// link into `cut` (if not kNoNode) loses its copy. Stores every robot's
   /// new count.
   void flood_new_robot(StepContext& c, NodeId origin, const OrganismStep& origin_step, NodeId cut) const;
   void recruitment_starts(StepContext& c) const;
+  /// What d's organism part alone determines (model/src/organism_facts.hpp),
+  /// memoised per thread (the reference holds until the thread's next call);
+  /// the compute_ form works it out.
+  const OrganismFacts& organism_facts(const Decoded& d) const;
+  OrganismFacts compute_organism_facts(const Decoded& d) const;
+  /// Throws if a robot's memory after a core step is not its node's (the
+  /// model keeps IDs and sequences as a fixed function of the node).
+  void check_node_memory(NodeId node, const OrganismRobot& after) const;
   /// Writes an organism robot's new local state back into the state being built.
   void store_organism_robot(StepContext& c, NodeId node, const OrganismRobot& before, const OrganismRobot& after) const;
+  static std::size_t face_table_index(const Face& face, FaceEvent event, FaceInput input) {
+    const std::size_t record = static_cast<std::size_t>(face.status) * 2 + face.beacon;
+    return ((record * kFaceEvents + static_cast<std::size_t>(event)) * 2 + input.in_position) * 2 + input.from_grantee;
+  }
+  void build_face_table();
+  /// The open-site rule worked out on the grid for one set of docked nodes.
+  std::uint64_t geometric_open_sites(std::uint32_t occupied) const;
   void build_sites();
   void build_codebooks();
   bool valid_free_record(const FreeRobot& f) const;
@@ -178,12 +207,15 @@ class AbstractModel {
 
   std::vector<SiteState> site_book_;               // code -> site state
   std::vector<std::uint8_t> site_index_;           // packed site state -> code; 0xff: not in the book
-  std::vector<bool> site_has_robot_;               // code -> filled with a real robot
-  std::vector<bool> site_inert_;                   // code -> no face or bus step can start from it
+  std::vector<std::uint8_t> site_core_;            // code -> the code of its face and child phase (Decoded::site_core)
+  std::vector<std::uint8_t> site_has_robot_;       // code -> 1: filled with a real robot
+  std::vector<std::uint8_t> site_inert_;           // code -> 1: no face or bus step can start from it
+  std::vector<std::uint32_t> site_child_bit_;      // site -> the bit of the node that docks there (0: none or not its site)
   std::vector<FreeRobot> free_book_;               // code -> free robot; code 0 = empty slot
   std::vector<std::uint16_t> free_index_;          // packed free robot -> code; 0xffff: not in the book
   std::uint32_t target_nodes_ = 0;                 // mask of the target's non-seed nodes
 
+  std::vector<FaceStep> face_table_;               // face_table_index -> face_step of the model's protocol
   StateCodec codec_;
   std::vector<Field> site_fields_;
   FieldGroup free_group_;                          // the free robots' codes, one mixed-radix number
