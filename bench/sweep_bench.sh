@@ -13,7 +13,7 @@ run() {
   name=$1; shift
   echo "== $name"
   start=$(date +%s.%N)
-  /usr/bin/time -f "peak RSS %M KiB" "$bin" sweep "$@" --jobs "$jobs" -q || true
+  /usr/bin/time -f "peak RSS %M KiB, %U s user, %S s system" "$bin" sweep "$@" --jobs "$jobs" -q | sed -n '1,12p' || true
   end=$(date +%s.%N)
   echo "wall $(echo "$end - $start" | bc) s"
 }
@@ -23,6 +23,13 @@ run "7 robots, paper, K=1, no faults, safety" --max-robots 7 --strategy single,m
 # 2. Up to 7 robots, both strategies, K = 2, IR loss, safety + always-assemblable (target <= 5 min).
 run "7 robots, paper, K=2, ir-loss, safety + always-assemblable" --max-robots 7 --strategy single,multiple \
   --variant paper -k 2 --faults ir-loss --property all,always-assemblable
+# 3. The stretch, estimated: every 200th shape of exactly 8 robots, as row 2
+# (multiply the states and CPU seconds by 200 for the whole of n = 8).
+sample=$(mktemp)
+"$bin" shapes -n 8 --list -q | awk -F '\t' 'NR > 1 { s = $1; n = gsub(/[BLR]/, "", s); if (n == 7 && k++ % 200 == 0) print $1 }' > "$sample"
+run "every 200th 8-robot shape ($(wc -l < "$sample") shapes), as row 2" --shapes "$sample" --strategy single,multiple \
+  --variant paper -k 2 --faults ir-loss --property all,always-assemblable
+rm -f "$sample"
 if [ "${MORPHCHECK_BENCH_8:-0}" = 1 ]; then
   # 3. The stretch: up to 8 robots, as row 2.
   run "8 robots, paper, K=2, ir-loss, safety + always-assemblable" --max-robots 8 --strategy single,multiple \
