@@ -52,7 +52,12 @@ class MemoryBudget {
   }
   /// Accounts memory that is already allocated (never refused).
   void add(std::size_t bytes) { note_peak(used_.fetch_add(bytes) + bytes); }
-  void release(std::size_t bytes) { used_.fetch_sub(std::min(bytes, used_.load())); }
+  /// (Nothing to release touches nothing: the insert loop releases 0 bytes
+  /// for almost every state, and an atomic write per state to a line every
+  /// thread shares kept two threads no faster than one.)
+  void release(std::size_t bytes) {
+    if (bytes != 0) used_.fetch_sub(std::min(bytes, used_.load()));
+  }
 
   /// Between levels, with no allocation in flight: what the process holds
   /// beyond the accounted buffers (allocator slack, the model, the heap
