@@ -54,14 +54,13 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
 
   model::Decoded d;
   model::Decoded next;
-  model::GeometryCache cache;
   m.decode(cx.states.front().data(), d);
   trace.initial_cells = detail::organism_cells(m, d);
   detail::TraceStepWriter writer(m, d);
   for (std::size_t i = 0; i < cx.labels.size(); ++i) {
     m.decode(cx.states[i + 1].data(), next);
     InputCatcher catcher(cx.labels[i], cx.states[i + 1]);
-    m.successors(d, m.open_sites(d, cache), catcher);
+    m.successors(d, m.open_sites(d), catcher);
     trace.steps.push_back(writer.write(static_cast<int>(i), d, cx.labels[i], next, catcher.inputs()));
     d = next;
   }
@@ -71,9 +70,9 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
     model::Decoded src;
     m.decode(cx.states[cx.states.size() - 2].data(), src);
     const model::Label last = model::Label::unpack(cx.labels.back());
-    trace.violation = eval.explain(property, src, m.open_sites(src, cache), &last);
+    trace.violation = eval.explain(property, src, m.open_sites(src), &last);
   } else {
-    trace.violation = eval.explain(property, d, m.open_sites(d, cache), nullptr);
+    trace.violation = eval.explain(property, d, m.open_sites(d), nullptr);
   }
   return trace;
 }

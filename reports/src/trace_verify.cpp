@@ -319,7 +319,6 @@ class Verifier {
     runs_.push_back(Run{{init}, {}, detail::TraceStepWriter(model_, d), std::nullopt});
     if (system_.is_goal(init.data())) runs_.back().finished = 0;
     model::Decoded next;
-    model::GeometryCache cache;
     for (std::size_t i = 0; i < t_.steps.size(); ++i) {
       const TraceStep& want = t_.steps[i];
       std::vector<Run> matched;
@@ -330,7 +329,7 @@ class Verifier {
       for (const Run& r : runs_) {
         model_.decode(r.states.back().data(), d);
         AllSuccessors all(model_.words());
-        model_.successors(d, model_.open_sites(d, cache), all);
+        model_.successors(d, model_.open_sites(d), all);
         for (AllSuccessors::Successor& s : all.list) {
           any_successor = true;
           model_.decode(s.state.data(), next);
@@ -405,7 +404,6 @@ class Verifier {
   TraceVerification end_of_safety(properties::PropertyId p) {
     const checker::PropertyMask bit = properties::bit(p);
     const std::string name(properties::info(p).name);
-    model::GeometryCache cache;
     Refusal refusal;
     for (const Run& r : runs_) {
       const Ending end = expand(r.states.back(), bit);
@@ -422,14 +420,14 @@ class Verifier {
           refusal.what = "the last state does not violate no-deadlock: the run ends there with the shape finished";
           continue;
         }
-        why = system_.evaluator().explain(p, d, model_.open_sites(d, cache), nullptr);
+        why = system_.evaluator().explain(p, d, model_.open_sites(d), nullptr);
       } else if (end.expansion.state_violations & bit) {
-        why = system_.evaluator().explain(p, d, model_.open_sites(d, cache), nullptr);
+        why = system_.evaluator().explain(p, d, model_.open_sites(d), nullptr);
       } else if (!r.labels.empty() && last_step_violates(r, bit)) {
         model::Decoded src;
         model_.decode(r.states[r.states.size() - 2].data(), src);
         const model::Label label = model::Label::unpack(r.labels.back());
-        why = system_.evaluator().explain(p, src, model_.open_sites(src, cache), &label);
+        why = system_.evaluator().explain(p, src, model_.open_sites(src), &label);
       } else {
         refusal.what = fmt::format("neither the last state nor the last step violates {}", name);
         continue;

@@ -32,8 +32,7 @@ TEST(ClosedSite, DeadlockTraceEndsAtTheSiteThePreAnalysisNames) {
   const model::AbstractModel& m = *run.model;
   model::Decoded last;
   m.decode(o.trace->states.back().data(), last);
-  model::GeometryCache cache;
-  const std::uint64_t open = m.open_sites(last, cache);
+  const std::uint64_t open = m.open_sites(last);
   const int site = m.site_of_node(a.single_entry_closure->child);
   ASSERT_GE(site, 0);
   EXPECT_TRUE(m.site(last, site).face.beacon);

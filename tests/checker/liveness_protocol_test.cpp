@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 
+#include "model_steps.hpp"
 #include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/liveness.hpp"
 #include "morphcheck/properties/property.hpp"
@@ -62,24 +63,10 @@ LiveRun run(const Spec& s) {
 /// Each step of the trace is a transition the model generates from the
 /// state before it; a lasso's last step returns to states[loop_start].
 void expect_model_run(const ProtocolSystem& sys, const Counterexample& cx) {
-  struct Collect final : SuccessorVisitor {
-    int words;
-    std::vector<std::pair<std::vector<std::uint64_t>, std::uint64_t>> out;
-    explicit Collect(int w) : words(w) {}
-    void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
-      out.emplace_back(std::vector<std::uint64_t>(s, s + words), label);
-    }
-  };
   std::vector<std::uint64_t> init(static_cast<std::size_t>(sys.words()));
   sys.initial_state(init.data());
   ASSERT_EQ(cx.states.front(), init);
-  auto ex = sys.make_expander();
-  for (std::size_t i = 0; i < cx.labels.size(); ++i) {
-    Collect c(sys.words());
-    ex->expand(cx.states[i].data(), c, 0);
-    const auto step = std::make_pair(cx.states[i + 1], cx.labels[i]);
-    EXPECT_NE(std::find(c.out.begin(), c.out.end(), step), c.out.end()) << "step " << i << " is not a transition";
-  }
+  test::expect_transitions(sys, cx);
   if (cx.loop_start) {
     EXPECT_EQ(cx.states.back(), cx.states[*cx.loop_start]);
   }
@@ -151,14 +138,7 @@ std::optional<Counterexample> shortest_cycle_with(const ProtocolSystem& sys, mod
     const State u = queue.front();
     queue.pop_front();
     if (sys.is_goal(u.data())) continue;
-    struct Collect final : SuccessorVisitor {
-      int words;
-      std::vector<std::pair<State, std::uint64_t>> out;
-      explicit Collect(int w) : words(w) {}
-      void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override { out.emplace_back(State(s, s + words), label); }
-    } c(sys.words());
-    ex->expand(u.data(), c, 0);
-    for (const auto& [w, label] : c.out) {
+    for (const auto& [w, label] : test::successors_of(sys, *ex, u)) {
       if (sys.is_goal(w.data())) continue;
       if (!graph.count(w)) { graph[w]; queue.push_back(w); }
       graph[u].emplace_back(w, label);
@@ -357,21 +337,8 @@ TEST(LivenessProtocol, MutualExpellingCyclesExistButAreUnfairWithoutJostling) {
   ASSERT_TRUE(cycle);
   ASSERT_EQ(cycle->states.back(), cycle->states.front());
   EXPECT_EQ(cycle->length(), 6u);  // twice: align beside the other, be expelled, look for the beacon again
-  auto ex = none.system->make_expander();
-  for (std::size_t i = 0; i < cycle->labels.size(); ++i) {
-    struct Collect final : SuccessorVisitor {
-      int words;
-      std::vector<std::pair<std::vector<std::uint64_t>, std::uint64_t>> out;
-      explicit Collect(int w) : words(w) {}
-      void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
-        out.emplace_back(std::vector<std::uint64_t>(s, s + words), label);
-      }
-    } c(none.system->words());
-    ex->expand(cycle->states[i].data(), c, 0);
-    EXPECT_NE(std::find(c.out.begin(), c.out.end(), std::make_pair(cycle->states[i + 1], cycle->labels[i])), c.out.end())
-        << "step " << i << " is not a transition";
-    EXPECT_FALSE(none.system->is_goal(cycle->states[i].data()));
-  }
+  test::expect_transitions(*none.system, *cycle);
+  for (const auto& state : cycle->states) EXPECT_FALSE(none.system->is_goal(state.data()));
   EXPECT_EQ(count_kind(*cycle, 0, model::StepKind::HearExpelling), 2u);
   const auto starved = starved_classes(*none.system, *cycle, 0, Fairness::Weak);
   ASSERT_FALSE(starved.empty());

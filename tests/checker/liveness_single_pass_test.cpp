@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "check_fixture.hpp"
+#include "model_steps.hpp"
 #include "morphcheck/checker/liveness.hpp"
 
 namespace morphcheck::checker {
@@ -19,25 +20,6 @@ struct Case {
   int k;
   const char* faults;
 };
-
-/// Each step of the trace is a transition of the model.
-void expect_model_path(const ProtocolSystem& sys, const Counterexample& cx) {
-  struct Collect final : SuccessorVisitor {
-    int words;
-    std::vector<std::pair<std::vector<std::uint64_t>, std::uint64_t>> out;
-    explicit Collect(int w) : words(w) {}
-    void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask) override {
-      out.emplace_back(std::vector<std::uint64_t>(s, s + words), label);
-    }
-  };
-  auto ex = sys.make_expander();
-  for (std::size_t i = 0; i < cx.labels.size(); ++i) {
-    Collect c(sys.words());
-    ex->expand(cx.states[i].data(), c, 0);
-    EXPECT_NE(std::find(c.out.begin(), c.out.end(), std::make_pair(cx.states[i + 1], cx.labels[i])), c.out.end())
-        << "step " << i;
-  }
-}
 
 TEST(LivenessSinglePass, AgreesWithTheBreadthFirstEngineAndTheLivenessEngine) {
   using S = model::Strategy;
@@ -87,7 +69,7 @@ TEST(LivenessSinglePass, AgreesWithTheBreadthFirstEngineAndTheLivenessEngine) {
       ASSERT_TRUE(a.trace && b.trace);
       EXPECT_EQ(a.trace->length(), b.trace->length()) << "both are shortest";
       EXPECT_EQ(a.trace->ends_with_violating_step, b.trace->ends_with_violating_step);
-      expect_model_path(*bfs.system, *a.trace);
+      test::expect_transitions(*bfs.system, *a.trace);
     }
     ASSERT_EQ(one.liveness.outcomes.size(), 1u);
     ASSERT_EQ(two.outcomes.size(), 1u);
@@ -100,7 +82,9 @@ TEST(LivenessSinglePass, AgreesWithTheBreadthFirstEngineAndTheLivenessEngine) {
     // The lean graph keeps 4 bytes an edge, the full one 20.
     const LivenessResult full = check_liveness(*bfs.system, def, LivenessDef{});
     EXPECT_LT(one.liveness.stats.graph_bytes, full.stats.graph_bytes);
-    if (std::string(c.faults) == "ir-loss" && c.variant == V::Paper) EXPECT_TRUE(any_violated);
+    if (std::string(c.faults) == "ir-loss" && c.variant == V::Paper) {
+      EXPECT_TRUE(any_violated);
+    }
   }
 }
 

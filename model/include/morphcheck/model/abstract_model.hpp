@@ -10,7 +10,6 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -74,10 +73,6 @@ class SuccessorSink {
   virtual void inputs(const std::vector<CoreInput>&) {}
 };
 
-/// No longer needed: open_sites memoises per thread. Kept until every
-/// caller has moved to open_sites(d).
-struct GeometryCache {};
-
 struct StepContext;
 struct OrganismFacts;
 
@@ -130,7 +125,6 @@ class AbstractModel {
   /// Bit s set: site s is open by the grid rule, given the robots docked now
   /// (memoised per thread with the rest of the organism part's facts).
   std::uint64_t open_sites(const Decoded& d) const;
-  std::uint64_t open_sites(const Decoded& d, GeometryCache&) const { return open_sites(d); }
   /// Target node d has a robot docked (its site filled with a real robot).
   bool node_present(const Decoded& d, NodeId node) const;
   /// Mask of the target nodes with a robot docked (bit 0, the seed, always set).
