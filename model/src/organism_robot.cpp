@@ -71,6 +71,7 @@ OrganismStep organism_step(const ProtocolDef& def, const SingleEntryPlan& plan, 
         if (single) {
           r.count += 1;
           step.to_child.info = info_for_child(r.count);
+          if (def.variant == Variant::Hardened) step.attached_count = r.count;
         } else {
           step.to_child.sequence = handover(def, r.sequence, in.side);
         }
@@ -80,9 +81,21 @@ OrganismStep organism_step(const ProtocolDef& def, const SingleEntryPlan& plan, 
       break;
     }
     case OrganismEvent::NewRobotAttached:
-      // Algorithm 2 lines 1-3: count it and pass it on.
-      step.handled = true;
-      if (single) r.count += 1;
+      if (single && def.variant == Variant::Hardened) {
+        // Hardened: the copy carries the organism's new count, and a link
+        // repeats it until it is acknowledged, so a copy may arrive twice,
+        // or after a newer one. Only a count above this robot's own is news,
+        // and only news is passed on (docs/protocol-variants.md).
+        if (in.attached_count <= 0) break;  // a copy without a count is not a hardened one
+        step.handled = true;
+        if (in.attached_count <= r.count) break;
+        r.count = in.attached_count;
+        step.attached_count = r.count;
+      } else {
+        // Algorithm 2 lines 1-3: count it and pass it on.
+        step.handled = true;
+        if (single) r.count += 1;
+      }
       step.propagate = true;
       if (in.from_parent) {
         step.propagate_except_parent = true;
@@ -95,7 +108,10 @@ OrganismStep organism_step(const ProtocolDef& def, const SingleEntryPlan& plan, 
       step.handled = true;
       r.informed = true;
       if (single) {
-        r.count = in.handover.info.count;
+        // Hardened: a newer MSG-NewRobotAttached may have overtaken a
+        // repeated handover on the bus; the higher count is the organism's.
+        const bool keep_newer = def.variant == Variant::Hardened && r.count > in.handover.info.count;
+        r.count = keep_newer ? r.count : in.handover.info.count;
         r.id = id_from_info(def, plan, in.handover.info);
       } else {
         // Algorithm 4 lines 1-8: with its sequence the robot opens its faces at once.

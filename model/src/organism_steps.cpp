@@ -61,10 +61,12 @@ void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const Organis
     bool propagate;
     bool except_parent;
     std::optional<Side> except_side;
+    int attached_count;  // what the copies it passes on carry (hardened single entry)
   };
   std::array<Hop, 32> queue{};
   std::size_t tail = 0;
-  queue[tail++] = {origin, origin_step.propagate, origin_step.propagate_except_parent, origin_step.propagate_except_side};
+  queue[tail++] = {origin, origin_step.propagate, origin_step.propagate_except_parent, origin_step.propagate_except_side,
+                   origin_step.attached_count};
   for (std::size_t i = 0; i < tail; ++i) {
     const Hop hop = queue[i];
     if (!hop.propagate) continue;
@@ -80,13 +82,14 @@ void AbstractModel::flood_new_robot(StepContext& c, NodeId origin, const Organis
       in.event = OrganismEvent::NewRobotAttached;
       in.from_parent = from_parent;
       in.side = side_at_y;
+      in.attached_count = hop.attached_count;
       const OrganismStep step = organism_step(c.def, plan_, before, in);
       if (step.next.faces != before.faces) {
         throw std::logic_error("MSG-NewRobotAttached changed a robot's faces; the model's flood carries only counts");
       }
       c.note_robot(y, in, step);
       if (tracks_sync) c.b.set_out_of_sync(y, step.next.count < new_count);
-      queue[tail++] = {y, step.propagate, step.propagate_except_parent, step.propagate_except_side};
+      queue[tail++] = {y, step.propagate, step.propagate_except_parent, step.propagate_except_side, step.attached_count};
     };
     const organisms::Node& node = t.node(hop.node);
     // Up to the parent, unless that is where it came from.

@@ -37,6 +37,7 @@ RobotOutput Robot::handle(const RobotEvent& e) {
       shape_ = e.shape;
       sequence_ = known_shape().tree.sequence();
       organism_ = seed_robot(def, known_shape().plan, sequence_);
+      seed_ = true;
       out.handled = true;
       break;
     case RobotEvent::Type::Newcomer: {
@@ -87,6 +88,17 @@ RobotOutput Robot::handle(const RobotEvent& e) {
         out.organism.to_child.info.organism_index = shape_;
         if (hardened) unacked_[static_cast<int>(*out.organism.child_side)] = out.organism.to_child;
       }
+      // Hardened: every copy of MSG-NewRobotAttached is acknowledged, a repeat included.
+      out.ack_attached = hardened && in.event == OrganismEvent::NewRobotAttached && in.attached_count > 0;
+      if (hardened) repeat_attached(out.organism);
+      break;
+    }
+    case RobotEvent::Type::AttachedAcked: {
+      if (!in_organism_ || e.acked_link < 0 || e.acked_link >= kBusLinks) break;
+      int& pending = attached_unacked_[static_cast<std::size_t>(e.acked_link)];
+      if (pending == 0 || e.acked_count < pending) break;  // an older copy's acknowledgement
+      pending = 0;
+      out.handled = true;
       break;
     }
     case RobotEvent::Type::InfoAcked: {
@@ -103,6 +115,7 @@ RobotOutput Robot::handle(const RobotEvent& e) {
         organism_ = stop_recruiting(organism_);
         timer_left_ = {};
         unacked_ = {};  // the organism is done growing: no handover is repeated
+        attached_unacked_ = {};
         out.disassembly = begin_disassembly(def, organism_);
         disassembling_ = true;
       } else {
@@ -121,6 +134,8 @@ RobotOutput Robot::handle(const RobotEvent& e) {
         organism_ = {};
         timer_left_ = {};
         unacked_ = {};
+        attached_unacked_ = {};
+        seed_ = false;
         swarm_ = Newcomer{};
         sequence_.clear();
         shape_ = 0;
@@ -129,6 +144,18 @@ RobotOutput Robot::handle(const RobotEvent& e) {
     }
   }
   return out;
+}
+
+void Robot::repeat_attached(const OrganismStep& step) {
+  if (!step.propagate || step.attached_count <= 0) return;
+  // The links the core passes the copy on to: each child's face (not the
+  // one it came in on, nor a new child's, who is handed its info instead)
+  // and the front, unless it came from there or this is the seed.
+  for (Side s : organisms::kAllSides) {
+    if (step.propagate_except_side == s || organism_.face(s).status != FaceStatus::Filled) continue;
+    attached_unacked_[static_cast<std::size_t>(s)] = step.attached_count;
+  }
+  if (!seed_ && !step.propagate_except_parent) attached_unacked_[kFrontLink] = step.attached_count;
 }
 
 void Robot::update_timers(const OrganismRobot& before, const OrganismInput& in, bool handled) {
@@ -197,6 +224,11 @@ EventWords words_of(const RobotEvent& e) {
       w.name = "organism-info-acked";
       w.face = std::string(face_word(e.acked));
       break;
+    case RobotEvent::Type::AttachedAcked:
+      w.name = "new-robot-attached-acked";
+      w.face = e.acked_link == kFrontLink ? "front" : std::string(face_word(static_cast<Side>(e.acked_link)));
+      w.count = e.acked_count;
+      break;
     case RobotEvent::Type::Disassembly: {
       const DisassemblyEvent de = e.disassembly.event;
       w.name = std::string(event_name(de));
@@ -219,6 +251,7 @@ EventWords words_of(const RobotEvent& e) {
         case OrganismEvent::NewRobotAttached:
           w.name = "new-robot-attached";
           w.face = e.organism.from_parent ? "front" : std::string(face_word(e.organism.side));
+          if (e.organism.attached_count > 0) w.count = e.organism.attached_count;
           break;
         case OrganismEvent::InfoReceived: {
           w.name = "organism-info";
@@ -266,6 +299,13 @@ std::optional<RobotEvent> event_from_words(const EventWords& w) {
     if (!s) return std::nullopt;
     return RobotEvent::info_acked(*s);
   }
+  if (w.name == "new-robot-attached-acked") {
+    if (!w.count) return std::nullopt;
+    if (w.face == "front") return RobotEvent::attached_acked(kFrontLink, *w.count);
+    const auto s = side_from_word(w.face);
+    if (!s) return std::nullopt;
+    return RobotEvent::attached_acked(static_cast<int>(*s), *w.count);
+  }
   if (w.name == "decide") {
     in.event = OrganismEvent::Decide;
     return RobotEvent::of(in);
@@ -273,6 +313,7 @@ std::optional<RobotEvent> event_from_words(const EventWords& w) {
   if (w.name == "new-robot-attached") {
     in.event = OrganismEvent::NewRobotAttached;
     in.from_parent = w.face == "front";
+    if (w.count) in.attached_count = *w.count;
     if (!in.from_parent) {
       const auto s = side_from_word(w.face);
       if (!s) return std::nullopt;

@@ -359,8 +359,14 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
       if (l.latch != LatchState::closed || l.partner == shared_->socket) continue;
       if (f == Face::front && st.propagate_except_parent) continue;
       if (f != Face::front && st.propagate_except_side && face_of(*st.propagate_except_side) == f) continue;
-      shared_->bus->post(l.partner, {BusMessage::Kind::NewRobotAttached, self, {}, {}});
+      shared_->bus->post(l.partner, {BusMessage::Kind::NewRobotAttached, self, {}, {}, st.attached_count});
     }
+  };
+  auto link_of = [&](Face f) {
+    for (Side side : kSides) {
+      if (face_of(side) == f) return model::bus_link(false, side);
+    }
+    return model::kFrontLink;
   };
   auto handle = [&](const model::OrganismInput& input, std::string sequence = {}) {
     const model::RobotOutput o = feed(RobotEvent::of(input, std::move(sequence)));
@@ -393,15 +399,20 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
       for (Side side : kSides) {
         if (f && face_of(side) == *f) feed(RobotEvent::info_acked(side));
       }
+    } else if (m.kind == BusMessage::Kind::AttachedAck) {
+      if (const auto f = neighbour_face(m.from)) feed(RobotEvent::attached_acked(link_of(*f), m.attached_count));
     } else {
       const auto f = neighbour_face(m.from);
       if (!f) continue;
       input.event = model::OrganismEvent::NewRobotAttached;
       input.from_parent = *f == Face::front;
+      input.attached_count = m.attached_count;
       for (Side side : kSides) {
         if (face_of(side) == *f) input.side = side;
       }
-      handle(input);
+      if (handle(input).ack_attached) {
+        shared_->bus->post(m.from, {BusMessage::Kind::AttachedAck, self, {}, {}, m.attached_count});
+      }
     }
   }
   auto face_event = [&](Side side, model::FaceEvent e, model::FaceInput fi = {}) {
@@ -471,6 +482,13 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
       const FaceLink& l = s.links[index(face_of(side))];
       if (!h || l.latch != LatchState::closed) continue;
       shared_->bus->post(l.partner, {BusMessage::Kind::OrganismInfo, self, h->info, std::string(h->sequence)});
+    }
+    // Hardened single entry: so does MSG-NewRobotAttached, on each link, until acknowledged.
+    for (Face f : kFaces) {
+      const int count = robot_.repeated_attached(link_of(f));
+      const FaceLink& l = s.links[index(f)];
+      if (count == 0 || l.latch != LatchState::closed || l.partner == shared_->socket) continue;
+      shared_->bus->post(l.partner, {BusMessage::Kind::NewRobotAttached, self, {}, {}, count});
     }
   }
   out.state = std::string(model::to_string(robot_.organism().state()));

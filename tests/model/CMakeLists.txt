@@ -1,5 +1,5 @@
 morphcheck_add_test(model_test
-  SOURCES protocol_core_test.cpp disassembly_test.cpp
+  SOURCES protocol_core_test.cpp disassembly_test.cpp new_robot_attached_test.cpp
   LIBS morphcheck::model
   LABELS model)
 

@@ -80,6 +80,8 @@ TEST(FacadeReplay, EveryPinnedCounterexampleReplaysThroughFacades) {
       {"BB0L00", kMultiple, paper, 1, "none", kExclusive, model::Mutation::WrongBranch},
       {"BB0L00", kSingle, paper, 1, "none", kExclusive, model::Mutation::MissingTurnGuard},
       {"BB0L00", kMultiple, hardened, 2, "stall", kExclusive, model::Mutation::BeaconStaysOn},
+      // Hardened single entry: its MSG-NewRobotAttached copies carry the count (the site closes after three dockings).
+      {"RBRR0000", kSingle, hardened, 1, "none", kExclusive},
   };
   int traces = 0;
   int fed = 0;

@@ -51,6 +51,10 @@ struct OrganismInput {
   OrganismEvent event = OrganismEvent::Decide;
   Side side = Side::Back;     // Face: which face; NewRobotAttached: the face it came in on
   bool from_parent = false;   // NewRobotAttached: it came in on the front face
+  /// NewRobotAttached, hardened single entry: the organism's count that the
+  /// copy carries (the sender's count once the new robot is in). The paper's
+  /// MSG-NewRobotAttached is a bare token and carries none (0).
+  int attached_count = 0;
   FaceEvent face_event = FaceEvent::Open;
   FaceInput face_input;
   Handover handover;          // InfoReceived
@@ -66,6 +70,8 @@ struct OrganismStep {
   bool propagate = false;
   std::optional<Side> propagate_except_side;
   bool propagate_except_parent = false;
+  /// Hardened single entry: the count each copy carries (see OrganismInput).
+  int attached_count = 0;
   /// The lock closed: this is handed to the new child on `child_side`.
   std::optional<Side> child_side;
   Handover to_child;

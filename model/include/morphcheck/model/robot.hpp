@@ -40,10 +40,16 @@ struct Knowledge {
                                              FaceTimerSteps timers = {});
 };
 
+/// A robot's bus links in organism mode: one per face to a child, and its
+/// front, to its parent.
+inline constexpr int kBusLinks = organisms::kSideCount + 1;
+inline constexpr int kFrontLink = organisms::kSideCount;
+inline int bus_link(bool front, Side side) { return front ? kFrontLink : static_cast<int>(side); }
+
 /// One event for one robot: a swarm-mode event, an organism-mode event, the
 /// seed decision (table 2, #13) or a disassembly event (#5, #6).
 struct RobotEvent {
-  enum class Type : std::uint8_t { Newcomer, Organism, BecomeSeed, Disassembly, InfoAcked };
+  enum class Type : std::uint8_t { Newcomer, Organism, BecomeSeed, Disassembly, InfoAcked, AttachedAcked };
   Type type = Type::Newcomer;
   NewcomerEvent newcomer = NewcomerEvent::HeardRecruitment;
   OrganismInput organism;
@@ -51,12 +57,21 @@ struct RobotEvent {
   DisassemblyInput disassembly;
   int shape = 0;         // BecomeSeed: which of the known shapes the seed chose
   Side acked = Side::Back;  // InfoAcked (hardened): the face whose child acknowledged its information
+  int acked_link = 0;       // AttachedAcked (hardened): the bus link whose neighbour acknowledged
+  int acked_count = 0;      // AttachedAcked: the count the acknowledged MSG-NewRobotAttached carried
 
   static RobotEvent of(NewcomerEvent e) { RobotEvent r; r.type = Type::Newcomer; r.newcomer = e; return r; }
   static RobotEvent of(const OrganismInput& in, std::string sequence = {});
   static RobotEvent of(const DisassemblyInput& in) { RobotEvent r; r.type = Type::Disassembly; r.disassembly = in; return r; }
   static RobotEvent become_seed(int shape = 0) { RobotEvent r; r.type = Type::BecomeSeed; r.shape = shape; return r; }
   static RobotEvent info_acked(Side s) { RobotEvent r; r.type = Type::InfoAcked; r.acked = s; return r; }
+  static RobotEvent attached_acked(int link, int count) {
+    RobotEvent r;
+    r.type = Type::AttachedAcked;
+    r.acked_link = link;
+    r.acked_count = count;
+    return r;
+  }
 };
 
 /// The words a trace uses for an event: a name ("heard-in-range"), the face
@@ -79,6 +94,7 @@ struct RobotOutput {
   OrganismStep organism;         // organism mode: faces, lock, grant, bus messages (views into this robot)
   DisassemblyStep disassembly;   // Disassembly: unlock, back off, MSG-UnDocked, back to the swarm
   bool ack_info = false;         // hardened: acknowledge the organism information just heard, to its sender
+  bool ack_attached = false;     // hardened single entry: acknowledge the MSG-NewRobotAttached just heard
 };
 
 class Robot {
@@ -105,6 +121,12 @@ class Robot {
   /// on this face until the child acknowledges it (docs/protocol-variants.md,
   /// "Retransmission"); nullopt when there is none.
   const std::optional<Handover>& repeated_handover(Side s) const { return unacked_[static_cast<int>(s)]; }
+  /// Hardened single entry, organism mode: the count of the
+  /// MSG-NewRobotAttached it keeps repeating on bus link `link` until the
+  /// neighbour there acknowledges it; 0 when there is none. Set on every link
+  /// the core passes the message on to (a link with no robot behind it, such
+  /// as the seed's front, is the sender's to skip).
+  int repeated_attached(int link) const { return attached_unacked_[static_cast<std::size_t>(link)]; }
   /// Ticks left on a face's timer; 0 when it runs none.
   int timer_left(Side s) const { return timer_left_[static_cast<int>(s)]; }
   /// Swarm mode: what it keeps repeating now.
@@ -123,6 +145,9 @@ class Robot {
   int shape_ = 0;
   std::array<int, organisms::kSideCount> timer_left_{};
   std::array<std::optional<Handover>, organisms::kSideCount> unacked_{};
+  std::array<int, kBusLinks> attached_unacked_{};
+  bool seed_ = false;
+  void repeat_attached(const OrganismStep& step);
   void update_timers(const OrganismRobot& before, const OrganismInput& in, bool handled);
 };
 

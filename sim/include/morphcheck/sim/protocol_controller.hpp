@@ -30,11 +30,13 @@ struct BusMessage {
     NewRobotAttached,
     OrganismInfo,
     InfoAck,   // hardened: the child acknowledges its organism information
+    AttachedAck,  // hardened single entry: a neighbour acknowledges a MSG-NewRobotAttached
   };
   Kind kind = Kind::NewRobotAttached;
   BodyId from = kNoBody;
   model::OrganismInfo info;   // OrganismInfo, single entry
   std::string sequence;       // OrganismInfo, multiple entries
+  int attached_count = 0;     // NewRobotAttached and AttachedAck, hardened single entry: the organism's count
 };
 
 /// The organism's bus: messages posted in one step are read in the next, so
