@@ -12,9 +12,11 @@
 
 #include <chrono>
 #include <cstdio>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -32,6 +34,7 @@
 #include "morphcheck/reports/sweep_report.hpp"
 #include "size_option.hpp"
 #include "sweep_case.hpp"
+#include "sweep_mirror.hpp"
 
 namespace morphcheck::cli {
 
@@ -57,6 +60,7 @@ struct SweepOptions {
   std::string max_memory;
   double time_limit = 0;
   bool quiet = false;
+  bool no_mirror = false;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -226,15 +230,69 @@ int run_sweep(const SweepOptions& o) {
       c.config = report.matrix.configs[k];
     }
   }
+  // Mirror twins (cli/sweep_mirror.hpp): under multiple entries the second
+  // of a shape and its mirror image takes the first's outcome. A shard that
+  // lacks the first searches it without reporting it, so that shards merge
+  // into exactly the unsharded result. Off with --traces: every
+  // counterexample is then the case's own.
+  std::vector<std::optional<std::size_t>> representative(shapes.size());
+  if (!o.no_mirror && o.traces_dir.empty()) {
+    std::vector<organisms::Tree> trees;
+    for (const ShapeEntry& e : shapes) trees.push_back(e.tree);
+    representative = mirror_representatives(trees);
+  }
+  std::map<std::size_t, std::size_t> position;  // shape index -> its place in this shard
+  for (std::size_t s = 0; s < mine.size(); ++s) position[mine[s]] = s;
+  std::vector<checker::SweepCase*> searched;
+  std::vector<std::pair<checker::SweepCase*, const checker::SweepCase*>> shared;  // twin, representative
+  std::deque<checker::SweepCase> outside;  // representatives of another shard (stable addresses)
+  std::map<std::pair<std::size_t, std::size_t>, checker::SweepCase*> outside_of;
+  std::vector<std::size_t> left(mine.size(), 0);  // searched cases not yet done, per shape of this shard
+  for (std::size_t s = 0; s < mine.size(); ++s) {
+    for (std::size_t k = 0; k < per_shape; ++k) {
+      checker::SweepCase& c = report.cases[s * per_shape + k];
+      const auto rep = representative[mine[s]];
+      if (!rep || !mirror_symmetric(c.config)) {
+        searched.push_back(&c);
+        ++left[s];
+        continue;
+      }
+      if (const auto it = position.find(*rep); it != position.end()) {
+        shared.emplace_back(&c, &report.cases[it->second * per_shape + k]);
+        continue;
+      }
+      checker::SweepCase*& from = outside_of[{*rep, k}];
+      if (!from) {
+        from = &outside.emplace_back();
+        from->shape_index = *rep;
+        from->sequence = shapes[*rep].sequence;
+        from->robots = shapes[*rep].tree.size();
+        from->config = c.config;
+        searched.push_back(from);
+      }
+      shared.emplace_back(&c, from);
+    }
+  }
   SweepProgress progress(mine.size(), !o.quiet);
-  std::vector<std::size_t> left(mine.size(), per_shape);
   std::size_t shapes_done = 0;
+  for (std::size_t s = 0; s < mine.size(); ++s) shapes_done += left[s] == 0 ? 1 : 0;
+  const checker::SweepCase* first = report.cases.data();
   checker::run_pool(
-      report.cases.size(), o.jobs,
-      [&](std::size_t i) { run_sweep_case(shapes[report.cases[i].shape_index].tree, sd, report.cases[i]); },
+      searched.size(), o.jobs,
+      [&](std::size_t i) { run_sweep_case(shapes[searched[i]->shape_index].tree, sd, *searched[i]); },
       [&](std::size_t i) {
-        if (--left[i / per_shape] == 0) progress.update(++shapes_done);
+        const checker::SweepCase* c = searched[i];
+        if (c < first || c >= first + report.cases.size()) return;  // another shard's representative
+        if (--left[static_cast<std::size_t>(c - first) / per_shape] == 0) progress.update(++shapes_done);
       });
+  for (auto& [twin, from] : shared) {
+    // A condemned shape is condemned in its own words: the geometry costs nothing.
+    if (from->status == checker::CaseStatus::Condemned) {
+      run_sweep_case(shapes[twin->shape_index].tree, sd, *twin);
+    } else {
+      take_mirror_outcome(*from, *twin);
+    }
+  }
   progress.finish();
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -281,6 +339,9 @@ void register_sweep_command(CLI::App& app) {
   cmd->add_option("--time-limit", opts->time_limit, "Per case: stop (incomplete) after this many seconds")
       ->check(CLI::Range(0.0, 1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress bar");
+  cmd->add_flag("--no-mirror", opts->no_mirror,
+                "Search every shape; by default, under multiple entries, the mirror image of a shape already "
+                "in the list takes its outcome (docs/checker.md)");
   cmd->callback([opts] { set_exit_code(run_sweep(*opts)); });
 }
 

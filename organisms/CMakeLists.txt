@@ -12,6 +12,7 @@ add_custom_command(
 morphcheck_add_library(organisms
   SOURCES
     src/tree.cpp
+    src/mirror.cpp
     src/sequence.cpp
     src/node_lists.cpp
     src/grid.cpp

@@ -38,6 +38,19 @@ checker::Verdict verdict_from(const std::string& word) {
 }
 
 json text_or_null(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
+
+std::size_t mirrored_cases(const SweepReport& r) {
+  std::size_t n = 0;
+  for (const SweepCase& c : r.cases) n += c.mirror_of.empty() ? 0 : 1;
+  return n;
+}
+
+std::string mirror_note(std::size_t shared) {
+  return fmt::format("{} case{} not searched: each has the outcome of its mirror image under the same "
+                     "configuration (multiple entries treats left and right alike; --no-mirror searches them)",
+                     shared, shared == 1 ? "" : "s");
+}
+
 std::string text_of(const json& j, const char* key) {
   return j.contains(key) && !j.at(key).is_null() ? j.at(key).get<std::string>() : std::string{};
 }
@@ -91,7 +104,8 @@ std::string sweep_to_json(const SweepReport& r) {
                      {"reason", text_or_null(c.reason)},
                      {"trace_file", text_or_null(c.trace_file)},
                      {"states", c.states},
-                     {"seconds", c.seconds}});
+                     {"seconds", c.seconds},
+                     {"mirror_of", text_or_null(c.mirror_of)}});
   }
   json summary = json::array();
   for (const SummaryRow& s : summarize(r)) {
@@ -160,6 +174,7 @@ SweepReport sweep_from_json(const std::string& text, const std::string& where) {
       c.trace_file = text_of(j, "trace_file");
       c.states = j.at("states").get<std::uint64_t>();
       c.seconds = j.at("seconds").get<double>();
+      if (version >= 2) c.mirror_of = text_of(j, "mirror_of");
       r.cases.push_back(std::move(c));
     }
     return r;
@@ -219,6 +234,7 @@ std::string sweep_to_text(const SweepReport& r) {
   }
   if (!condemned.empty()) out += "condemned by the geometry (no search):\n" + condemned;
   if (!failures.empty()) out += "failures:\n" + failures;
+  if (const std::size_t shared = mirrored_cases(r)) out += mirror_note(shared) + "\n";
   out += fmt::format("{:.2f} s wall, {} job{}\n", r.wall_seconds, r.jobs, r.jobs == 1 ? "" : "s");
   return out;
 }
@@ -246,6 +262,7 @@ std::string sweep_to_markdown(const SweepReport& r) {
     }
   }
   if (!failures.empty()) out += "\n### Failures\n\n" + failures;
+  if (const std::size_t shared = mirrored_cases(r)) out += "\n" + mirror_note(shared) + "\n";
   if (!condemned.empty()) {
     out += "\n<details><summary>Condemned by the geometry (reported, not searched)</summary>\n\n" + condemned +
            "\n</details>\n";

@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -61,7 +62,7 @@ TEST(Sweep, CondemnedCountsAgreeWithThePreAnalysis) {
   ASSERT_NE(r.exit_code, 2) << r.err;
   const json doc = json::parse(r.out);
   EXPECT_EQ(doc.at("format"), "morphcheck-sweep");
-  EXPECT_EQ(doc.at("version"), 1);
+  EXPECT_EQ(doc.at("version"), 2);
   for (std::size_t n = 1; n <= 5; ++n) {
     std::size_t single = 0, multiple = 0, trees = 0;
     organisms::AnalysisOptions quick;
@@ -159,6 +160,50 @@ TEST(Sweep, AViolationFailsWithItsPropertyReasonAndTrace) {
   EXPECT_EQ(files, 2u);
   EXPECT_NE(read(md).find("FAILED"), std::string::npos);
   EXPECT_NE(v.out.find("failures:"), std::string::npos);
+}
+
+// Multiple entries: the mirror image of a shape already in the list takes
+// its outcome (cli/sweep_mirror.hpp); searching it as well gives the same.
+TEST(Sweep, AMirrorTwinHasTheOutcomeItsSearchWouldGive) {
+  const std::vector<std::string> base{"sweep", "--max-robots", "4", "--strategy", "single,multiple", "-k", "2",
+                                      "--faults", "ir-loss", "--property", "all,always-assemblable", "--json", "-q",
+                                      "--jobs", "2"};
+  const CommandResult shared = run_morphcheck(base);
+  auto args = base;
+  args.push_back("--no-mirror");
+  const CommandResult searched = run_morphcheck(args);
+  ASSERT_EQ(shared.exit_code, 1) << shared.err;
+  ASSERT_EQ(searched.exit_code, 1) << searched.err;
+  const json a = json::parse(shared.out);
+  const json b = json::parse(searched.out);
+  EXPECT_EQ(a.at("version"), 2);
+  ASSERT_EQ(a.at("cases").size(), b.at("cases").size());
+  int twins = 0;
+  for (std::size_t i = 0; i < a.at("cases").size(); ++i) {
+    const json& x = a.at("cases")[i];
+    const json& y = b.at("cases")[i];
+    SCOPED_TRACE(x.at("sequence").get<std::string>() + " " + x.at("configuration").at("strategy").get<std::string>());
+    for (const char* key : {"status", "verdicts", "property", "states"}) EXPECT_EQ(x.at(key), y.at(key)) << key;
+    EXPECT_TRUE(y.at("mirror_of").is_null());
+    if (x.at("mirror_of").is_null()) continue;
+    ++twins;
+    EXPECT_EQ(x.at("configuration").at("strategy"), "multiple");
+    if (!x.at("reason").is_null()) {
+      EXPECT_EQ(x.at("reason").get<std::string>().rfind("as its mirror image " + x.at("mirror_of").get<std::string>(), 0),
+                0u);
+    }
+  }
+  EXPECT_EQ(twins, 1 + 5 + 25);  // R0; and of the 12 and 55 shapes of 3 and 4 robots, all but 2 and 5 own images, in pairs
+  // Asked for traces, every case is searched: each counterexample is its own.
+  auto traced = base;
+  traced.insert(traced.end(), {"--traces", temp_dir("sweep_mirror_traces").string()});
+  const json t = json::parse(run_morphcheck(traced).out);
+  for (const json& c : t.at("cases")) EXPECT_TRUE(c.at("mirror_of").is_null());
+  // The text report says how many cases were not searched.
+  auto text = base;
+  text.erase(std::find(text.begin(), text.end(), "--json"));
+  EXPECT_NE(run_morphcheck(text).out.find("31 cases not searched: each has the outcome of its mirror image"),
+            std::string::npos);
 }
 
 TEST(Sweep, BadOptionsAreBadInput) {

@@ -7,5 +7,6 @@ morphcheck_add_test(organisms_test
     shape_file_test.cpp
     shape_library_test.cpp
     drawing_test.cpp
+    mirror_test.cpp
   LIBS morphcheck::organisms
   LABELS organisms)

@@ -57,6 +57,10 @@ struct SweepCase {
   std::string trace_file;        // Violated with --traces: where the counterexample is
   std::uint64_t states = 0;      // distinct states explored (safety search, or the liveness graph if larger)
   double seconds = 0;
+  /// Not searched: the outcome is that of its mirror image, this sequence,
+  /// under the same configuration (multiple entries; cli/sweep_mirror.hpp).
+  /// Empty when the case was checked itself.
+  std::string mirror_of;
 };
 
 /// A sweep's cases compare equal when everything but the timing agrees.

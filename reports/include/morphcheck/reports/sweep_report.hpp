@@ -13,7 +13,8 @@
 namespace morphcheck::reports {
 
 inline constexpr const char* kSweepFormat = "morphcheck-sweep";
-inline constexpr int kSweepVersion = 1;
+/// Version 2 adds each case's `mirror_of` (version 1 reports read as having none).
+inline constexpr int kSweepVersion = 2;
 
 /// What was swept: identical in every shard of one sweep.
 struct SweepMatrix {
