@@ -23,6 +23,11 @@ morphcheck_add_library(sim
     src/protocol_controller.cpp
     src/fault_rates.cpp
     src/experiment.cpp
+    src/replay_scene.cpp
+    src/replay_faults.cpp
+    src/replay_monitors.cpp
+    src/replay_explain.cpp
+    src/replay.cpp
   PUBLIC morphcheck::organisms morphcheck::model box2d::box2d fmt::fmt
   PRIVATE PkgConfig::XXHASH)
 # Same seed, same trajectory: no fused multiply-adds that one build contracts

@@ -46,7 +46,7 @@ std::string html_text(const std::string& text) {
 }
 
 /// The frames as JSON: states are interned, poses in cm with 2 decimals.
-std::string frames_json(const std::vector<WorldSnapshot>& frames) {
+std::string frames_json(const std::vector<WorldSnapshot>& frames, const std::vector<AnimationMark>& marks) {
   std::map<std::string, int> state_ids;
   std::vector<std::string> states;
   auto intern = [&](const std::string& s) {
@@ -80,10 +80,18 @@ std::string frames_json(const std::vector<WorldSnapshot>& frames) {
     }
   }
   const double arena = frames.empty() ? 8.0 : frames.front().arena_side_m;
+  // Optional in version 1: pages without marks have none.
+  std::string mark_list;
+  for (const AnimationMark& m : marks) {
+    std::string ids;
+    for (BodyId b : m.bodies) ids += fmt::format("{}{}", ids.empty() ? "" : ",", b);
+    mark_list += fmt::format("{}{{\"t\":{:.1f},\"label\":{},\"bodies\":[{}],\"loss\":{}}}", mark_list.empty() ? "" : ",",
+                             m.time_s, json_string(m.label), ids, m.loss ? "true" : "false");
+  }
   return fmt::format(
       "{{\"format\":\"morphcheck-animation\",\"version\":1,\"arena_cm\":{:.1f},\"states\":[{}],\"colours\":[{}],"
-      "\"bodies\":[{}],\"frames\":[\n{}]}}",
-      arena * 100, names, colours, shapes, body);
+      "\"bodies\":[{}],\"marks\":[{}],\"frames\":[\n{}]}}",
+      arena * 100, names, colours, shapes, mark_list, body);
 }
 
 // The player. It validates nothing it does not need; it reports what it
@@ -155,14 +163,45 @@ constexpr const char* kScript = R"JS(
     legend.appendChild(swatch);
     legend.appendChild(document.createTextNode((s || '(none)') + '  '));
   });
+  // Marks (the replay's trace steps and lost messages): ticks on the
+  // slider, a list to jump from, and the bodies of the latest mark within
+  // 3 s highlighted.
+  const marks = data.marks || [];
+  const ticks = document.getElementById('marks');
+  const markList = document.getElementById('mark-list');
+  function frameAt(t) {
+    let k = 0;
+    while (k + 1 < data.frames.length && data.frames[k + 1].t <= t) k++;
+    return k;
+  }
+  marks.forEach(function (m) {
+    const o = document.createElement('option');
+    o.value = frameAt(m.t);
+    ticks.appendChild(o);
+    const li = document.createElement('li');
+    const a = document.createElement('a');
+    a.href = '#';
+    a.textContent = m.t.toFixed(1) + ' s: ' + m.label;
+    if (m.loss) a.style.color = '#c62828';
+    a.addEventListener('click', function (e) { e.preventDefault(); slider.value = frameAt(m.t); draw(Number(slider.value)); });
+    li.appendChild(a);
+    markList.appendChild(li);
+  });
   function draw(k) {
     const f = data.frames[k];
     if (!f) return;
     frame(f);
+    const lit = {};
+    let loss = false;
+    for (const m of marks) {
+      if (m.t <= f.t && f.t - m.t <= 3) { m.bodies.forEach(function (b) { lit[b] = true; }); loss = loss || m.loss; }
+    }
     bodies.forEach(function (b, i) {
       const x = f.p[3 * i], y = f.p[3 * i + 1], a = f.p[3 * i + 2] * 180 / Math.PI;
       b.g.setAttribute('transform', 'translate(' + x + ' ' + y + ') rotate(' + a + ')');
       b.rect.setAttribute('fill', data.colours[f.s[i]]);
+      b.rect.setAttribute('stroke', lit[i] ? (loss ? '#c62828' : '#ff6f00') : '#000');
+      b.rect.setAttribute('stroke-width', lit[i] ? 1.5 : 0.3);
       b.lights.forEach(function (c, face) { c.style.display = (f.b[i] >> face) & 1 ? '' : 'none'; });
     });
     while (joints.firstChild) joints.removeChild(joints.firstChild);
@@ -210,9 +249,11 @@ std::string AnimationRecorder::html(const std::string& title) const {
   page += "<p><button id=\"play\">Play</button> <span id=\"clock\"></span> &middot; "
           "<span id=\"frame-count\">0</span> frames &middot; "
           "<label><input id=\"zoom\" type=\"checkbox\"> zoom to the robots</label></p>\n"
-          "<p><input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\"></p>\n"
-          "<svg id=\"arena\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n<p id=\"legend\"></p>\n";
-  page += "<script id=\"run-data\" type=\"application/json\">\n" + frames_json(frames_) + "\n</script>\n";
+          "<p><input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" list=\"marks\">"
+          "<datalist id=\"marks\"></datalist></p>\n"
+          "<svg id=\"arena\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n<p id=\"legend\"></p>\n"
+          "<ol id=\"mark-list\"></ol>\n";
+  page += "<script id=\"run-data\" type=\"application/json\">\n" + frames_json(frames_, marks_) + "\n</script>\n";
   page += "<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";
   return page;
 }

@@ -42,6 +42,18 @@ double bearing_of_channels(FaceMask channels) {
 }
 
 void deliver_messages(WorldState& w) {
+  // Held deliveries first, in the order they arrived.
+  if (!w.held.empty()) {
+    std::vector<std::pair<BodyId, HeardMessage>> still;
+    for (auto& [id, heard] : w.held) {
+      if (w.fault().hold(heard.message, id)) {
+        still.emplace_back(id, heard);
+      } else if (!w.bodies[id].dead) {
+        w.bodies[id].inbox.push_back(heard);
+      }
+    }
+    w.held.swap(still);
+  }
   if (w.outbox.empty()) return;
   const float range = to_units(w.def.ir_comm.range_m);
   const float cos_emitter = w.cos_ir_emitter;
@@ -68,7 +80,12 @@ void deliver_messages(WorldState& w) {
       FaceMask channels = channels_for_bearing(bearing, w.def.ir_comm.field_deg);
       channels = static_cast<FaceMask>(channels | w.fault().crosstalk(m, id, channels));
       if (channels == 0) continue;
-      receiver.inbox.push_back(HeardMessage{m, channels, bearing_of_channels(channels)});
+      const HeardMessage heard{m, channels, bearing_of_channels(channels)};
+      if (w.fault().hold(m, id)) {
+        w.held.emplace_back(id, heard);
+      } else {
+        receiver.inbox.push_back(heard);
+      }
     }
   }
   w.outbox.clear();

@@ -94,7 +94,11 @@ void ProtocolController::forget_organism() {
   recover_running_ = false;
 }
 
-model::RobotOutput ProtocolController::feed(const RobotEvent& e) { return robot_.handle(e); }
+model::RobotOutput ProtocolController::feed(const RobotEvent& e) {
+  model::RobotOutput o = robot_.handle(e);
+  if (shared_->on_event) shared_->on_event(self_, e, o);
+  return o;
+}
 
 void ProtocolController::send(ControlOutput& out, Message m, FaceMask faces, BodyId to) {
   if (m == Message::None || faces == 0) return;
@@ -103,6 +107,7 @@ void ProtocolController::send(ControlOutput& out, Message m, FaceMask faces, Bod
 
 ControlOutput ProtocolController::control(const ControlInput& in) {
   ControlOutput out;
+  self_ = in.self;
   for (Message m : pending_) send(out, m, bit(Face::front));
   pending_.clear();
   if (disassembly_ordered_) {
@@ -278,8 +283,10 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
         act_on(feed(RobotEvent::of(NewcomerEvent::Aligned)), in, out);
       }
       break;
-    case SwarmState::Docking:
-      if (front.latch == LatchState::open && ++docking_steps_ > kDockingStuckFactor * in.def.docking_steps) {
+    case SwarmState::Docking: {
+      const int give_up = shared_->docking_give_up_steps < 0 ? kDockingStuckFactor * in.def.docking_steps
+                                                             : shared_->docking_give_up_steps;
+      if (give_up > 0 && front.latch == LatchState::open && ++docking_steps_ > give_up) {
         docking_steps_ = 0;
         if (const auto o = feed(RobotEvent::of(NewcomerEvent::Stalled)); o.handled) {
           ++counters_.recoveries;
@@ -287,6 +294,7 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
         }
       }
       break;
+    }
     case SwarmState::Recover:
       if (!recover_running_ || recover_.done()) act_on(feed(RobotEvent::of(NewcomerEvent::Recovered)), in, out);
       break;

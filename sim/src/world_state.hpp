@@ -10,6 +10,7 @@
 #include <random>
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "morphcheck/sim/controller.hpp"
@@ -54,6 +55,8 @@ struct WorldState {
   FaultInjector* faults = nullptr;
   FaultInjector no_faults;
   std::vector<IrMessage> outbox;       // sent, to be delivered at the next step
+  /// Deliveries the fault injector holds in the channel (FaultInjector::hold).
+  std::vector<std::pair<BodyId, HeardMessage>> held;
   std::uint64_t steps = 0;
   XXH3_state_t* hash = nullptr;
   SpatialGrid grid;                    // body centres, rebuilt at the start of each step

@@ -26,6 +26,11 @@ class FaultInjector {
   virtual bool stalled(BodyId /*robot*/, std::uint64_t /*step*/) { return false; }
   /// Is this robot dead (no control, no LEDs, brakes on) from this step on?
   virtual bool dead(BodyId /*robot*/, std::uint64_t /*step*/) { return false; }
+  /// Keep this delivery in the channel for now? Asked again at every step
+  /// until it says no; the receiver then hears the message as it would have
+  /// when it arrived (channels, bearing). The replay uses it to hold a
+  /// message the trace has in flight, which IR, taking one period, never has.
+  virtual bool hold(const IrMessage&, BodyId /*receiver*/) { return false; }
 };
 
 /// A fault injector driven by a list of rules, for tests and scripted faults.

@@ -8,6 +8,7 @@
 // which face heard what, from whom) and acting (skills per state).
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -76,6 +77,15 @@ class ProtocolController final : public RobotController {
     BodyId seed = kNoBody;         // ... and which robot that was (the first lock to close)
     int shape = 0;                 // which of the known shapes this cycle's seed chooses (paper s. 5:
                                    // at random; the owner draws it from the run's seeded stream)
+    /// Steps a newcomer flush in Docking waits for its lock to start closing
+    /// before its stall detector fires (ours, not the paper's: table 2 has
+    /// no way out of Docking but the lock); 0: it waits for ever, as the
+    /// abstract model's Docking does without the `stall` fault (the replay).
+    /// Negative: the default, five docking times.
+    int docking_give_up_steps = -1;
+    /// Called with every event the robot's facade is fed and what it did
+    /// (the replay watches the core's steps through it); empty: nobody.
+    std::function<void(BodyId, const model::RobotEvent&, const model::RobotOutput&)> on_event;
   };
   explicit ProtocolController(const Shared* shared);
 
@@ -89,6 +99,9 @@ class ProtocolController final : public RobotController {
   /// its next control step an organism robot hands the core its
   /// `disassembly-required` event; the core does the rest.
   void order_disassembly() { disassembly_ordered_ = true; }
+  /// Scene set-up (the replay): the robot stands already locked onto the
+  /// socket (Shared::seed names it) and becomes the seed at its first step.
+  void start_as_seed() { seeking_ = Seeking::socket; }
 
  private:
   enum class Seeking : std::uint8_t { no, socket, docking };
@@ -103,6 +116,7 @@ class ProtocolController final : public RobotController {
   void send(ControlOutput& out, model::Message m, FaceMask faces, BodyId to = kNoBody);
 
   const Shared* shared_;
+  BodyId self_ = kNoBody;   // for Shared::on_event
   model::Robot robot_;
   bool seed_ = false;
   Seeking seeking_ = Seeking::no;

@@ -1,0 +1,133 @@
+#pragma once
+// Replaying an abstract counterexample with the real controller in Box2D
+// (issue 9): could this happen to real robots? The scenario is the trace in
+// sim terms (the cli converts a parsed `morphcheck-trace`; sim does not read
+// trace files, reports/ sits above it). The replay places the trace's
+// robots, drops the messages the trace loses, holds free robots back until
+// the steps the trace puts before theirs have happened, watches the
+// property, and says either when the property failed or at which step the
+// physics went another way, and which world rule of model.md §3 that
+// divergence points at.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "morphcheck/model/faults.hpp"
+#include "morphcheck/model/messages.hpp"
+#include "morphcheck/model/protocol.hpp"
+#include "morphcheck/organisms/tree.hpp"
+#include "morphcheck/sim/ids.hpp"
+#include "morphcheck/sim/sim_def.hpp"
+
+namespace morphcheck::sim {
+
+class AnimationRecorder;
+
+struct ReplayMessage {
+  model::Message kind = model::Message::None;
+  std::string sender;     // as the trace names robots ("0", "f1", ...); "" when the trace names none
+  std::string receiver;
+  bool delivered = true;  // false: the trace loses it, and so does the replay's channel
+};
+
+/// One event the protocol core handled in a step, for one robot.
+struct ReplayInput {
+  std::string robot;      // node name or f1, f2, ...
+  std::string event;      // the core's event name (model::words_of), e.g. "heard-in-range"
+  std::string face;       // "back", "left", "right", "front" or ""
+  std::string after;      // the robot's local state after it (model::Robot::describe())
+};
+
+/// A face that receives a child: the recruiter's node name and the side.
+struct ReplaySite {
+  std::string recruiter;
+  organisms::Side side = organisms::Side::Back;
+};
+
+struct ReplayStep {
+  int index = 0;
+  std::string robot;
+  std::string text;                  // the trace's words for the step (for reports)
+  std::vector<ReplayMessage> messages;
+  std::vector<ReplayInput> inputs;   // empty: an environment step (a loss, a death) with no core event
+  std::string becomes;               // a free robot that docked here: the node it became
+  std::optional<ReplaySite> site;    // the site the step is about, when the trace names one
+};
+
+struct ReplayScenario {
+  organisms::Tree tree;              // node names set (the trace's node_names)
+  model::ProtocolDef protocol;
+  model::FaultSet faults;
+  int free_robots = 1;               // K
+  bool socket = true;
+  bool jostling = true;
+  std::string world = "exclusive";   // the world the trace was found in
+  std::string property;              // the property the trace violates
+  std::vector<std::string> initial_organism;  // node names docked at the start (the seed first)
+  std::vector<ReplayStep> steps;
+  std::optional<int> loop_start;     // lassos: the first step of the cycle
+};
+
+struct ReplayOptions {
+  std::uint64_t seed = 1;
+  SimDef def = default_sim_def();
+  /// A trace step not followed within this much simulated time: the run diverged there.
+  double step_timeout_s = 60.0;
+  /// Safety properties: once every step is followed, how long the monitor may take to see it.
+  double settle_s = 30.0;
+  /// Whole run, simulated; reached: outcome `error`.
+  double time_limit_s = 3600.0;
+  /// Lassos: how many times the cycle must be seen again.
+  int loop_rounds = 3;
+  AnimationRecorder* animation = nullptr;   // not owned; captured every step when set
+};
+
+enum class ReplayOutcome : std::uint8_t { reproduced, not_reproduced, error };
+const char* to_string(ReplayOutcome o);
+
+/// When a trace step was followed in the concrete run.
+struct ReplayMark {
+  int step = 0;
+  double time_s = 0.0;
+  int round = 0;        // lassos: 0 the first pass, 1.. the cycle seen again
+};
+
+/// A message the replay's channel dropped because the trace loses it.
+struct ReplayLoss {
+  int step = 0;
+  model::Message kind = model::Message::None;
+  std::string sender;
+  std::string receiver;     // "" for every receiver
+  double time_s = 0.0;
+  bool struck = false;      // false: the channel never carried such a message after the step
+};
+
+struct ReplayResult {
+  ReplayOutcome outcome = ReplayOutcome::error;
+  std::string property;
+  // reproduced
+  std::optional<double> failed_at_s;   // simulated time at which the property failed
+  std::string monitor;                 // what the monitor saw
+  // not reproduced
+  int diverged_step = -1;              // the trace step the concrete run left (steps.size(): after the last)
+  std::string expected;                // what the trace does there
+  std::string physics;                 // what the physics did instead
+  std::string world_rule;              // the rule of model.md §3 (or §1) the divergence points at
+  // error
+  std::string error;
+
+  int steps_followed = 0;              // trace steps followed in the first pass
+  int rounds = 0;                      // lassos: times the cycle was seen again
+  double simulated_s = 0.0;
+  std::uint64_t trajectory_hash = 0;
+  std::vector<ReplayMark> marks;
+  std::vector<ReplayLoss> losses;
+  std::vector<std::pair<std::string, BodyId>> robots;  // trace names and the bodies that played them
+};
+
+/// Runs the scenario once. Never throws for a scenario it cannot build: that
+/// is outcome `error` with the reason.
+ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options = {});
+
+}  // namespace morphcheck::sim

@@ -1,0 +1,696 @@
+// The replay engine: the trace's scene on Box2D, the real controller on
+// every robot, and a scheduler that steers the concrete run along the
+// abstract one. It never makes a protocol step itself: it places bodies,
+// arms the trace's faults, and holds free robots still until the steps the
+// trace puts before theirs have happened. It watches the core's steps
+// through ProtocolController::Shared::on_event and matches them, robot by
+// robot, against the trace's inputs.
+#include "morphcheck/sim/replay.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <map>
+#include <memory>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "morphcheck/model/robot.hpp"
+#include "morphcheck/sim/animation.hpp"
+#include "morphcheck/sim/protocol_controller.hpp"
+#include "morphcheck/sim/world.hpp"
+#include "replay_faults.hpp"
+#include "replay_internal.hpp"
+
+namespace morphcheck::sim {
+
+const char* to_string(ReplayOutcome o) {
+  switch (o) {
+    case ReplayOutcome::reproduced: return "reproduced";
+    case ReplayOutcome::not_reproduced: return "not reproduced";
+    case ReplayOutcome::error: return "error";
+  }
+  return "?";
+}
+
+namespace {
+
+using namespace replay_detail;
+
+// The sim's own sensing times (protocol_controller.cpp), which a deadlock
+// must outlast as it outlasts the core's timers.
+constexpr int kRecruitmentGoneSteps = 30;
+constexpr int kDockingGiveUpSteps = 100;
+
+/// A free robot the scheduler can hold back: while held its controller is
+/// not called, so it stands still, sends nothing and hears nothing.
+class SteeredController final : public RobotController {
+ public:
+  explicit SteeredController(const ProtocolController::Shared* shared)
+      : inner_(std::make_unique<ProtocolController>(shared)) {}
+  ControlOutput control(const ControlInput& in) override {
+    if (held) {
+      ControlOutput out;
+      out.state = state_;
+      return out;
+    }
+    ControlOutput out = inner_->control(in);
+    state_ = out.state;
+    return out;
+  }
+  ProtocolController& inner() { return *inner_; }
+  bool held = false;
+
+ private:
+  std::unique_ptr<ProtocolController> inner_;
+  std::string state_ = "Flocking";
+};
+
+struct Seen {
+  BodyId body = kNoBody;
+  std::string event;
+  std::string face;
+  std::string before;
+  std::string after;
+};
+
+struct Expect {
+  int step = 0;
+  int round = 0;
+  const ReplayInput* input = nullptr;
+};
+
+bool is_free_name(const ReplayScenario& sc, const std::string& name) {
+  return name.size() >= 2 && name[0] == 'f' && !sc.tree.find_by_name(name) &&
+         std::all_of(name.begin() + 1, name.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+class Replayer {
+ public:
+  Replayer(const ReplayScenario& sc, const ReplayOptions& opt)
+      : sc_(sc), opt_(opt), world_(opt.def, opt.seed), geo_(sc.tree, opt.def.robot_side_m), monitor_(sc.property) {
+    res_.property = sc.property;
+  }
+
+  ReplayResult run() {
+    if (!build()) return finish();
+    if (opt_.animation != nullptr) opt_.animation->capture(world_);
+    last_match_s_ = last_progress_s_ = 0.0;
+    while (!finished_) {
+      if (world_.time_s() >= opt_.time_limit_s) {
+        error(fmt::format("the simulated time limit of {:.0f} s was reached with neither outcome", opt_.time_limit_s));
+        break;
+      }
+      faults_.set_step(world_.steps());
+      world_.step();
+      bus_.advance();
+      if (opt_.animation != nullptr) opt_.animation->capture(world_);
+      refresh_names();
+      process_seen();
+      if (finished_) break;
+      environment_steps();
+      update_holds();
+      check_outcome();
+    }
+    return finish();
+  }
+
+ private:
+  // --- building the scene -------------------------------------------------
+  bool build() {
+    const std::size_t n = sc_.tree.size();
+    if (!sc_.socket) return error("the replay needs the power socket north of the seed (the trace has --no-socket)");
+    if (sc_.initial_organism.size() != 1 || sc_.tree.find_by_name(sc_.initial_organism[0]) != organisms::Tree::root()) {
+      return error("the replay starts from the seed alone; this trace starts with " +
+                   std::to_string(sc_.initial_organism.size()) + " organism robots");
+    }
+    if (!geo_.layout().embeddable()) return error("the shape does not fit on the grid");
+    model::FaceTimerSteps timers;
+    timers.inrange_silence = opt_.def.inrange_silence_steps;
+    grant_lapse_steps_ = timers.grant_lapse;
+    shared_.knowledge = model::Knowledge::of(sc_.protocol, std::vector<organisms::Tree>{sc_.tree}, timers);
+    shared_.bus = &bus_;
+    // The abstract Docking state leaves only by the lock, or by a stall,
+    // which is a fault the trace's fault model may not have.
+    shared_.docking_give_up_steps = sc_.faults.stall ? -1 : 0;
+    shared_.on_event = [this](BodyId b, const model::RobotEvent& e, const model::RobotOutput& o) {
+      if (!o.handled || b >= steered_.size() || steered_[b] == nullptr) return;
+      const model::EventWords w = model::words_of(e);
+      const std::string after = steered_[b]->inner().robot().describe();
+      seen_.push_back({b, w.name, w.face, describe_[b], after});
+      describe_[b] = after;
+    };
+
+    const BodyId socket = world_.add_socket(geo_.socket_pose());
+    world_.set_socket_beacons(0);
+    shared_.socket = socket;
+    const BodyId seed = add_robot(geo_.node_pose(organisms::Tree::root()));
+    if (!world_.weld(socket, Face::right, seed)) return error("could not lock the seed onto the socket");
+    shared_.socket_taken = true;
+    shared_.seed = seed;
+    steered_[seed]->inner().start_as_seed();
+    name_body(sc_.tree.display_name(organisms::Tree::root()), seed);
+    seed_ = seed;
+
+    // Free robots, in the order the trace names them, each in front of the
+    // site it goes for; then as many more as keep K roaming at the end.
+    std::vector<std::string> free_names;
+    auto note = [&](const std::string& name) {
+      if (is_free_name(sc_, name) && std::find(free_names.begin(), free_names.end(), name) == free_names.end()) {
+        free_names.push_back(name);
+      }
+    };
+    std::set<std::string> docked_at_end{sc_.initial_organism.begin(), sc_.initial_organism.end()};
+    for (const ReplayStep& s : sc_.steps) {
+      note(s.robot);
+      for (const ReplayInput& in : s.inputs) note(in.robot);
+      for (const ReplayMessage& m : s.messages) {
+        note(m.sender);
+        note(m.receiver);
+      }
+      if (!s.becomes.empty()) docked_at_end.insert(s.becomes);
+    }
+    int roaming_named = 0;
+    for (const std::string& f : free_names) {
+      if (!becomes_of(f)) ++roaming_named;
+    }
+    for (int i = roaming_named; i < sc_.free_robots; ++i) {
+      free_names.push_back(fmt::format("f{}", free_names.size() + 1));
+    }
+    // The site nobody has taken at the end: the first node (pre-order) not
+    // docked whose parent is.
+    std::optional<ReplaySite> open_at_end;
+    for (organisms::NodeId v = 1; v < n && !open_at_end; ++v) {
+      const organisms::Node& node = sc_.tree.node(v);
+      if (!docked_at_end.count(sc_.tree.display_name(v)) && docked_at_end.count(sc_.tree.display_name(node.parent))) {
+        open_at_end = ReplaySite{sc_.tree.display_name(node.parent), node.side_in_parent};
+      }
+    }
+    std::map<std::pair<std::string, int>, int> at_site;
+    std::vector<Pose> placed;
+    for (const std::string& f : free_names) {
+      std::optional<ReplaySite> site;
+      for (const ReplayStep& s : sc_.steps) {
+        if (s.robot == f && s.site) {
+          site = s.site;
+          break;
+        }
+      }
+      if (!site) {
+        if (const auto node = becomes_of(f)) {
+          const organisms::NodeId v = *sc_.tree.find_by_name(*node);
+          site = ReplaySite{sc_.tree.display_name(sc_.tree.node(v).parent), sc_.tree.node(v).side_in_parent};
+        } else if (open_at_end) {
+          site = open_at_end;
+        } else {
+          site = ReplaySite{sc_.tree.display_name(organisms::Tree::root()), organisms::Side::Back};
+        }
+      }
+      const auto rec = sc_.tree.find_by_name(site->recruiter);
+      if (!rec) return error("the trace names a site of robot " + site->recruiter + ", which the shape does not have");
+      int& k = at_site[{site->recruiter, static_cast<int>(site->side)}];
+      const Pose p = free_robot_start(geo_, *rec, site->side, k++, placed);
+      placed.push_back(p);
+      const BodyId b = add_robot(p);
+      site_of_[f] = *site;
+      name_body(f, b);
+      if (const auto node = becomes_of(f)) name_body(*node, b);
+    }
+    bus_.resize(world_.body_count());
+    faults_.set_hold([this](const IrMessage& m, BodyId receiver) { return hold_delivery(m, receiver); });
+    world_.set_fault_injector(&faults_);
+
+    // What each robot must do, in the trace's order.
+    for (const ReplayStep& s : sc_.steps) {
+      for (const ReplayInput& in : s.inputs) {
+        if (!body_of_.count(in.robot)) return error("the trace names robot " + in.robot + ", which the replay cannot place");
+      }
+    }
+    step_done_.assign(sc_.steps.size(), false);
+    remaining_.assign(sc_.steps.size(), 0);
+    enqueue(0, 0);
+    for (const auto& [name, body] : body_of_) res_.robots.emplace_back(name, body);
+    const double period = opt_.def.control_period_s;
+    int longest = std::max({opt_.def.inrange_silence_steps, kRecruitmentGoneSteps,
+                            sc_.faults.stall ? kDockingGiveUpSteps : 0,
+                            sc_.protocol.variant == model::Variant::Hardened ? grant_lapse_steps_ : 0});
+    deadlock_after_s_ = (longest + 2 * opt_.def.recruitment_period_steps) * period;
+    return true;
+  }
+
+  std::optional<std::string> becomes_of(const std::string& free_name) const {
+    for (const ReplayStep& s : sc_.steps) {
+      if (s.robot == free_name && !s.becomes.empty()) return s.becomes;
+    }
+    return std::nullopt;
+  }
+
+  BodyId add_robot(const Pose& p) {
+    auto c = std::make_unique<SteeredController>(&shared_);
+    SteeredController* raw = c.get();
+    const BodyId b = world_.add_robot(p, std::move(c));
+    if (steered_.size() <= b) {
+      steered_.resize(b + 1, nullptr);
+      describe_.resize(b + 1);
+      names_of_.resize(b + 1);
+    }
+    steered_[b] = raw;
+    describe_[b] = raw->inner().robot().describe();
+    return b;
+  }
+
+  void name_body(const std::string& name, BodyId b) {
+    body_of_[name] = b;
+    names_of_[b].push_back(name);
+  }
+
+  // The inputs of steps [from, end) for this round, onto each robot's queue.
+  void enqueue(int from, int round) {
+    for (std::size_t i = static_cast<std::size_t>(from); i < sc_.steps.size(); ++i) {
+      step_done_[i] = false;
+      remaining_[i] = static_cast<int>(sc_.steps[i].inputs.size());
+      for (const ReplayInput& in : sc_.steps[i].inputs) {
+        queue_[in.robot].push_back(expects_.size());
+        expects_.push_back({static_cast<int>(i), round, &in});
+      }
+    }
+    first_undone_ = static_cast<std::size_t>(from);
+    round_ = round;
+  }
+
+  void refresh_names() {
+    views_.clear();
+    for (BodyId b = 0; b < steered_.size(); ++b) {
+      if (steered_[b] == nullptr) continue;
+      const ProtocolController& c = steered_[b]->inner();
+      // Organism robots go by their node name once they have one.
+      std::string name = names_of_[b].front();
+      if (c.robot().in_organism() && names_of_[b].size() > 1) name = names_of_[b].back();
+      views_.push_back({name, b, &c});
+    }
+  }
+
+  // A message the trace has in flight: IR takes one period, the abstract
+  // channel as long as the trace says. An organism robot hears MSG-InRange,
+  // MSG-DockingReady or MSG-Release when its next step in the trace is that
+  // receipt (from that sender) and every earlier step has happened, not
+  // before; the trace's end releases them.
+  bool hold_delivery(const IrMessage& m, BodyId receiver) const {
+    if (trace_done() || receiver >= steered_.size() || steered_[receiver] == nullptr) return false;
+    if (!steered_[receiver]->inner().robot().in_organism()) return false;
+    const auto kind = static_cast<model::Message>(m.kind);
+    const char* receipt = kind == model::Message::InRange        ? "heard-in-range"
+                          : kind == model::Message::DockingReady ? "heard-docking-ready"
+                          : kind == model::Message::Release      ? "heard-release"
+                                                                 : nullptr;
+    if (receipt == nullptr) return false;
+    for (const std::string& name : names_of_[receiver]) {
+      auto it = queue_.find(name);
+      if (it == queue_.end() || it->second.empty()) continue;
+      const Expect& e = expects_[it->second.front()];
+      if (e.input->event.rfind(receipt, 0) != 0) continue;
+      // ... and every step the trace puts before it has happened.
+      if (static_cast<std::size_t>(e.step) != first_undone_) continue;
+      // The receipt is next: deliver it if the step names this sender, or no sender it can place.
+      const ReplayStep& st = sc_.steps[static_cast<std::size_t>(e.step)];
+      bool named_other = false;
+      for (const ReplayMessage& msg : st.messages) {
+        if (msg.kind != kind || !msg.delivered) continue;
+        const auto sb = body_of_.find(msg.sender);
+        if (sb == body_of_.end() || sb->second == m.sender) return false;
+        named_other = true;
+      }
+      if (!named_other) return false;
+    }
+    return true;
+  }
+
+  // --- following the trace ------------------------------------------------
+  void process_seen() {
+    std::vector<Seen> seen = std::move(seen_);
+    seen_.clear();
+    const double now = world_.time_s();
+    for (const Seen& s : seen) {
+      if (s.event == "become-seed") continue;  // the scene's set-up, not a trace step
+      const bool changed = s.before != s.after;
+      if (changed) last_progress_s_ = now;
+      std::optional<std::size_t> best;
+      for (const std::string& name : names_of_[s.body]) {
+        auto it = queue_.find(name);
+        if (it == queue_.end() || it->second.empty()) continue;
+        const std::size_t idx = it->second.front();
+        if (!best || expects_[idx].step < expects_[*best].step) best = idx;
+      }
+      if (best && expects_[*best].input->event == s.event && expects_[*best].input->face == s.face) {
+        consume(*best, s);
+        continue;
+      }
+      if (!changed) continue;  // a self-loop the trace leaves out (a repeated MSG-InRange restarting T, say)
+      if (trace_done() && open_ended()) continue;
+      const std::string observed = s.face.empty() ? s.event : s.event + " on its " + s.face + " face";
+      if (best) {
+        diverge(expects_[*best].step, *expects_[*best].input, s.body, observed);
+      } else if (!trace_done()) {
+        // A robot done with the trace moved while others still had steps.
+        const ReplayStep& st = sc_.steps[first_undone_];
+        diverge(static_cast<int>(first_undone_), first_input(st), s.body, observed);
+      } else {
+        after_the_end(s.body, observed);
+      }
+      return;
+    }
+  }
+
+  void consume(std::size_t idx, const Seen& s) {
+    const Expect& e = expects_[idx];
+    queue_[e.input->robot].pop_front();
+    if (s.after != e.input->after && !after_mismatch_) {
+      after_mismatch_ = fmt::format("step {}: {} is {} where the trace has {}", e.step, e.input->robot, s.after,
+                                    e.input->after);
+      after_mismatch_step_ = e.step;
+    }
+    last_match_s_ = world_.time_s();
+    arm_losses(e.step, e.input->robot);
+    if (--remaining_[static_cast<std::size_t>(e.step)] == 0) complete(static_cast<std::size_t>(e.step));
+  }
+
+  void complete(std::size_t i) {
+    step_done_[i] = true;
+    res_.marks.push_back({static_cast<int>(i), world_.time_s(), round_});
+    if (round_ == 0) ++res_.steps_followed;
+    while (first_undone_ < sc_.steps.size() && step_done_[first_undone_]) ++first_undone_;
+    if (trace_done()) done_at_s_ = world_.time_s();
+  }
+
+  bool trace_done() const { return first_undone_ >= sc_.steps.size(); }
+  // Liveness without a cycle: after the trace, the run may go on; what counts is whether the shape finishes.
+  bool open_ended() const {
+    return !sc_.loop_start && (sc_.property == "always-assemblable" || sc_.property == "eventually-assembled");
+  }
+
+  static const ReplayInput& first_input(const ReplayStep& st) {
+    static const ReplayInput none;
+    return st.inputs.empty() ? none : st.inputs.front();
+  }
+
+  // The messages a step loses, once the sender has taken its part in it
+  // (or, for a sender with no input there, once the step is next).
+  void arm_losses(int step, const std::string& by) {
+    const ReplayStep& st = sc_.steps[static_cast<std::size_t>(step)];
+    for (std::size_t m = 0; m < st.messages.size(); ++m) {
+      const ReplayMessage& msg = st.messages[m];
+      if (msg.delivered) continue;
+      const std::string sender = body_of_.count(msg.sender) ? msg.sender : st.robot;
+      if (!by.empty() && sender != by) continue;
+      if (!armed_.insert({round_, step, static_cast<int>(m)}).second) continue;
+      const auto sb = body_of_.find(sender);
+      if (sb == body_of_.end()) continue;
+      const auto rb = body_of_.find(msg.receiver);
+      const std::size_t rule =
+          faults_.arm_drop(sb->second, kind_of(msg.kind), rb == body_of_.end() ? kNoBody : rb->second);
+      losses_.push_back({rule, ReplayLoss{step, msg.kind, sender, rb == body_of_.end() ? "" : msg.receiver,
+                                          world_.time_s(), false}});
+    }
+  }
+
+  // Steps with no core event (a loss, a death) happen when they are next.
+  void environment_steps() {
+    while (!trace_done()) {
+      const ReplayStep& st = sc_.steps[first_undone_];
+      arm_losses(static_cast<int>(first_undone_), "");
+      if (!st.inputs.empty()) break;
+      if (st.text.find(" dies") != std::string::npos || st.text.find(" died") != std::string::npos) {
+        if (const auto it = body_of_.find(st.robot); it != body_of_.end()) faults_.kill(it->second);
+      }
+      last_match_s_ = world_.time_s();
+      complete(first_undone_);
+    }
+    // A lock the trace lets fail, and a stall it injects, when that robot's step is next.
+    for (auto& [name, q] : queue_) {
+      if (q.empty()) continue;
+      const Expect& e = expects_[q.front()];
+      if (static_cast<std::size_t>(e.step) != first_undone_) continue;
+      const BodyId b = body_of_.at(name);
+      if (e.input->event == "lock-failed" && sc_.faults.dock_fail && !lock_failure_armed_.count(q.front())) {
+        lock_failure_armed_.insert(q.front());
+        for (organisms::Side s : organisms::kAllSides) {
+          if (organisms::side_name(s) == e.input->face) faults_.arm_lock_failure(b, face_of(s));
+        }
+      }
+      faults_.set_stalled(b, e.input->event == "stalled" && sc_.faults.stall);
+    }
+  }
+
+  // The next step is a free robot's stall the fault model does not have: a
+  // competitor's jostle (the model's jostling), which only bodies that move can do.
+  bool jostle_next() const {
+    if (trace_done() || sc_.faults.stall || !sc_.jostling) return false;
+    const ReplayStep& st = sc_.steps[first_undone_];
+    return std::any_of(st.inputs.begin(), st.inputs.end(), [](const ReplayInput& in) { return in.event == "stalled"; });
+  }
+
+  void update_holds() {
+    const bool jostle = jostle_next();
+    for (BodyId b = 0; b < steered_.size(); ++b) {
+      if (steered_[b] == nullptr || b == seed_) continue;
+      SteeredController& c = *steered_[b];
+      // Organism robots are never held; nor is a robot whose front is
+      // locking or locked (holding it changes nothing and would lose its
+      // bus messages, which wait one step only); nor anybody while a jostle is due.
+      if (c.inner().robot().in_organism() || world_.link(b, Face::front).latch != LatchState::open || jostle) {
+        c.held = false;
+        continue;
+      }
+      std::optional<int> next;
+      for (const std::string& name : names_of_[b]) {
+        auto it = queue_.find(name);
+        if (it == queue_.end() || it->second.empty()) continue;
+        const int s = expects_[it->second.front()].step;
+        if (!next || s < *next) next = s;
+      }
+      // Held while a step the trace puts before its next one has not happened;
+      // a robot the trace is done with stands still until the trace is.
+      c.held = next ? first_undone_ < static_cast<std::size_t>(*next) : !trace_done();
+    }
+  }
+
+  // --- outcomes -----------------------------------------------------------
+  bool shape_finished() const {
+    int docked = 0;
+    for (const RobotView& v : views_) {
+      if (!v.in_organism()) continue;
+      ++docked;
+      if (!v.controller->robot().organism().informed) return false;
+    }
+    return docked >= static_cast<int>(sc_.tree.size());
+  }
+
+  // The faces still recruiting (beacon lit), and who is where they wait.
+  std::string waiting_sites() const {
+    std::vector<std::string> sites;
+    for (const RobotView& v : views_) {
+      if (!v.in_organism()) continue;
+      for (Face f : {Face::back, Face::left, Face::right}) {
+        if (!has(world_.beacons(v.body), f)) continue;
+        std::string at;
+        for (const RobotView& r : views_) {
+          if (!r.in_organism() && world_.alignment(r.body, v.body, f).within_capture) at = ", " + r.name + " at its docking position";
+        }
+        sites.push_back(fmt::format("robot {}'s {} face recruiting{}", v.name, face_name(f), at));
+      }
+    }
+    if (sites.empty()) return "no face recruiting";
+    std::string out;
+    for (const std::string& x : sites) out += (out.empty() ? "" : "; ") + x;
+    return out;
+  }
+
+  int docked() const {
+    return static_cast<int>(std::count_if(views_.begin(), views_.end(), [](const RobotView& v) { return v.in_organism(); }));
+  }
+
+  void check_outcome() {
+    const double now = world_.time_s();
+    if (monitor_.physical()) {
+      if (const auto v = monitor_.check(world_, views_)) return reproduce(*v);
+    }
+    if (!trace_done()) {
+      if (now - last_match_s_ > opt_.step_timeout_s) {
+        const ReplayStep& st = sc_.steps[first_undone_];
+        // The input still missing in that step.
+        const ReplayInput* missing = &first_input(st);
+        for (const auto& [name, q] : queue_) {
+          if (!q.empty() && static_cast<std::size_t>(expects_[q.front()].step) == first_undone_) missing = expects_[q.front()].input;
+        }
+        const auto b = body_of_.find(missing->robot);
+        diverge(static_cast<int>(first_undone_), *missing, b == body_of_.end() ? kNoBody : b->second, "");
+      }
+      return;
+    }
+    if (sc_.loop_start) {
+      if (round_ >= opt_.loop_rounds) {
+        res_.rounds = round_;
+        return reproduce(fmt::format("the lasso's cycle (steps {} to {}) seen again {} times: a livelock",
+                                     *sc_.loop_start, sc_.steps.size() - 1, round_));
+      }
+      res_.rounds = round_;
+      enqueue(*sc_.loop_start, round_ + 1);
+      return;
+    }
+    const bool liveness = open_ended() || sc_.property == "no-deadlock";
+    if (liveness) {
+      if (shape_finished()) {
+        return not_reproduced(static_cast<int>(sc_.steps.size()), "the shape is finished",
+                              fmt::format("the organism finished the shape at {:.1f} s", now), "none identified");
+      }
+      if (now - last_progress_s_ > deadlock_after_s_) {
+        return reproduce(fmt::format("deadlock: no protocol progress since {:.1f} s (longer than every timer, {:.0f} s), "
+                                     "{} of {} robots docked, the shape unfinished; {}",
+                                     last_progress_s_, deadlock_after_s_, docked(), sc_.tree.size(), waiting_sites()));
+      }
+      if (open_ended() && now - done_at_s_ > 10 * opt_.settle_s) {
+        return reproduce(fmt::format("the shape still unfinished {:.0f} s after the trace's last step ({} of {} robots docked)",
+                                     now - done_at_s_, docked(), sc_.tree.size()));
+      }
+      return;
+    }
+    if (!monitor_.physical()) {
+      // No physical monitor: the protocol states agreeing step by step is the evidence.
+      if (after_mismatch_) {
+        return not_reproduced(after_mismatch_step_, "the trace's local states", *after_mismatch_, "none identified");
+      }
+      return reproduce("every step followed, each robot in the trace's local state after it (no physical monitor for " +
+                       sc_.property + ")");
+    }
+    if (now - done_at_s_ > opt_.settle_s) {
+      const int last = static_cast<int>(sc_.steps.size()) - 1;
+      const ReplayStep& st = sc_.steps.back();
+      const auto b = body_of_.find(first_input(st).robot.empty() ? st.robot : first_input(st).robot);
+      const Explanation x = explain(world_, geo_, sc_, views_, st, first_input(st),
+                                    b == body_of_.end() ? kNoBody : b->second, "");
+      not_reproduced(last, "step " + std::to_string(last) + ": " + st.text,
+                     fmt::format("every step followed, but no {} within {:.0f} s: {}", sc_.property, opt_.settle_s,
+                                 x.physics),
+                     x.rule);
+    }
+  }
+
+  void after_the_end(BodyId body, const std::string& observed) {
+    const RobotView* v = nullptr;
+    for (const RobotView& r : views_) {
+      if (r.body == body) v = &r;
+    }
+    const std::string who = v != nullptr ? v->name : "?";
+    std::string physics = fmt::format("{} took {} at {:.1f} s (now {})", who, observed, world_.time_s(),
+                                      v != nullptr ? v->controller->robot().describe() : "?");
+    std::string rule = "none identified";
+    // A free robot that the model leaves without any event, at a closed site.
+    if (const auto it = site_of_.find(who); it != site_of_.end() && v != nullptr && !v->in_organism()) {
+      std::vector<std::string> docked_names;
+      for (const RobotView& r : views_) {
+        if (r.in_organism()) docked_names.push_back(r.name);
+      }
+      const auto rec = sc_.tree.find_by_name(it->second.recruiter);
+      const std::string blocker = rec ? geo_.approach_blocker(*rec, it->second.side, docked_names) : "";
+      if (!blocker.empty()) {
+        physics += fmt::format(": robot {}'s {} face, whose approach cell is {}, still reaches it by IR round the "
+                               "obstacle (the model offers a closed site's MSG-Recruitment to nobody)",
+                               it->second.recruiter, organisms::side_name(it->second.side), blocker);
+        rule = rule::kOpenSite;
+      }
+    }
+    not_reproduced(static_cast<int>(sc_.steps.size()), "no step after the last (the trace ends there)", physics, rule);
+  }
+
+  void diverge(int step, const ReplayInput& expected, BodyId body, const std::string& observed) {
+    ReplayStep st = sc_.steps[static_cast<std::size_t>(step)];
+    // A free robot's step that names no site is about the site it went for.
+    if (!st.site) {
+      if (const auto it = site_of_.find(expected.robot); it != site_of_.end()) st.site = it->second;
+    }
+    const Explanation x = explain(world_, geo_, sc_, views_, st, expected, body, observed);
+    std::string exp = fmt::format("step {}: {}", step, st.text);
+    if (!expected.event.empty()) exp += fmt::format(" ({} {})", expected.robot, expected.event);
+    not_reproduced(step, exp, fmt::format("at {:.1f} s: {}", world_.time_s(), x.physics), x.rule);
+  }
+
+  void reproduce(const std::string& what) {
+    res_.outcome = ReplayOutcome::reproduced;
+    res_.failed_at_s = world_.time_s();
+    res_.monitor = what;
+    finished_ = true;
+  }
+
+  void not_reproduced(int step, const std::string& expected, const std::string& physics, const std::string& rule) {
+    res_.outcome = ReplayOutcome::not_reproduced;
+    res_.diverged_step = step;
+    res_.expected = expected;
+    res_.physics = physics;
+    res_.world_rule = rule;
+    finished_ = true;
+  }
+
+  bool error(const std::string& why) {
+    res_.outcome = ReplayOutcome::error;
+    res_.error = why;
+    finished_ = true;
+    return false;
+  }
+
+  ReplayResult finish() {
+    res_.simulated_s = world_.time_s();
+    res_.trajectory_hash = world_.trajectory_hash();
+    res_.rounds = std::max(res_.rounds, round_);
+    for (auto& [rule, loss] : losses_) {
+      loss.struck = faults_.struck(rule);
+      if (loss.struck) loss.time_s = static_cast<double>(faults_.struck_step(rule)) * opt_.def.control_period_s;
+      res_.losses.push_back(loss);
+    }
+    return res_;
+  }
+
+  const ReplayScenario& sc_;
+  const ReplayOptions& opt_;
+  ReplayResult res_;
+  World world_;
+  SceneGeometry geo_;
+  PropertyMonitor monitor_;
+  Bus bus_;
+  ProtocolController::Shared shared_;
+  ReplayFaults faults_;
+  BodyId seed_ = kNoBody;
+  std::vector<SteeredController*> steered_;   // by body; nullptr for the socket
+  std::vector<std::string> describe_;
+  std::vector<std::vector<std::string>> names_of_;
+  std::map<std::string, BodyId> body_of_;
+  std::map<std::string, ReplaySite> site_of_;   // free robots: the site each was placed at
+  std::vector<RobotView> views_;
+  std::vector<Seen> seen_;
+  std::vector<Expect> expects_;
+  std::map<std::string, std::deque<std::size_t>> queue_;
+  std::vector<bool> step_done_;
+  std::vector<int> remaining_;
+  std::size_t first_undone_ = 0;
+  int round_ = 0;
+  std::set<std::tuple<int, int, int>> armed_;
+  std::set<std::size_t> lock_failure_armed_;
+  std::vector<std::pair<std::size_t, ReplayLoss>> losses_;
+  std::optional<std::string> after_mismatch_;
+  int after_mismatch_step_ = -1;
+  int grant_lapse_steps_ = 300;
+  double deadlock_after_s_ = 0.0;
+  double last_match_s_ = 0.0;
+  double last_progress_s_ = 0.0;
+  double done_at_s_ = 0.0;
+  bool finished_ = false;
+};
+
+}  // namespace
+
+ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options) {
+  Replayer r(scenario, options);
+  return r.run();
+}
+
+}  // namespace morphcheck::sim

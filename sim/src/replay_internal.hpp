@@ -1,0 +1,120 @@
+#pragma once
+// The replay's parts, shared between its source files: the scene (where the
+// trace's robots stand), the property monitors, and the divergence
+// explanation. Not installed: replay.hpp is the interface.
+#include <algorithm>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "morphcheck/organisms/grid.hpp"
+#include "morphcheck/sim/pose.hpp"
+#include "morphcheck/sim/protocol_controller.hpp"
+#include "morphcheck/sim/replay.hpp"
+#include "morphcheck/sim/world.hpp"
+
+namespace morphcheck::sim::replay_detail {
+
+constexpr Face face_of(organisms::Side s) {
+  switch (s) {
+    case organisms::Side::Back: return Face::back;
+    case organisms::Side::Left: return Face::left;
+    case organisms::Side::Right: return Face::right;
+  }
+  return Face::back;
+}
+
+/// The organism's grid in the arena: the socket at the origin, the seed's
+/// cell (0, 0) just south of it facing north, one cell a robot side.
+class SceneGeometry {
+ public:
+  SceneGeometry(const organisms::Tree& tree, double cell_m);
+  const organisms::Layout& layout() const { return layout_; }
+  Pose socket_pose() const { return {0.0, 0.0, 0.0}; }
+  Pose cell_pose(organisms::Cell c, organisms::Heading h) const;
+  Pose node_pose(organisms::NodeId node) const;
+  /// The centre of a site's face, heading along its outward normal.
+  Pose face_pose(organisms::NodeId recruiter, organisms::Side side) const;
+  /// A site's docking cell c(s) and approach cell a(s), in the arena.
+  Pose docking_cell(organisms::NodeId recruiter, organisms::Side side) const;
+  Pose approach_cell(organisms::NodeId recruiter, organisms::Side side) const;
+  /// What stands on a site's approach cell among the docked robots: "the socket", "robot X", or "".
+  std::string approach_blocker(organisms::NodeId recruiter, organisms::Side side,
+                               const std::vector<std::string>& docked) const;
+  double cell_m() const { return cell_m_; }
+
+ private:
+  const organisms::Tree& tree_;
+  organisms::Layout layout_;
+  double cell_m_;
+};
+
+/// Where the k-th free robot going for a site starts: in front of the face,
+/// within its beacon's reach, turned towards it, clear of every cell the
+/// organism will fill and of the robots already placed.
+Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organisms::Side side, int k,
+                      const std::vector<Pose>& placed);
+
+/// What the monitors look at, once a control step.
+struct RobotView {
+  std::string name;          // the trace's current name for the body
+  BodyId body = kNoBody;
+  const ProtocolController* controller = nullptr;
+  bool in_organism() const { return controller->robot().in_organism(); }
+};
+
+/// Watches one property of model.md §4 on the concrete run.
+class PropertyMonitor {
+ public:
+  explicit PropertyMonitor(std::string property) : property_(std::move(property)) {}
+  /// Does the property have a physical monitor here (otherwise the steps' agreement decides)?
+  bool physical() const;
+  /// After each World::step: the violation, in words, if the property fails now.
+  std::optional<std::string> check(const World& world, const std::vector<RobotView>& robots);
+
+ private:
+  std::string property_;
+  struct FaceWatch {
+    BodyId body = kNoBody;
+    Face face = Face::back;
+    LatchState last = LatchState::open;
+    BodyId docking_ready_from = kNoBody;
+  };
+  std::vector<FaceWatch> faces_;
+  std::string name_of(const std::vector<RobotView>& robots, BodyId b) const;
+};
+
+/// Why the concrete run left the trace at an expected input: what the
+/// physics did and the world rule the divergence points at.
+struct Explanation {
+  std::string physics;
+  std::string rule;
+};
+Explanation explain(const World& world, const SceneGeometry& g, const ReplayScenario& scenario,
+                    const std::vector<RobotView>& robots, const ReplayStep& step, const ReplayInput& expected,
+                    BodyId robot, const std::string& observed);
+
+/// The rules of model.md §3 (and the open-site rule of §1), in the words reports use.
+namespace rule {
+inline constexpr const char* kOcclusion =
+    "occlusion (model.md §3): while a robot holds the docking position c(s), no other robot sees the beacon of s "
+    "or can become aligned at s";
+inline constexpr const char* kBlocking =
+    "blocking (model.md §3): a free robot standing in c(s') or a(s') of another site blocks s'";
+inline constexpr const char* kOneBody =
+    "one body per cell (model.md §3): only one body can hold the docking position c(s)";
+inline constexpr const char* kStalledKeepsCell =
+    "a stalled robot keeps its cell (model.md §3) until it has recovered";
+inline constexpr const char* kPushing =
+    "pushing (model.md §3): a lock into a cell where a free robot stands pushes it out (it stalls)";
+inline constexpr const char* kOpenSite =
+    "the open-site rule (model.md §1): a site whose approach cell is taken stays closed";
+inline constexpr const char* kJostling =
+    "jostling (the model's option, not a rule of model.md §3): a competitor at one face stalls the robot there; in "
+    "Box2D a robot in Docking stands flush against the face and only a body that pushes it stalls it";
+inline constexpr const char* kLockOnBody =
+    "none of model.md §3: the model lets a lock close on an empty docking position (a one-shot message in "
+    "flight); physics closes a lock only on a body within the docking tolerance";
+}  // namespace rule
+
+}  // namespace morphcheck::sim::replay_detail
