@@ -5,6 +5,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +30,7 @@
 #include "morphcheck/reports/liveness_report.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
 #include "option_checks.hpp"
+#include "replay_option.hpp"
 #include "size_option.hpp"
 
 namespace morphcheck::cli {
@@ -55,6 +58,7 @@ struct CheckOptions {
   std::string fairness = "weak";
   std::string world = "exclusive";
   bool stalled_leave_cell = false;
+  bool replay = false;   // replay each counterexample in Box2D (replay_option.hpp)
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
@@ -109,6 +113,7 @@ int run_check(const CheckOptions& o) {
   // cannot be written never costs the verdicts (issue 10, item 2).
   std::optional<std::string> trace_json;
   std::string trace_property;
+  ReplayTally replays;
   for (model::Strategy strategy : strategies) {
     if (o.time_limit > 0) {
       const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
@@ -139,6 +144,10 @@ int run_check(const CheckOptions& o) {
       const auto property = static_cast<properties::PropertyId>(outcome.property);
       const reports::Trace trace = reports::build_trace(system, *outcome.trace, property, shape.name);
       if (!o.json) fmt::print("  {}: {}\n", properties::info(property).name, trace.violation);
+      if (o.replay) {
+        const std::string line = replays.replay(trace, shape.name);
+        if (!o.json) std::cout << line;
+      }
       if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
       if (!o.trace_file.empty() && !trace_json) {
         trace_json = reports::trace_to_json(trace);
@@ -149,6 +158,10 @@ int run_check(const CheckOptions& o) {
       if (!outcome.trace) continue;
       const reports::Trace trace = reports::build_liveness_trace(system, outcome, shape.name);
       if (!o.json) fmt::print("  {}: {}\n", outcome.property, trace.violation);
+      if (o.replay) {
+        const std::string line = replays.replay(trace, shape.name);
+        if (!o.json) std::cout << line;
+      }
       if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
       if (!o.trace_file.empty() && !trace_json) {
         trace_json = reports::trace_to_json(trace);
@@ -159,6 +172,16 @@ int run_check(const CheckOptions& o) {
     if (c == 1 || (c == 3 && code == 0)) code = c;
     const int lc = live ? reports::exit_code_for(*live) : 0;
     if (lc == 1 || (lc == 3 && code == 0)) code = lc;
+  }
+  if (o.replay && o.json) {
+    // The reproduction rate, as one more key of each document.
+    for (std::string& doc : json_docs) {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(doc);
+      j["replay"] = nlohmann::ordered_json::parse(replays.json());
+      doc = j.dump(2) + "\n";
+    }
+  } else if (o.replay) {
+    std::cout << replays.summary();
   }
   if (o.json) {
     if (json_docs.size() == 1) {
@@ -221,6 +244,8 @@ void register_check_command(CLI::App& app) {
                   "permissive: no bodies, nothing occludes")->capture_default_str();
   cmd->add_flag("--stalled-leave-cell", opts->stalled_leave_cell,
                 "Exclusive world: a stalled robot backs out of its cell at once, instead of keeping it until it recovers");
+  cmd->add_flag("--replay", opts->replay,
+                "Replay each counterexample with the real controller in Box2D and report the reproduction rate");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
   cmd->add_flag("--no-jostling", opts->no_jostling,
                 "Robots competing at one face never stall each other (only the stall fault stalls)");

@@ -122,6 +122,7 @@ void run_sweep_case(const organisms::Tree& tree, const SweepCaseDef& sd, checker
   }
   if (!c.property.empty()) {
     c.status = checker::CaseStatus::Violated;
+    if (trace && sd.replays != nullptr) sd.replays->replay(*trace, tree.sequence());
     if (trace && !sd.traces_dir.empty()) {
       c.trace_file = trace_path(sd.traces_dir, c);
       write_file_atomically(c.trace_file, reports::trace_to_json(*trace));

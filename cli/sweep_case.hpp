@@ -7,6 +7,7 @@
 #include <string>
 
 #include "liveness_options.hpp"
+#include "replay_option.hpp"
 #include "morphcheck/checker/check_def.hpp"
 #include "morphcheck/checker/sweep.hpp"
 #include "morphcheck/organisms/tree.hpp"
@@ -17,6 +18,7 @@ struct SweepCaseDef {
   checker::CheckDef def;          // limits, safety mask (threads forced to 1)
   LivenessSelection liveness;
   std::string traces_dir;         // empty: no trace files
+  ReplayTally* replays = nullptr; // --replay: each counterexample replayed in Box2D
 };
 
 /// Fills status, verdicts, property, reason, trace_file, states, seconds of

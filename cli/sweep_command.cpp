@@ -5,6 +5,8 @@
 // shapes the geometry condemns are listed and do not fail the sweep.
 
 #include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
 #include <unistd.h>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -48,6 +50,7 @@ struct SweepOptions {
   std::string properties = "all";
   std::string fairness = "weak";
   int jobs = 1;
+  bool replay = false;   // replay each counterexample in Box2D (replay_option.hpp)
   std::string shard;
   bool json = false;
   std::string junit_file;
@@ -212,6 +215,8 @@ int run_sweep(const SweepOptions& o) {
   sd.def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
   sd.def.time_limit_seconds = o.time_limit;
   sd.traces_dir = o.traces_dir;
+  ReplayTally replays;
+  if (o.replay) sd.replays = &replays;
   if (!o.traces_dir.empty()) std::filesystem::create_directories(o.traces_dir);
 
   const std::vector<std::size_t> mine = checker::shard_of(shapes.size(), shard, shards);
@@ -238,10 +243,16 @@ int run_sweep(const SweepOptions& o) {
   progress.finish();
   report.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  if (o.json) {
+  if (o.json && o.replay) {
+    // The reproduction rate, as one more key of the document.
+    nlohmann::ordered_json j = nlohmann::ordered_json::parse(reports::sweep_to_json(report));
+    j["replay"] = nlohmann::ordered_json::parse(replays.json());
+    std::cout << j.dump(2) << "\n";
+  } else if (o.json) {
     std::cout << reports::sweep_to_json(report);
   } else {
     std::cout << reports::sweep_to_text(report);
+    if (o.replay) std::cout << replays.summary();
   }
   if (!o.junit_file.empty()) write_file_atomically(o.junit_file, reports::sweep_to_junit(report));
   if (!o.markdown_file.empty()) write_file_atomically(o.markdown_file, reports::sweep_to_markdown(report));
@@ -270,6 +281,8 @@ void register_sweep_command(CLI::App& app) {
                   "Comma-separated, as for check (safety names, all, always-assemblable, eventually-assembled)")
       ->capture_default_str();
   cmd->add_option("--fairness", opts->fairness, kFairnessHelp)->capture_default_str();
+  cmd->add_flag("--replay", opts->replay,
+                "Replay each counterexample with the real controller in Box2D and report the reproduction rate");
   cmd->add_option("--jobs,-j", opts->jobs, "Checks run at once (one thread each)")->check(CLI::Range(1, 256))->capture_default_str();
   cmd->add_option("--shard", opts->shard, "I/N: only the shapes i with i mod N = I-1 (merge the shards' --json)");
   cmd->add_flag("--json", opts->json, "Print the morphcheck-sweep JSON report instead of the table");

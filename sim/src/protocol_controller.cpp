@@ -49,6 +49,7 @@ void Bus::advance() {
   for (std::size_t i = 0; i < now_.size(); ++i) {
     now_[i].clear();
     for (BusMessage& m : next_[i]) {
+      if (drop_ && drop_(static_cast<BodyId>(i), m)) continue;
       if (loss_ > 0.0) {
         // splitmix64: the bus's own stream, so bus-loss leaves the world's draws alone.
         rng_state_ += 0x9e3779b97f4a7c15ull;
@@ -86,6 +87,7 @@ void ProtocolController::forget_organism() {
   seeking_ = Seeking::no;
   latch_seen_.fill(LatchState::open);
   lock_requested_.fill(false);
+  lock_requested_now_.fill(false);
   docking_steps_ = 0;
   grantee_.fill(kNoBody);
   child_at_.fill(kNoBody);
@@ -377,7 +379,7 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     if (input.event == model::OrganismEvent::Face && st.face.try_lock) {
       const Face f = face_of(input.side);
       out.latches.push_back({f, LatchRequest::Action::lock});
-      lock_requested_[index(f)] = true;
+      lock_requested_now_[index(f)] = true;
     }
     if (st.child_side) {
       const FaceLink& l = s.links[index(face_of(*st.child_side))];
@@ -453,7 +455,11 @@ void ProtocolController::organism_step(const ControlInput& in, ControlOutput& ou
     if ((latch_seen_[index(f)] == LatchState::closing || never_started) && now == LatchState::open) {
       face_event(side, model::FaceEvent::LockFailed);
     }
-    lock_requested_[index(f)] = false;
+    // A request made in this step is judged at the next one: the world
+    // starts a lock after the controllers have run (judging it now failed
+    // every lock at once, before it could start).
+    lock_requested_[index(f)] = lock_requested_now_[index(f)];
+    lock_requested_now_[index(f)] = false;
     latch_seen_[index(f)] = now;
   }
   // Timers (T_i while a face is paused, hardened T_g while it is reserved):

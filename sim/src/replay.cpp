@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <deque>
 #include <map>
 #include <memory>
@@ -81,6 +82,20 @@ struct Expect {
   const ReplayInput* input = nullptr;
 };
 
+// The controller knows a face's grantee (and a parent its child) only from
+// who spoke, the abstract model from its state: the first MSG-InRange of a
+// hardened grantee is `:from-grantee` in the model and not in Box2D. Both
+// are the same core event otherwise; the local states after it are
+// compared anyway (ReplayResult notes the first that differs).
+std::string base_event(const std::string& e) {
+  for (const char* suffix : {":from-grantee", ":from-child"}) {
+    const std::string x = suffix;
+    if (e.size() > x.size() && e.compare(e.size() - x.size(), x.size(), x) == 0) return e.substr(0, e.size() - x.size());
+  }
+  return e;
+}
+bool same_event(const std::string& a, const std::string& b) { return base_event(a) == base_event(b); }
+
 bool is_free_name(const ReplayScenario& sc, const std::string& name) {
   return name.size() >= 2 && name[0] == 'f' && !sc.tree.find_by_name(name) &&
          std::all_of(name.begin() + 1, name.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -104,10 +119,11 @@ class Replayer {
       }
       faults_.set_step(world_.steps());
       world_.step();
-      bus_.advance();
       if (opt_.animation != nullptr) opt_.animation->capture(world_);
       refresh_names();
+      // Before the bus moves this step's messages on: a step that loses one arms its drop here.
       process_seen();
+      bus_.advance();
       if (finished_) break;
       environment_steps();
       update_holds();
@@ -218,7 +234,13 @@ class Replayer {
       if (const auto node = becomes_of(f)) name_body(*node, b);
     }
     bus_.resize(world_.body_count());
+    bus_.set_drop([this](BodyId to, const BusMessage& m) { return drop_bus(to, m); });
     faults_.set_hold([this](const IrMessage& m, BodyId receiver) { return hold_delivery(m, receiver); });
+    if (sc_.faults.crosstalk) {
+      faults_.set_crosstalk([this](const IrMessage& m, BodyId receiver, FaceMask channels) {
+        return crosstalk_channels(m, receiver, channels);
+      });
+    }
     world_.set_fault_injector(&faults_);
 
     // What each robot must do, in the trace's order.
@@ -227,6 +249,7 @@ class Replayer {
         if (!body_of_.count(in.robot)) return error("the trace names robot " + in.robot + ", which the replay cannot place");
       }
     }
+    find_loss_origins();
     step_done_.assign(sc_.steps.size(), false);
     remaining_.assign(sc_.steps.size(), 0);
     enqueue(0, 0);
@@ -326,6 +349,51 @@ class Replayer {
     return true;
   }
 
+  // Bus-loss: the first message of that kind from that sender (to that
+  // receiver, when the trace names one) after the step is lost.
+  bool drop_bus(BodyId to, const BusMessage& m) {
+    const model::Message kind = m.kind == BusMessage::Kind::NewRobotAttached ? model::Message::NewRobotAttached
+                                : m.kind == BusMessage::Kind::OrganismInfo   ? model::Message::OrganismInfo
+                                                                             : model::Message::None;
+    for (BusDrop& d : bus_drops_) {
+      if (d.struck || d.kind != kind || d.sender != m.from || (d.receiver != kNoBody && d.receiver != to)) continue;
+      d.struck = true;
+      losses_[d.loss].second.struck = true;
+      losses_[d.loss].second.time_s = world_.time_s();
+      return true;
+    }
+    return false;
+  }
+
+  // Crosstalk (model.md §3): a message meant for one face of a recruiter
+  // heard on a neighbouring face too. When the receiver's next step in the
+  // trace is that message's receipt on a face whose channel did not hear it,
+  // the channel adds that face.
+  FaceMask crosstalk_channels(const IrMessage& m, BodyId receiver, FaceMask channels) const {
+    if (trace_done() || receiver >= steered_.size() || steered_[receiver] == nullptr) return 0;
+    const auto kind = static_cast<model::Message>(m.kind);
+    const char* receipt = kind == model::Message::InRange        ? "heard-in-range"
+                          : kind == model::Message::DockingReady ? "heard-docking-ready"
+                          : kind == model::Message::Release      ? "heard-release"
+                                                                 : nullptr;
+    if (receipt == nullptr) return 0;
+    FaceMask extra = 0;
+    for (const std::string& name : names_of_[receiver]) {
+      auto it = queue_.find(name);
+      if (it == queue_.end() || it->second.empty()) continue;
+      const ReplayInput& in = *expects_[it->second.front()].input;
+      if (in.event.rfind(receipt, 0) != 0) continue;
+      for (organisms::Side s : organisms::kAllSides) {
+        const Face f = face_of(s);
+        if (organisms::side_name(s) != in.face || has(channels, f)) continue;
+        // Only onto a neighbouring channel of one that heard it.
+        const auto left = static_cast<Face>((index(f) + 1) % 4), right = static_cast<Face>((index(f) + 3) % 4);
+        if (has(channels, left) || has(channels, right)) extra = static_cast<FaceMask>(extra | bit(f));
+      }
+    }
+    return extra;
+  }
+
   // --- following the trace ------------------------------------------------
   void process_seen() {
     std::vector<Seen> seen = std::move(seen_);
@@ -333,6 +401,9 @@ class Replayer {
     const double now = world_.time_s();
     for (const Seen& s : seen) {
       if (s.event == "become-seed") continue;  // the scene's set-up, not a trace step
+      if (std::getenv("MORPHCHECK_REPLAY_DEBUG") != nullptr) {
+        fmt::print(stderr, "{:.1f} body {} {} {} : {} -> {}\n", now, s.body, s.event, s.face, s.before, s.after);
+      }
       const bool changed = s.before != s.after;
       if (changed) last_progress_s_ = now;
       std::optional<std::size_t> best;
@@ -342,7 +413,7 @@ class Replayer {
         const std::size_t idx = it->second.front();
         if (!best || expects_[idx].step < expects_[*best].step) best = idx;
       }
-      if (best && expects_[*best].input->event == s.event && expects_[*best].input->face == s.face) {
+      if (best && same_event(expects_[*best].input->event, s.event) && expects_[*best].input->face == s.face) {
         consume(*best, s);
         continue;
       }
@@ -396,17 +467,63 @@ class Replayer {
 
   // The messages a step loses, once the sender has taken its part in it
   // (or, for a sender with no input there, once the step is next).
-  void arm_losses(int step, const std::string& by) {
+  // A loss in a step of its own (an environment step: "organism info lost
+  // on the bus") strikes a message sent earlier and still in flight: its
+  // drop is armed at the step that sent it, the latest earlier step with a
+  // message of that kind from that sender.
+  void find_loss_origins() {
+    for (std::size_t k = 0; k < sc_.steps.size(); ++k) {
+      const ReplayStep& st = sc_.steps[k];
+      for (std::size_t m = 0; m < st.messages.size(); ++m) {
+        const ReplayMessage& msg = st.messages[m];
+        if (msg.delivered) continue;
+        int origin = static_cast<int>(k);
+        if (st.inputs.empty()) {
+          for (int j = static_cast<int>(k) - 1; j >= 0; --j) {
+            const auto& earlier = sc_.steps[static_cast<std::size_t>(j)].messages;
+            if (std::any_of(earlier.begin(), earlier.end(), [&](const ReplayMessage& e) {
+                  return e.delivered && e.kind == msg.kind && e.sender == msg.sender;
+                })) {
+              origin = j;
+              break;
+            }
+          }
+        }
+        loss_origins_.push_back({origin, static_cast<int>(k), static_cast<int>(m)});
+      }
+    }
+  }
+
+  void arm_losses(int origin, const std::string& by) {
+    for (const auto& [from, step, m] : loss_origins_) {
+      if (from != origin) continue;
+      if (by.empty()) {
+        // Once the step is next: only for a sender that takes no part in it (it arms on its own input otherwise).
+        const ReplayStep& o = sc_.steps[static_cast<std::size_t>(origin)];
+        const std::string& sender = sc_.steps[static_cast<std::size_t>(step)].messages[static_cast<std::size_t>(m)].sender;
+        if (std::any_of(o.inputs.begin(), o.inputs.end(), [&](const ReplayInput& in) { return in.robot == sender; })) continue;
+      }
+      arm_loss(step, static_cast<std::size_t>(m), by);
+    }
+  }
+
+  void arm_loss(int step, std::size_t m, const std::string& by) {
     const ReplayStep& st = sc_.steps[static_cast<std::size_t>(step)];
-    for (std::size_t m = 0; m < st.messages.size(); ++m) {
+    {
       const ReplayMessage& msg = st.messages[m];
-      if (msg.delivered) continue;
       const std::string sender = body_of_.count(msg.sender) ? msg.sender : st.robot;
-      if (!by.empty() && sender != by) continue;
-      if (!armed_.insert({round_, step, static_cast<int>(m)}).second) continue;
+      if (!by.empty() && sender != by) return;
+      if (!armed_.insert({round_, step, static_cast<int>(m)}).second) return;
       const auto sb = body_of_.find(sender);
-      if (sb == body_of_.end()) continue;
+      if (sb == body_of_.end()) return;
       const auto rb = body_of_.find(msg.receiver);
+      if (model::is_bus_message(msg.kind)) {
+        bus_drops_.push_back({sb->second, msg.kind, rb == body_of_.end() ? kNoBody : rb->second, false,
+                              losses_.size()});
+        losses_.push_back({kNoRule, ReplayLoss{step, msg.kind, sender, rb == body_of_.end() ? "" : msg.receiver,
+                                               world_.time_s(), false}});
+        return;
+      }
       const std::size_t rule =
           faults_.arm_drop(sb->second, kind_of(msg.kind), rb == body_of_.end() ? kNoBody : rb->second);
       losses_.push_back({rule, ReplayLoss{step, msg.kind, sender, rb == body_of_.end() ? "" : msg.receiver,
@@ -643,6 +760,10 @@ class Replayer {
     res_.trajectory_hash = world_.trajectory_hash();
     res_.rounds = std::max(res_.rounds, round_);
     for (auto& [rule, loss] : losses_) {
+      if (rule == kNoRule) {
+        res_.losses.push_back(loss);
+        continue;
+      }
       loss.struck = faults_.struck(rule);
       if (loss.struck) loss.time_s = static_cast<double>(faults_.struck_step(rule)) * opt_.def.control_period_s;
       res_.losses.push_back(loss);
@@ -674,8 +795,18 @@ class Replayer {
   std::size_t first_undone_ = 0;
   int round_ = 0;
   std::set<std::tuple<int, int, int>> armed_;
+  std::vector<std::tuple<int, int, int>> loss_origins_;   // (arming step, losing step, message)
   std::set<std::size_t> lock_failure_armed_;
+  static constexpr std::size_t kNoRule = static_cast<std::size_t>(-1);   // a bus loss: no channel rule
   std::vector<std::pair<std::size_t, ReplayLoss>> losses_;
+  struct BusDrop {
+    BodyId sender = kNoBody;
+    model::Message kind = model::Message::None;
+    BodyId receiver = kNoBody;
+    bool struck = false;
+    std::size_t loss = 0;   // index into losses_
+  };
+  std::vector<BusDrop> bus_drops_;
   std::optional<std::string> after_mismatch_;
   int after_mismatch_step_ = -1;
   int grant_lapse_steps_ = 300;

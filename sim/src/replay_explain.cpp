@@ -91,6 +91,29 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
                           lost ? "lost" : "never saw", holder_name, site, did),
               rule::kOcclusion};
     }
+    if (expected.event == "recruitment-gone") {
+      return {fmt::format("{}: MSG-Recruitment kept coming from {} ({}) and nothing collided with {}", did, site,
+                          has(world.beacons(rec_body), f) ? "its beacon lit" : "its beacon off", who),
+              rule::kRecruitmentGone};
+    }
+    if (expected.event == "heard-docking-ready" || expected.event == "lock-closed") {
+      // The model's lock closes on nobody (the phantom); physics closes it on whoever is in the capture zone.
+      BodyId in_zone = kNoBody;
+      for (const RobotView& r : robots) {
+        if (!r.in_organism() && world.alignment(r.body, rec_body, f).within_capture) in_zone = r.body;
+      }
+      if (step.text.find("on no robot") != std::string::npos) {
+        if (in_zone != kNoBody) {
+          const RobotView* z = view_of(robots, in_zone);
+          return {fmt::format("{}: the lock of {} closes on {}, still in its capture zone ({}), where the model's lock "
+                              "closes on nobody",
+                              did, site, z->name, z->controller->robot().describe()),
+                  rule::kStalledKeepsCell};
+        }
+        return {fmt::format("{}: the lock of {} has no body within the docking tolerance to close on", did, site),
+                rule::kLockOnBody};
+      }
+    }
     if (expected.event == "lock-closed" && observed == "lock-failed") {
       std::string where = "nobody";
       for (const RobotView& r : robots) {

@@ -32,6 +32,11 @@ class ReplayFaults final : public FaultInjector {
 
   bool drop(const IrMessage& m, BodyId receiver, std::uint64_t occurrence) override;
   bool hold(const IrMessage& m, BodyId receiver) override { return hold_ && hold_(m, receiver); }
+  /// Which extra channels a delivery is heard on (the trace's crosstalk).
+  void set_crosstalk(std::function<FaceMask(const IrMessage&, BodyId, FaceMask)> rule) { crosstalk_ = std::move(rule); }
+  FaceMask crosstalk(const IrMessage& m, BodyId receiver, FaceMask channels) override {
+    return crosstalk_ ? crosstalk_(m, receiver, channels) : FaceMask{0};
+  }
   bool lock_fails(BodyId body, Face face, BodyId partner) override;
   bool stalled(BodyId robot, std::uint64_t step) override;
   bool dead(BodyId robot, std::uint64_t step) override;
@@ -56,6 +61,7 @@ class ReplayFaults final : public FaultInjector {
   std::vector<BodyId> dead_;
   std::uint64_t step_ = 0;
   std::function<bool(const IrMessage&, BodyId)> hold_;
+  std::function<FaceMask(const IrMessage&, BodyId, FaceMask)> crosstalk_;
 };
 
 }  // namespace morphcheck::sim

@@ -112,6 +112,9 @@ inline constexpr const char* kOpenSite =
 inline constexpr const char* kJostling =
     "jostling (the model's option, not a rule of model.md §3): a competitor at one face stalls the robot there; in "
     "Box2D a robot in Docking stands flush against the face and only a body that pushes it stalls it";
+inline constexpr const char* kRecruitmentGone =
+    "none of model.md §3: the model offers a robot in LocateBeacon `recruitment-gone` (table 2, #2: \"collision, or no "
+    "docking message received\") at any time; physics needs the recruitment to stop, or a collision";
 inline constexpr const char* kLockOnBody =
     "none of model.md §3: the model lets a lock close on an empty docking position (a one-shot message in "
     "flight); physics closes a lock only on a body within the docking tolerance";

@@ -145,5 +145,22 @@ TEST(ReplayCommand, TheAnimationMarksTheTracesStepsAndTheLostMessage) {
   EXPECT_NE(r.out.find("reproduced"), std::string::npos) << r.out;
 }
 
+TEST(ReplayCommand, CheckAndSweepReplayEachCounterexampleAndReportTheRate) {
+  const CommandResult c = run_morphcheck({"check", "B0", "--strategy", "single", "--faults", "ir-loss:docking-ready",
+                                          "--property", "no-deadlock", "--replay", "-q"});
+  EXPECT_EQ(c.exit_code, 1) << c.err;  // the verdict's exit code, unchanged
+  EXPECT_NE(c.out.find("replay of no-deadlock: reproduced at"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("replay: 1 of 1 counterexamples reproduced (100%)"), std::string::npos) << c.out;
+
+  const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready",
+                                          "--strategy", "single", "--replay", "--json", "-q"});
+  EXPECT_EQ(s.exit_code, 1) << s.err;
+  const json j = json::parse(s.out);
+  ASSERT_TRUE(j.contains("replay")) << s.out;
+  EXPECT_GE(j["replay"]["replayed"].get<int>(), 1);
+  EXPECT_EQ(j["replay"]["reproduced"], j["replay"]["replayed"]) << j["replay"].dump(2);
+  EXPECT_EQ(j["replay"]["rate"], 1.0);
+}
+
 }  // namespace
 }  // namespace morphcheck::testing

@@ -49,8 +49,11 @@ class Bus {
   void resize(std::size_t bodies) { now_.resize(bodies); next_.resize(bodies); }
   /// bus-loss: each message lost with this chance (from the bus's own stream).
   void set_loss(double chance, std::uint64_t seed);
+  /// Scripted bus-loss (the replay): asked for every message at advance(); true loses it.
+  void set_drop(std::function<bool(BodyId to, const BusMessage&)> rule) { drop_ = std::move(rule); }
 
  private:
+  std::function<bool(BodyId, const BusMessage&)> drop_;
   std::vector<std::vector<BusMessage>> now_, next_;
   double loss_ = 0.0;
   std::uint64_t rng_state_ = 0;
@@ -138,6 +141,7 @@ class ProtocolController final : public RobotController {
   // are addressed to, and whose messages are from_grantee).
   std::array<LatchState, kFaceCount> latch_seen_{};
   std::array<bool, kFaceCount> lock_requested_{};   // a lock asked for last step
+  std::array<bool, kFaceCount> lock_requested_now_{};   // ... and in this one
   int docking_steps_ = 0;                           // steps in Docking without a lock closing on us
   std::array<BodyId, kFaceCount> grantee_{};
   // Disassembly: who was docked on each face when it began (MSG-UnDocked

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The replay column of docs/findings.md: each counterexample the findings
+# list, written by the checker and replayed with the real controller in
+# Box2D (morphcheck replay, issue 9). Prints one line per finding and seed:
+# the outcome, then the monitor's words (reproduced) or the divergence and
+# the world rule (not reproduced).
+#
+#   bench/replay_findings.sh [MORPHCHECK] [SEEDS] [DIR]
+#
+# SEEDS defaults to "1 2 3 4 5"; DIR (default a temporary directory) keeps the traces.
+set -uo pipefail
+bin=${1:-build/release/cli/morphcheck}
+seeds=${2:-1 2 3 4 5}
+dir=${3:-$(mktemp -d)}
+mkdir -p "$dir"
+all="ir-loss,bus-loss,stall,dock-fail,crosstalk,death"
+run() {
+  local id=$1
+  shift
+  local trace="$dir/$id.json"
+  "$bin" check "$@" --trace "$trace" -q --time-limit 120 > /dev/null 2>&1
+  if [ ! -s "$trace" ]; then
+    echo "$id: no counterexample"
+    return
+  fi
+  for seed in $seeds; do
+    "$bin" replay "$trace" --seed "$seed" --json | python3 -c '
+import json, sys
+r = json.load(sys.stdin)
+why = r["monitor"] if r["outcome"] == "reproduced" else (r["error"] if r["outcome"] == "error" else
+      "step %s: %s | rule: %s" % (r["diverged_step"], r["physics"], r["world_rule"]))
+print("%s seed %s: %s (%s, %d of %d steps): %s" % (sys.argv[1], sys.argv[2], r["outcome"], r["property"],
+      r["steps_followed"], r["steps"], why))' "$id" "$seed"
+  done
+}
+run F3 organism2 --strategy single -k 2 --property lock-on-sender
+run F4 organism2 --strategy single -k 2 --property no-deadlock
+run F5 B0 --strategy single --faults ir-loss:docking-ready --property no-deadlock
+run F7 organism2 --strategy multiple --faults crosstalk --property lock-on-sender
+run F8 B0 --strategy single --faults death --property no-deadlock
+run F9-bus organism2 --strategy single --faults bus-loss --property no-deadlock
+run F9-dock organism2 --strategy single --faults dock-fail --property no-deadlock
+run F9-stall organism2 --strategy single --faults stall --property lock-on-sender
+run F10-dl B0 --strategy single -k 2 --faults ir-loss:docking-ready --property no-deadlock
+run F10-aa B0 --strategy single -k 2 --faults ir-loss:docking-ready --property always-assemblable
+run F10-ea B0 --strategy single -k 2 --faults ir-loss:docking-ready --property eventually-assembled --fairness strong
+run F11-aa B0 --strategy single -k 2 --faults ir-loss:docking-ready --no-jostling --property always-assemblable
+run F11-ea B0 --strategy single -k 2 --faults ir-loss:docking-ready --no-jostling --property eventually-assembled
+run F11-perm B0 --strategy single -k 2 --faults ir-loss:docking-ready --no-jostling --world permissive --property no-deadlock
+run F12 B0 --strategy single -k 2 --no-jostling --property eventually-assembled --fairness none
+run H1 organism1 --strategy single --variant hardened --faults "$all" --property no-deadlock
+run H4 organism1 --strategy single --variant hardened --faults "$all" --world permissive --property no-double-docking
+run H5 B0 --strategy single -k 2 --variant hardened --property eventually-assembled
+run A1 organism2 --strategy single -k 2 --world permissive --property no-double-docking
+run A2 BBLL0000L0 --strategy multiple -k 2 --world permissive --property no-overlap
+run A4 organism2 --strategy single -k 2 --world permissive --property no-deadlock
