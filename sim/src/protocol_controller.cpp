@@ -328,6 +328,14 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
     if (const auto o = feed(RobotEvent::of(NewcomerEvent::Stalled)); o.handled) {
       ++counters_.recoveries;
       act_on(o, in, out);
+      // The manoeuvre starts now: at the next step the state switch above
+      // would otherwise find no recover running and take it as done (a
+      // stalled robot "recovered" in one period without moving; found by
+      // the replay, docs/findings.md).
+      if (robot_.swarm().state == SwarmState::Recover) {
+        recover_.start(in.def, in.rng);
+        recover_running_ = true;
+      }
     }
   }
   // What the core keeps repeating, once a period, staggered by robot.
