@@ -107,5 +107,35 @@ TEST(Animation, APageThatAHeadlessBrowserPlays) {
   EXPECT_NE(dom.find("Recruitment"), std::string::npos);
 }
 
+TEST(Animation, MarksAreListedAndTickTheSlider) {
+  // The replay's marks (issue 9): a trace step and a lost message.
+  scripted::DockingScene scene(42);
+  AnimationRecorder recorder(10);
+  recorder.capture(scene.world);
+  for (int i = 0; i < 100; ++i) {
+    scene.world.step();
+    recorder.capture(scene.world);
+  }
+  recorder.set_marks({{2.0, "step 1: f1 <aligned>", {1}, false}, {5.0, "lost (step 2): MSG-DockingReady", {0, 1}, true}});
+  const std::string html = recorder.html("marks");
+  EXPECT_NE(html.find("\"marks\":[{\"t\":2.0,\"label\":\"step 1: f1 \\u003caligned>\",\"bodies\":[1],\"loss\":false}"),
+            std::string::npos)
+      << html.substr(0, 600);
+  EXPECT_NE(html.find("list=\"marks\""), std::string::npos);
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "no chromium found: the marks' JSON is checked, not the page";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "morphcheck_sim_animation_marks_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path page = dir / "marks.html";
+  recorder.write_html(page.string(), "marks");
+  const std::string dom = run("timeout 120 " + chromium +
+                              " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
+                              (dir / "profile").string() + " --dump-dom file://" + page.string() + " 2>/dev/null");
+  ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
+  EXPECT_NE(dom.find("2.0 s: step 1: f1 &lt;aligned&gt;"), std::string::npos) << dom.substr(0, 3000);
+  EXPECT_NE(dom.find("5.0 s: lost (step 2): MSG-DockingReady"), std::string::npos);
+  EXPECT_NE(dom.find("<option value=\"2\">"), std::string::npos);   // frame 2 is t = 2.0 s
+}
+
 }  // namespace
 }  // namespace morphcheck::sim

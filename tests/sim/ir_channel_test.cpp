@@ -84,5 +84,40 @@ TEST(IrChannel, CrosstalkAddsTheNeighbouringChannels) {
   EXPECT_EQ(messages[0].channels, bit(Face::front) | bit(Face::left) | bit(Face::right));
 }
 
+// The replay's hook (FaultInjector::hold): a delivery kept in the channel is
+// heard later, as it arrived, even after the sender has moved away.
+class HoldFor final : public FaultInjector {
+ public:
+  explicit HoldFor(int steps) : left_(steps) {}
+  bool hold(const IrMessage&, BodyId) override { return left_-- > 0; }
+
+ private:
+  int left_;
+};
+
+TEST(IrChannel, AHeldDeliveryIsHeardLaterAsItArrived) {
+  World world(default_sim_def(), 1);
+  const BodyId sender = world.add_robot(Pose{0.0, 0.0, 0.0});
+  const BodyId receiver = world.add_robot(Pose{1.0, 0.0, kPi / 2});
+  HoldFor faults(3);   // asked at arrival, then once a step: held for three asks
+  world.set_fault_injector(&faults);
+  world.send(sender, kHello, bit(Face::front));
+  world.step();
+  EXPECT_TRUE(world.last_readings(receiver).messages.empty());
+  world.set_wheels(sender, {0.05, -0.05});  // the sender turns away meanwhile
+  world.step();
+  EXPECT_TRUE(world.last_readings(receiver).messages.empty());
+  world.step();
+  EXPECT_TRUE(world.last_readings(receiver).messages.empty());
+  world.step();
+  const auto messages = world.last_readings(receiver).messages;
+  ASSERT_EQ(messages.size(), 1u);
+  EXPECT_EQ(messages[0].message.sender, sender);
+  EXPECT_EQ(messages[0].channels, bit(Face::left));
+  world.step();
+  EXPECT_TRUE(world.last_readings(receiver).messages.empty());  // heard once
+  world.set_fault_injector(nullptr);
+}
+
 }  // namespace
 }  // namespace morphcheck::sim
