@@ -11,5 +11,7 @@ morphcheck_add_library(checker
     src/liveness_fair.cpp
     src/liveness_metrics.cpp
     src/sweep.cpp
+    src/symbolic_encoding.cpp
+    src/symbolic_check.cpp
   PUBLIC morphcheck::model morphcheck::properties
-  PRIVATE PkgConfig::XXHASH Threads::Threads Boost::graph fmt::fmt)
+  PRIVATE PkgConfig::XXHASH PkgConfig::Z3 Threads::Threads Boost::graph fmt::fmt)

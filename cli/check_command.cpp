@@ -20,6 +20,7 @@
 #include "interrupt.hpp"
 #include "liveness_options.hpp"
 #include "morphcheck/checker/bfs.hpp"
+#include "check_z3.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/resolve.hpp"
@@ -55,6 +56,8 @@ struct CheckOptions {
   std::string fairness = "weak";
   std::string world = "exclusive";
   bool stalled_leave_cell = false;
+  std::string engine = "explicit";  // or z3 (check_z3.hpp)
+  int depth = 0;                     // --engine z3: BMC to this depth; 0: prove for all K
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
@@ -121,17 +124,22 @@ int run_check(const CheckOptions& o) {
     } catch (const model::ModelError& e) {
       throw InputError(e.what());
     }
-    const checker::ProtocolSystem system(*model);
-    const checker::CheckResult result = checker::breadth_first_search(system, def);
+    // --engine z3 (check_z3.hpp): its traces are states of the explicit model at their K.
+    std::optional<Z3Run> z3_run;
+    if (o.engine == "z3") z3_run = run_z3(*model, def.properties, o.depth, o.time_limit, liveness.any());
+    const checker::ProtocolSystem system(z3_run && z3_run->trace_model ? *z3_run->trace_model : *model);
+    const checker::CheckResult result = z3_run ? z3_run->result : checker::breadth_first_search(system, def);
     // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).
-    const std::optional<checker::LivenessResult> live = run_liveness(system, def, liveness);
+    const std::optional<checker::LivenessResult> live = z3_run ? std::nullopt : run_liveness(system, def, liveness);
     if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
     const reports::CheckContext ctx{shape.name, result.stats.threads};
     if (o.json) {
       json_docs.push_back(reports::check_to_json(system, result, ctx));
       if (live) json_docs.back() = reports::with_liveness_json(json_docs.back(), *live);
+      if (z3_run) json_docs.back() = with_z3_json(json_docs.back(), *z3_run);
     } else {
       std::cout << reports::check_to_text(system, result, ctx);
+      if (z3_run) std::cout << z3_run->note;
       if (live) std::cout << reports::liveness_to_text(*live);
     }
     for (const auto& outcome : result.outcomes) {
@@ -227,6 +235,11 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--mutant", opts->mutant,
                   "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
                   "missing-turn-guard, lock-on-in-range")->capture_default_str();
+  cmd->add_option("--engine", opts->engine,
+                  "explicit (breadth-first search at K), or z3: prove for every K >= 1 (Spacer), or with --depth "
+                  "bounded model checking at K")->check(CLI::IsMember({"explicit", "z3"}))->capture_default_str();
+  cmd->add_option("--depth", opts->depth, "--engine z3: bounded model checking to this many steps")
+      ->check(CLI::Range(1, 100000));
   // ",,," is no list of faults or properties: refused, not read as "none".
   cmd->get_option("--faults")->check(comma_list());
   cmd->get_option("--property")->check(comma_list());

@@ -20,6 +20,7 @@ std::string_view to_string(Verdict v) {
     case Verdict::Holds: return "holds";
     case Verdict::Violated: return "violated";
     case Verdict::Incomplete: return "incomplete";
+    case Verdict::Bounded: return "no violation up to depth";
   }
   return "?";
 }

@@ -43,7 +43,7 @@ int exit_code_for(const checker::CheckResult& result) {
   bool incomplete = false;
   for (const auto& o : result.outcomes) {
     if (o.verdict == Verdict::Violated) return 1;
-    incomplete = incomplete || o.verdict == Verdict::Incomplete;
+    incomplete = incomplete || o.verdict == Verdict::Incomplete || o.verdict == Verdict::Bounded;
   }
   return incomplete ? 3 : 0;
 }
@@ -63,6 +63,8 @@ std::string check_to_text(const checker::ProtocolSystem& system, const checker::
                        : fmt::format("  (at depth {})", o.depth);
     } else if (o.verdict == Verdict::Incomplete) {
       detail = fmt::format("  ({})", r.incomplete_reason.empty() ? "search stopped" : r.incomplete_reason);
+    } else if (o.verdict == Verdict::Bounded) {
+      detail = fmt::format(" {}", o.depth);
     }
     out += fmt::format("  {:<20} {}{}\n", property_name(o.property), checker::to_string(o.verdict), detail);
   }
@@ -77,7 +79,7 @@ std::string check_to_json(const checker::ProtocolSystem& system, const checker::
   for (const auto& o : r.outcomes) {
     json v{{"property", property_name(o.property)}, {"verdict", checker::to_string(o.verdict)}};
     v["trace_length"] = o.trace ? json(o.trace->length()) : json(nullptr);
-    v["depth"] = o.verdict == Verdict::Violated ? json(o.depth) : json(nullptr);
+    v["depth"] = o.verdict == Verdict::Violated || o.verdict == Verdict::Bounded ? json(o.depth) : json(nullptr);
     verdicts.push_back(std::move(v));
   }
   const auto& s = r.stats;

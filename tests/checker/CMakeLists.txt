@@ -14,3 +14,9 @@ morphcheck_add_test(liveness_test
   SOURCES liveness_toy_test.cpp liveness_protocol_test.cpp liveness_random_test.cpp liveness_single_pass_test.cpp
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker liveness)
+
+# The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
+morphcheck_add_test(symbolic_test
+  SOURCES symbolic_drift_test.cpp
+  LIBS morphcheck::checker morphcheck::organisms fmt::fmt
+  LABELS checker z3)

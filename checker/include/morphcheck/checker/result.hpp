@@ -11,7 +11,9 @@
 
 namespace morphcheck::checker {
 
-enum class Verdict { Holds, Violated, Incomplete };
+/// Bounded: a depth-bounded search (the Z3 engine's BMC) found no violation
+/// up to PropertyOutcome::depth; never a pass.
+enum class Verdict { Holds, Violated, Incomplete, Bounded };
 std::string_view to_string(Verdict v);
 
 /// A path from the initial state: states[0] is initial and labels[i] leads
@@ -33,7 +35,7 @@ struct PropertyOutcome {
   int property = 0;                       // bit index in PropertyMask
   Verdict verdict = Verdict::Incomplete;
   std::optional<Counterexample> trace;    // with Violated, when traces were wanted
-  std::uint32_t depth = 0;                // with Violated: BFS depth of the violation
+  std::uint32_t depth = 0;                // with Violated: BFS depth of the violation; with Bounded: the depth searched
 };
 
 struct Stats {

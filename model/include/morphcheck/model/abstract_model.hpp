@@ -143,6 +143,16 @@ class AbstractModel {
     return face_table_[face_table_index(face, event, input)];
   }
 
+  /// The codebooks and the grid rule as tables, for engines that encode the
+  /// model symbolically (checker/symbolic.hpp): site code -> record, free
+  /// code -> record (code 0: an empty slot), the open-site mask for a set of
+  /// docked target nodes.
+  int site_codes() const { return static_cast<int>(site_book_.size()); }
+  const SiteState& site_record(int code) const { return site_book_[static_cast<std::size_t>(code)]; }
+  int free_codes() const { return static_cast<int>(free_book_.size()); }
+  std::uint16_t flocking_code() const { return flocking_code_; }
+  std::uint64_t open_sites_for(std::uint32_t docked_nodes) const { return geometric_open_sites(docked_nodes); }
+
   /// Calls sink once per transition enabled in d; `open` is open_sites(d).
   void successors(const Decoded& d, std::uint64_t open, SuccessorSink& sink) const;
 

@@ -1,0 +1,71 @@
+#pragma once
+// The Z3 engine (docs/checker.md, "The Z3 engine"): the abstract model as a
+// transition system over integer counters, one per free-robot code, with K
+// a parameter; bounded model checking at a concrete K, and proofs for every
+// K >= 1 with Z3's Horn-clause engine (Spacer). Violations are replayed on
+// the explicit model, so their traces are the explicit engine's.
+
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "morphcheck/checker/result.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+
+namespace morphcheck::checker {
+
+/// An instance the Z3 engine does not encode (the message says which part).
+class SymbolicUnsupported : public std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// A state as the symbolic encoding sees it: each site's code and, per free
+/// code 1 .. free_codes() - 1, how many free robots have it.
+struct SymbolicState {
+  std::vector<int> site;
+  std::vector<int> count;  // count[c - 1]: robots with free code c
+  friend bool operator==(const SymbolicState&, const SymbolicState&) = default;
+  friend auto operator<=>(const SymbolicState&, const SymbolicState&) = default;
+};
+SymbolicState symbolic_state(const model::AbstractModel& m, const std::uint64_t* words);
+
+class SymbolicEncoding;
+
+/// The symbolic relation of one model, for tests (the drift guard): the
+/// successors Z3 finds for a state, by enumerating the relation's models.
+class SymbolicModel {
+ public:
+  explicit SymbolicModel(const model::AbstractModel& m);  // throws SymbolicUnsupported
+  ~SymbolicModel();
+  std::vector<SymbolicState> successors(const SymbolicState& s) const;
+  /// Bit p set when s violates state property p (no-deadlock included).
+  PropertyMask state_violations(const SymbolicState& s) const;
+  int rules() const;
+
+ private:
+  std::unique_ptr<SymbolicEncoding> enc_;
+};
+
+struct SymbolicDef {
+  PropertyMask properties = ~PropertyMask{0};
+  /// 0: prove every property for all K >= 1 (Spacer); a violation is then
+  /// searched for by BMC at K = 1 .. kMaxFreeRobots up to `search_depth`.
+  /// D > 0: BMC to depth D at the instance's K only.
+  int depth = 0;
+  int search_depth = 60;
+  double time_limit_seconds = 0;  // per property; 0: none
+};
+
+struct SymbolicResult {
+  CheckResult result;
+  /// The explicit model the traces are states of (the instance at the K of
+  /// the violation); null when nothing was violated.
+  std::shared_ptr<model::AbstractModel> trace_model;
+  int trace_k = 0;
+  bool all_k = false;  // the Holds verdicts are for every K >= 1
+};
+
+SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& def);
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,280 @@
+// The Z3 engine's searches: bounded model checking (an unrolled solver, one
+// frame per step, properties asked under assumptions so that the first hit
+// is a shortest counterexample), proofs for all K (Spacer on Horn clauses
+// over one invariant relation), and the replay of a Z3 path on the explicit
+// model, which turns it into the explicit engine's counterexample.
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/symbolic.hpp"
+#include "symbolic_encoding.hpp"
+
+namespace morphcheck::checker {
+
+using properties::PropertyId;
+
+SymbolicState symbolic_state(const model::AbstractModel& m, const std::uint64_t* words) {
+  model::Decoded d;
+  m.decode(words, d);
+  SymbolicState s;
+  for (std::size_t i = 0; i < m.sites().size(); ++i) s.site.push_back(d.site_code[i]);
+  s.count.assign(static_cast<std::size_t>(m.free_codes() - 1), 0);
+  for (int i = 0; i < m.free_slots(); ++i) {
+    if (d.free_code[static_cast<std::size_t>(i)] != 0) ++s.count[d.free_code[static_cast<std::size_t>(i)] - 1u];
+  }
+  return s;
+}
+
+SymbolicModel::SymbolicModel(const model::AbstractModel& m) : enc_(std::make_unique<SymbolicEncoding>(m)) {}
+SymbolicModel::~SymbolicModel() = default;
+int SymbolicModel::rules() const { return static_cast<int>(enc_->rules().size()); }
+
+std::vector<SymbolicState> SymbolicModel::successors(const SymbolicState& s) const {
+  z3::solver solver(enc_->ctx());
+  solver.add(enc_->equals(enc_->x(), s));
+  solver.add(enc_->transition());
+  std::vector<SymbolicState> out;
+  while (solver.check() == z3::sat) {
+    out.push_back(enc_->read(solver.get_model(), enc_->y()));
+    solver.add(!enc_->equals(enc_->y(), out.back()));
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+PropertyMask SymbolicModel::state_violations(const SymbolicState& s) const {
+  PropertyMask mask = 0;
+  for (int p = 0; p < properties::kPropertyCount; ++p) {
+    z3::solver solver(enc_->ctx());
+    solver.add(enc_->equals(enc_->x(), s));
+    solver.add(enc_->state_bad(static_cast<PropertyId>(p)));
+    if (solver.check() == z3::sat) mask |= PropertyMask{1} << p;
+  }
+  return mask;
+}
+
+namespace {
+
+bool is_step_property(PropertyId p) { return p == PropertyId::NoOverlap || p == PropertyId::LockOnSender; }
+
+struct Collect final : SuccessorVisitor {
+  int words;
+  std::vector<std::vector<std::uint64_t>> states;
+  std::vector<std::uint64_t> labels;
+  std::vector<PropertyMask> violations;
+  explicit Collect(int w) : words(w) {}
+  void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask v) override {
+    states.emplace_back(s, s + words);
+    labels.push_back(label);
+    violations.push_back(v);
+  }
+};
+
+/// Walks Z3's path on the explicit model: each step must be one of the
+/// explicit successors. Throws std::logic_error (the encodings drifted) if not.
+Counterexample replay(const model::AbstractModel& m, const std::vector<SymbolicState>& path, PropertyId p, bool ends_with_step) {
+  const ProtocolSystem system(m);
+  auto expander = system.make_expander();
+  Counterexample cx;
+  std::vector<std::uint64_t> state(static_cast<std::size_t>(system.words()));
+  system.initial_state(state.data());
+  if (symbolic_state(m, state.data()) != path.front()) throw std::logic_error("z3 engine: the path does not start in the initial state");
+  cx.states.push_back(state);
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    Collect succ(system.words());
+    expander->expand(cx.states.back().data(), succ);
+    const bool last = i + 1 == path.size();
+    bool found = false;
+    for (std::size_t j = 0; j < succ.states.size() && !found; ++j) {
+      if (last && ends_with_step && !(succ.violations[j] & properties::bit(p))) continue;
+      if (symbolic_state(m, succ.states[j].data()) != path[i]) continue;
+      cx.states.push_back(succ.states[j]);
+      cx.labels.push_back(succ.labels[j]);
+      found = true;
+    }
+    if (!found) throw std::logic_error(fmt::format("z3 engine: step {} of the symbolic path is no step of the explicit model", i));
+  }
+  cx.ends_with_violating_step = ends_with_step;
+  if (!ends_with_step) {
+    Collect succ(system.words());
+    const Expansion e = expander->expand(cx.states.back().data(), succ);
+    const bool violated = p == PropertyId::NoDeadlock ? succ.states.empty() && !e.final
+                                                      : (e.state_violations & properties::bit(p)) != 0;
+    if (!violated) throw std::logic_error("z3 engine: the explicit model does not see the violation at the end of the path");
+  }
+  return cx;
+}
+
+/// BMC from the initial state to `depth` steps; K fixed (k > 0) or in
+/// [1, kMaxFreeRobots] (k == 0). Fills `outcomes` for the properties in
+/// `wanted` that it finds violated, with their paths and K.
+struct BmcHit {
+  std::vector<SymbolicState> path;
+  bool step = false;
+  int k = 0;
+};
+
+std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds) {
+  z3::context& ctx = enc.ctx();
+  z3::solver solver(ctx);
+  if (seconds > 0) {
+    z3::params params(ctx);
+    params.set("timeout", static_cast<unsigned>(seconds * 1000));
+    solver.set(params);
+  }
+  std::vector<Frame> frames;
+  frames.reserve(static_cast<std::size_t>(depth) + 1);  // references to frames stay valid
+  frames.push_back(enc.make_frame("f0_"));
+  solver.add(enc.rename(enc.initial(), enc.x(), frames[0]));
+  if (k > 0) {
+    solver.add(frames[0].k == k);
+  } else {
+    solver.add(frames[0].k <= model::kMaxFreeRobots);
+  }
+  const z3::expr trans = enc.transition();
+  std::map<int, BmcHit> hits;
+  auto ask = [&](PropertyId p, const z3::expr& bad, int last_frame, bool step) {
+    const int bitn = static_cast<int>(p);
+    if (!(wanted & properties::bit(p)) || hits.count(bitn)) return;
+    const z3::expr lit = ctx.bool_const(fmt::format("ask_{}_{}_{}", bitn, last_frame, step).c_str());
+    solver.add(z3::implies(lit, bad));
+    z3::expr_vector assumptions(ctx);
+    assumptions.push_back(lit);
+    if (solver.check(assumptions) != z3::sat) return;
+    const z3::model mdl = solver.get_model();
+    BmcHit hit;
+    for (int i = 0; i <= last_frame; ++i) hit.path.push_back(enc.read(mdl, frames[static_cast<std::size_t>(i)]));
+    hit.step = step;
+    hit.k = mdl.eval(frames[0].k, true).get_numeral_int();
+    hits.emplace(bitn, std::move(hit));
+  };
+  for (int d = 0; d <= depth; ++d) {
+    const Frame& f = frames[static_cast<std::size_t>(d)];
+    for (int p = 0; p < properties::kPropertyCount; ++p) {
+      ask(static_cast<PropertyId>(p), enc.rename(enc.state_bad(static_cast<PropertyId>(p)), enc.x(), f), d, false);
+    }
+    if (d == depth) break;
+    frames.push_back(enc.make_frame(fmt::format("f{}_", d + 1)));
+    const Frame& g = frames.back();
+    auto step_frame = [&](const z3::expr& e) {
+      z3::expr_vector from(ctx), to(ctx);
+      for (const auto& v : enc.x().all()) from.push_back(v);
+      for (const auto& v : enc.y().all()) from.push_back(v);
+      for (const auto& v : f.all()) to.push_back(v);
+      for (const auto& v : g.all()) to.push_back(v);
+      z3::expr copy = e;
+      return copy.substitute(from, to);
+    };
+    for (PropertyId p : {PropertyId::NoOverlap, PropertyId::LockOnSender}) ask(p, step_frame(enc.step_bad(p)), d + 1, true);
+    solver.add(step_frame(trans));
+    bool all_found = true;
+    for (int p = 0; p < properties::kPropertyCount; ++p) {
+      if ((wanted >> p) & 1u) all_found = all_found && hits.count(p);
+    }
+    if (all_found) break;
+  }
+  return hits;
+}
+
+/// Spacer: is a state violating p (or a violating step) reachable for some K >= 1?
+z3::check_result prove(SymbolicEncoding& enc, PropertyId p, double seconds) {
+  z3::context& ctx = enc.ctx();
+  z3::fixedpoint fp(ctx);
+  z3::params params(ctx);
+  params.set("engine", "spacer");
+  if (seconds > 0) params.set("timeout", static_cast<unsigned>(seconds * 1000));
+  fp.set(params);
+  z3::sort_vector sorts(ctx);
+  const z3::expr_vector xs = enc.x().all();
+  for (unsigned i = 0; i < xs.size(); ++i) sorts.push_back(ctx.int_sort());
+  z3::func_decl inv = ctx.function("inv", sorts, ctx.bool_sort());
+  z3::func_decl err = ctx.function("err", 0, nullptr, ctx.bool_sort());
+  fp.register_relation(inv);
+  fp.register_relation(err);
+  const z3::expr_vector ys = enc.y().all();
+  z3::expr_vector both(ctx);  // (a copy of an expr_vector shares it)
+  for (const auto& v : xs) both.push_back(v);
+  for (const auto& v : ys) both.push_back(v);
+  z3::expr init_rule = z3::forall(xs, z3::implies(enc.initial(), inv(xs)));
+  fp.add_rule(init_rule, ctx.str_symbol("init"));
+  z3::expr step_rule = z3::forall(both, z3::implies(inv(xs) && enc.transition(), inv(ys)));
+  fp.add_rule(step_rule, ctx.str_symbol("step"));
+  const z3::expr bad = is_step_property(p) ? enc.state_bad(p) || enc.step_bad(p) : enc.state_bad(p);
+  z3::expr err_rule = z3::forall(both, z3::implies(inv(xs) && bad, err()));
+  fp.add_rule(err_rule, ctx.str_symbol("bad"));
+  z3::expr query = err();
+  return fp.query(query);
+}
+
+}  // namespace
+
+SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& def) {
+  const auto start = std::chrono::steady_clock::now();
+  SymbolicEncoding enc(m);
+  SymbolicResult out;
+  CheckResult& r = out.result;
+  r.stats.state_words = m.words();
+  const PropertyMask wanted = def.properties & properties::kAllSafety;
+  std::map<int, BmcHit> hits;
+  std::vector<Verdict> verdicts(properties::kPropertyCount, Verdict::Incomplete);
+  if (def.depth > 0) {
+    hits = bmc(enc, m.instance().free_robots, def.depth, wanted, def.time_limit_seconds);
+    for (int p = 0; p < properties::kPropertyCount; ++p) verdicts[static_cast<std::size_t>(p)] = hits.count(p) ? Verdict::Violated : Verdict::Bounded;
+    r.stats.depth = static_cast<std::uint32_t>(def.depth);
+  } else {
+    out.all_k = true;
+    PropertyMask refuted = 0;
+    for (int p = 0; p < properties::kPropertyCount; ++p) {
+      if (!((wanted >> p) & 1u)) continue;
+      const z3::check_result c = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds);
+      if (c == z3::unsat) verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
+      if (c == z3::sat) refuted |= PropertyMask{1} << p;
+      if (c == z3::unknown) r.incomplete_reason = "z3 gave up (time limit or unknown)";
+    }
+    if (refuted) {
+      // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots.
+      hits = bmc(enc, 0, def.search_depth, refuted, def.time_limit_seconds);
+      for (int p = 0; p < properties::kPropertyCount; ++p) {
+        if (!((refuted >> p) & 1u)) continue;
+        verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
+        if (!hits.count(p)) {
+          r.incomplete_reason = fmt::format("violated for some K, but no counterexample with K <= {} within {} steps",
+                                            model::kMaxFreeRobots, def.search_depth);
+        }
+      }
+    }
+  }
+  // One trace model: the K of the first violation (the report prints one K).
+  for (int p = 0; p < properties::kPropertyCount; ++p) {
+    if (!((wanted >> p) & 1u)) continue;
+    PropertyOutcome o;
+    o.property = p;
+    o.verdict = verdicts[static_cast<std::size_t>(p)];
+    if (o.verdict == Verdict::Bounded) o.depth = static_cast<std::uint32_t>(def.depth);
+    const auto it = hits.find(p);
+    if (it != hits.end()) {
+      const BmcHit& hit = it->second;
+      if (!out.trace_model || out.trace_k == hit.k) {
+        if (!out.trace_model) {
+          model::Instance inst = m.instance();
+          inst.free_robots = hit.k;
+          out.trace_model = std::make_shared<model::AbstractModel>(inst);
+          out.trace_k = hit.k;
+        }
+        o.trace = replay(*out.trace_model, hit.path, static_cast<PropertyId>(p), hit.step);
+        o.depth = static_cast<std::uint32_t>(o.trace->length());
+      } else {
+        o.depth = static_cast<std::uint32_t>(hit.path.size() - 1);
+      }
+    }
+    r.outcomes.push_back(std::move(o));
+  }
+  r.stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  r.exhausted = false;
+  return out;
+}
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,113 @@
+#pragma once
+// Internal to the checker: the abstract model as Z3 formulas over one
+// frame of state variables (X) and the next (Y). Built from the model's own
+// tables (codebooks, the core's pure step functions, the world's cells, the
+// grid rule); the step generators' structure is mirrored rule by rule in
+// symbolic_encoding.cpp, and tests/checker/symbolic_drift_test.cpp checks
+// that the two relations have exactly the same successors.
+
+#include <z3++.h>
+
+#include <map>
+#include <vector>
+
+#include "morphcheck/checker/symbolic.hpp"
+#include "morphcheck/properties/property.hpp"
+
+namespace morphcheck::checker {
+
+/// The variables of one state: each site's code, one counter per free code
+/// (index code - 1), and K.
+struct Frame {
+  explicit Frame(z3::context& c) : k(c) {}
+  std::vector<z3::expr> site;
+  std::vector<z3::expr> count;
+  z3::expr k;
+  z3::expr_vector all() const;
+};
+
+/// One guarded command: guard over X, effect over X and Y (every variable
+/// of Y is defined), and the step properties it violates (when `step_bad`,
+/// over X, holds).
+struct Rule {
+  z3::expr guard;
+  z3::expr effect;
+  PropertyMask step_violations = 0;
+  z3::expr step_bad;
+};
+
+class SymbolicEncoding {
+ public:
+  explicit SymbolicEncoding(const model::AbstractModel& m);
+
+  const model::AbstractModel& model() const { return m_; }
+  z3::context& ctx() { return ctx_; }
+  const Frame& x() const { return x_; }
+  const Frame& y() const { return y_; }
+  Frame make_frame(const std::string& prefix);
+  /// e with the variables of `from` replaced by those of `to`.
+  z3::expr rename(const z3::expr& e, const Frame& from, const Frame& to) const;
+
+  /// Over X: the initial state (K robots Flocking, every site closed), with K >= 1 left open.
+  z3::expr initial() const;
+  /// Over X: every counter >= 0, every site code in its codebook, K >= 1.
+  z3::expr domain() const;
+  /// Over X, Y: one step.
+  z3::expr transition() const;
+  /// Over X: the state violates property p (no-deadlock included), or false.
+  z3::expr state_bad(properties::PropertyId p) const;
+  /// Over X, Y: a step that violates step property p, or false.
+  z3::expr step_bad(properties::PropertyId p) const;
+  /// Over X: the state equals s.
+  z3::expr equals(const Frame& f, const SymbolicState& s);
+  SymbolicState read(const z3::model& mdl, const Frame& f) const;
+  const std::vector<Rule>& rules() const { return rules_; }
+
+ private:
+  // The model's facts as formulas over X.
+  z3::expr n(int code) const { return x_.count[static_cast<std::size_t>(code - 1)]; }
+  z3::expr sum(const std::vector<int>& codes) const;
+  template <class Pred> z3::expr site_is(int s, Pred pred) const;
+  template <class Map> z3::expr site_map(int s, Map map) const;
+  z3::expr present(organisms::NodeId node) const;
+  z3::expr informed(organisms::NodeId node) const;
+  z3::expr in_organism(organisms::NodeId node) const;
+  z3::expr open(int s) const { return open_[static_cast<std::size_t>(s)]; }
+
+  void build_facts();
+  void build_free_rules();
+  void build_face_rules();
+  void build_start_rules();
+  void build_properties();
+
+  /// The effect being built for one rule: new site codes, count changes.
+  struct Effect {
+    std::map<int, z3::expr> site;
+    std::map<int, z3::expr> delta;  // code -> added to its counter
+  };
+  void add(const z3::expr& guard, const Effect& e, PropertyMask step_violations = 0);
+  void add(const z3::expr& guard, const Effect& e, PropertyMask step_violations, const z3::expr& step_bad);
+  void add_delta(Effect& e, int code, const z3::expr& d) const;
+  /// One robot of `from` becomes `to` (a free record), unless `to` is empty.
+  void move(Effect& e, int from, const model::FreeRobot* to) const;
+  /// A robot joins the swarm from outside while the shape is unfinished.
+  void newcomer_unless_finished(Effect& e) const;
+  z3::expr with_face_open(int t) const;
+
+  const model::AbstractModel& m_;
+  mutable z3::context ctx_;  // formulas are built in const members too
+  Frame x_, y_;
+  std::vector<Rule> rules_;
+  int site_count_ = 0;
+  int codes_ = 0;  // free codes, 0 (empty) included
+
+  // Facts over X.
+  std::vector<z3::expr> open_, heading_, close_, aligning_, grantee_, obstructed_, latched_, pose_;
+  std::vector<std::vector<std::pair<int, z3::expr>>> top_pose_;  // per site: (code, "the first body in docking pose is this code")
+  std::vector<int> dead_codes_;
+  z3::expr count_, finished_, complete_, off_target_, anyone_dead_;
+  std::vector<z3::expr> state_bad_;  // per property
+  std::vector<z3::expr> step_bad_;
+};
+
+}  // namespace morphcheck::checker

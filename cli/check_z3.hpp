@@ -1,0 +1,27 @@
+#pragma once
+// `check --engine z3` (docs/checker.md, "The Z3 engine"): runs the symbolic
+// engine on one model and says in a line what its verdicts cover.
+
+#include <memory>
+#include <string>
+
+#include "morphcheck/checker/symbolic.hpp"
+
+namespace morphcheck::cli {
+
+struct Z3Run {
+  checker::CheckResult result;
+  std::shared_ptr<model::AbstractModel> trace_model;  // the explicit model at the violation's K, or null
+  int trace_k = 0;
+  bool all_k = false;
+  int depth = 0;
+  std::string note;  // for the text report: what "holds" means here, the K of the traces
+};
+
+/// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
+Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, int depth, double time_limit,
+             bool liveness_requested);
+/// The check report's JSON with the engine's fields added.
+std::string with_z3_json(const std::string& doc, const Z3Run& run);
+
+}  // namespace morphcheck::cli
