@@ -130,6 +130,17 @@ TEST(ReplayCommand, BadInputExitsTwoWithWhereAndWhat) {
   EXPECT_EQ(run_morphcheck({"replay", scratch("missing.json").string()}).exit_code, 2);
 }
 
+TEST(ReplayCommand, AScenarioItCannotBuildIsAnErrorExitThree) {
+  // Without the socket the replay has no seed to start from: nothing claimed.
+  const std::string t = trace_of({"B0", "--strategy", "single", "--no-socket", "--faults", "ir-loss:docking-ready",
+                                  "--property", "no-deadlock"},
+                                 "nosocket.json");
+  const Replay r = replay(t);
+  EXPECT_EQ(r.exit_code, 3) << r.report.dump(2);
+  EXPECT_EQ(r.report["outcome"], "error");
+  EXPECT_NE(r.report["error"].get<std::string>().find("socket"), std::string::npos);
+}
+
 TEST(ReplayCommand, TheAnimationMarksTheTracesStepsAndTheLostMessage) {
   const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
                                   "no-deadlock"},
