@@ -113,7 +113,8 @@ int run_check(const CheckOptions& o) {
   // cannot be written never costs the verdicts (issue 10, item 2).
   std::optional<std::string> trace_json;
   std::string trace_property;
-  ReplayTally replays;
+  // One tally per strategy: each JSON document carries its own rate.
+  std::vector<std::unique_ptr<ReplayTally>> replays;
   for (model::Strategy strategy : strategies) {
     if (o.time_limit > 0) {
       const double used = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
@@ -139,13 +140,14 @@ int run_check(const CheckOptions& o) {
       std::cout << reports::check_to_text(system, result, ctx);
       if (live) std::cout << reports::liveness_to_text(*live);
     }
+    replays.push_back(std::make_unique<ReplayTally>());
     for (const auto& outcome : result.outcomes) {
       if (!outcome.trace) continue;
       const auto property = static_cast<properties::PropertyId>(outcome.property);
       const reports::Trace trace = reports::build_trace(system, *outcome.trace, property, shape.name);
       if (!o.json) fmt::print("  {}: {}\n", properties::info(property).name, trace.violation);
       if (o.replay) {
-        const std::string line = replays.replay(trace, shape.name);
+        const std::string line = replays.back()->replay(trace, shape.name);
         if (!o.json) std::cout << line;
       }
       if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
@@ -159,7 +161,7 @@ int run_check(const CheckOptions& o) {
       const reports::Trace trace = reports::build_liveness_trace(system, outcome, shape.name);
       if (!o.json) fmt::print("  {}: {}\n", outcome.property, trace.violation);
       if (o.replay) {
-        const std::string line = replays.replay(trace, shape.name);
+        const std::string line = replays.back()->replay(trace, shape.name);
         if (!o.json) std::cout << line;
       }
       if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
@@ -168,20 +170,19 @@ int run_check(const CheckOptions& o) {
         trace_property = outcome.property;
       }
     }
+    if (o.replay && !o.json) std::cout << replays.back()->summary();
     const int c = reports::exit_code_for(result);
     if (c == 1 || (c == 3 && code == 0)) code = c;
     const int lc = live ? reports::exit_code_for(*live) : 0;
     if (lc == 1 || (lc == 3 && code == 0)) code = lc;
   }
   if (o.replay && o.json) {
-    // The reproduction rate, as one more key of each document.
-    for (std::string& doc : json_docs) {
-      nlohmann::ordered_json j = nlohmann::ordered_json::parse(doc);
-      j["replay"] = nlohmann::ordered_json::parse(replays.json());
-      doc = j.dump(2) + "\n";
+    // The reproduction rate, as one more key of each strategy's document.
+    for (std::size_t i = 0; i < json_docs.size() && i < replays.size(); ++i) {
+      nlohmann::ordered_json j = nlohmann::ordered_json::parse(json_docs[i]);
+      j["replay"] = nlohmann::ordered_json::parse(replays[i]->json());
+      json_docs[i] = j.dump(2) + "\n";
     }
-  } else if (o.replay) {
-    std::cout << replays.summary();
   }
   if (o.json) {
     if (json_docs.size() == 1) {
