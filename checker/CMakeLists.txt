@@ -11,5 +11,6 @@ morphcheck_add_library(checker
     src/liveness_fair.cpp
     src/liveness_metrics.cpp
     src/sweep.cpp
+    src/any_k.cpp
   PUBLIC morphcheck::model morphcheck::properties
   PRIVATE PkgConfig::XXHASH Threads::Threads Boost::graph fmt::fmt)

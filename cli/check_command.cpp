@@ -14,14 +14,18 @@
 #include <string>
 #include <vector>
 
+#include "any_k_check.hpp"
 #include "atomic_write.hpp"
+#include "bounded_read.hpp"
 #include "commands.hpp"
 #include "instance_options.hpp"
 #include "interrupt.hpp"
 #include "liveness_options.hpp"
+#include "morphcheck/checker/any_k.hpp"
 #include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/organisms/assembly_order.hpp"
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/properties/property.hpp"
 #include "morphcheck/reports/check_report.hpp"
@@ -39,7 +43,10 @@ struct CheckOptions {
   std::string strategy = "multiple";
   std::string variant = "paper";
   std::string mutant = "none";
-  int free_robots = 1;
+  std::string free_robots = "1";  // a K, or "any" (any_k_check.hpp)
+  int cap = 0;                    // --cap, any K only; 0: not given
+  int max_k = 0;                  // --max-k, any K only; 0: not given
+  std::string order_file;         // --order: an assembly order for single entry (organisms/assembly_order.hpp)
   std::string faults = "none";
   std::string properties = "all";
   int threads = 0;
@@ -59,8 +66,17 @@ struct CheckOptions {
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
   // The same instance `sweep` builds (instance_options.hpp).
-  return build_instance({o.variant, o.mutant, o.free_robots, o.faults, !o.no_socket, !o.no_jostling, o.world, !o.stalled_leave_cell},
-                        shape.tree, strategy);
+  const std::optional<int> k = parse_free_robots(o.free_robots);
+  model::Instance inst = build_instance({o.variant, o.mutant, k.value_or(1), o.faults, !o.no_socket, !o.no_jostling, o.world, !o.stalled_leave_cell},
+                                        shape.tree, strategy);
+  if (!o.order_file.empty()) {
+    try {
+      inst.order = organisms::parse_order_file(read_input_file(o.order_file, "order file"), o.order_file, shape.tree);
+    } catch (const organisms::OrderFileError& e) {
+      throw InputError(e.what());
+    }
+  }
+  return inst;
 }
 
 void print_progress(const checker::Progress& p) {
@@ -100,6 +116,22 @@ int run_check(const CheckOptions& o) {
   // Ctrl-C stops the search like a limit (interrupt.hpp).
   const InterruptGuard interrupt;
   def.stop = InterruptGuard::flag();
+  const bool any_k = !parse_free_robots(o.free_robots).has_value();
+  if (!o.order_file.empty() && (strategies.size() != 1 || strategies.front() != model::Strategy::SingleEntry)) {
+    throw InputError("--order sets the single-entry strategy's assembly order: it needs --strategy single");
+  }
+  // A trace records no order, so `trace` could not check it against its model.
+  if (!o.order_file.empty() && !o.trace_file.empty()) throw InputError("--trace cannot record an --order (use --print-trace)");
+  if (!any_k && (o.cap != 0 || o.max_k != 0)) throw InputError("--cap and --max-k need --free-robots any");
+  if (any_k) {
+    if (liveness.any()) throw InputError("--free-robots any decides the safety properties only, not always-assemblable or eventually-assembled");
+    const int cap = o.cap != 0 ? o.cap : checker::kDefaultFreeCap;
+    if (o.max_k != 0 && o.max_k < cap) throw InputError(fmt::format("--max-k {} is below the cap {}: no concrete K would check a violation", o.max_k, cap));
+    std::vector<model::Instance> instances;
+    for (model::Strategy strategy : strategies) instances.push_back(make_instance(o, shape, strategy));
+    def.time_limit_seconds = o.time_limit;
+    return run_any_k_check(shape.name, instances, def, {o.cap, o.max_k, o.json, o.print_trace, o.trace_file});
+  }
   // One deadline for the whole run: --strategy both shares it.
   const auto run_start = std::chrono::steady_clock::now();
 
@@ -132,6 +164,11 @@ int run_check(const CheckOptions& o) {
       if (live) json_docs.back() = reports::with_liveness_json(json_docs.back(), *live);
     } else {
       std::cout << reports::check_to_text(system, result, ctx);
+      if (!o.order_file.empty()) {
+        std::string names;
+        for (organisms::NodeId id : model->instance().order) names += " " + shape.tree.display_name(id);
+        fmt::print("  assembly order from {}:{}\n", o.order_file, names);
+      }
       if (live) std::cout << reports::liveness_to_text(*live);
     }
     for (const auto& outcome : result.outcomes) {
@@ -195,7 +232,14 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("shape", opts->shape, "A library name, a .shape file or a symbol sequence")->required();
   cmd->add_option("--strategy", opts->strategy, "single, multiple or both")->capture_default_str();
   cmd->add_option("--variant", opts->variant, "Protocol variant: paper or hardened")->capture_default_str();
-  cmd->add_option("--free-robots,-k", opts->free_robots, "K, free robots roaming at once (1-8)")->capture_default_str();
+  cmd->add_option("--free-robots,-k", opts->free_robots,
+                  "K, free robots roaming at once (1-8), or 'any': every K (safety properties; see --cap)")->capture_default_str();
+  cmd->add_option("--cap", opts->cap,
+                  "With --free-robots any: each local state's count is capped at C, C meaning 'C or more' (2-8; default 2)")
+      ->check(CLI::Range(model::kMinFreeCap, model::kMaxFreeCap));
+  cmd->add_option("--max-k", opts->max_k,
+                  "With --free-robots any: a violation of the capped model is checked again at K = C..N (default C + 1)")
+      ->check(CLI::Range(1, model::kMaxFreeRobots));
   cmd->add_option("--faults", opts->faults,
                   "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death")->capture_default_str();
   cmd->add_option("--property", opts->properties,
@@ -208,6 +252,9 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--trace", opts->trace_file, "Write the first counterexample as JSON to this file ('-': stdout)")
       ->check(non_empty());
   cmd->add_option("--fairness", opts->fairness, kFairnessHelp)->capture_default_str();
+  cmd->add_option("--order", opts->order_file,
+                  "Single entry: recruit in the assembly order of this file (shape --synthesize-order --order-file)")
+      ->check(non_empty());
   cmd->add_flag("--print-trace", opts->print_trace, "Print each counterexample as text");
   cmd->add_option("--max-states", opts->max_states, "Stop (incomplete) beyond this many states; 0 = no limit")
       ->check(unsigned_integer(0, UINT64_MAX));

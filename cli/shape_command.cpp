@@ -16,6 +16,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "morphcheck/organisms/ascii_drawing.hpp"
+#include "morphcheck/organisms/assembly_order.hpp"
 #include "morphcheck/organisms/node_lists.hpp"
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/organisms/sequence.hpp"
@@ -34,6 +35,8 @@ struct ShapeOptions {
   bool json = false;
   std::string svg;                    // empty: no picture
   bool no_socket = false;
+  bool synthesize_order = false;      // ask Z3 for an assembly order (assembly_order.hpp)
+  std::string order_file;             // write the synthesized order here
 };
 
 // Display names are numbers in the paper; keep them numbers in JSON so that
@@ -44,6 +47,26 @@ json name_value(const Tree& tree, NodeId id) {
                        (name == "0" || name[0] != '0');
   if (numeric) return std::stol(name);
   return name;
+}
+
+json synthesis_json(const Tree& tree, const OrderSynthesis& s) {
+  json order = json(nullptr);
+  if (s.order) {
+    order = json::array();
+    for (NodeId id : *s.order) order.push_back(name_value(tree, id));
+  }
+  return {{"exists", s.order.has_value()}, {"order", order}, {"rounds", s.rounds}, {"lemmas", s.lemmas}};
+}
+
+std::string synthesis_text(const Tree& tree, const OrderSynthesis& s) {
+  if (!s.embeddable) return "assembly order (Z3): none (the shape does not embed)\n";
+  if (!s.order) {
+    return fmt::format("assembly order (Z3): none exists: every parent-first order closes a site "
+                       "(unsat after {} rounds, {} lemmas)\n", s.rounds, s.lemmas);
+  }
+  std::string names;
+  for (NodeId id : *s.order) names += " " + tree.display_name(id);
+  return fmt::format("assembly order (Z3):{} ({} rounds, {} lemmas)\n", names, s.rounds, s.lemmas);
 }
 
 json closure_json(const SiteClosure& c, const Tree& tree) {
@@ -159,10 +182,30 @@ void run(const ShapeOptions& options) {
   analysis_options.grid.socket = !options.no_socket;
   const Layout layout(shape.tree, analysis_options.grid);
   const ShapeAnalysis analysis = analyse_shape(shape.tree, analysis_options);
+  if (!options.order_file.empty() && !options.synthesize_order) throw InputError("--order-file needs --synthesize-order");
+  std::optional<OrderSynthesis> synthesis;
+  if (options.synthesize_order) synthesis = synthesize_order(shape.tree, analysis_options.grid);
   if (options.json) {
-    std::cout << shape_json(shape, layout, analysis).dump(2) << '\n';
+    json doc = shape_json(shape, layout, analysis);
+    if (synthesis) doc["synthesized_order"] = synthesis_json(shape.tree, *synthesis);
+    std::cout << doc.dump(2) << '\n';
   } else {
     print_text(shape, layout, analysis);
+    if (synthesis) fmt::print("{}", synthesis_text(shape.tree, *synthesis));
+  }
+  if (!options.order_file.empty()) {
+    std::cout.flush();
+    if (!synthesis->order) {
+      fmt::print(stderr, "morphcheck: error: no assembly order exists for this shape: nothing written to {}\n", options.order_file);
+      set_exit_code(kExitFailure);
+      return;
+    }
+    try {
+      write_file_atomically(options.order_file, order_file_text(shape.tree, *synthesis->order));
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
+    if (!options.json && options.order_file != "-") fmt::print("order written to {}\n", options.order_file);
   }
   // The picture comes after the report, so that a file that cannot be
   // written costs an exit 2 but not what was printed (as check --trace).
@@ -194,6 +237,11 @@ void register_shape_command(CLI::App& app) {
   cmd->add_option("--svg", options->svg, "Also write an SVG picture of the shape to this file ('-': stdout)")
       ->check(non_empty());
   cmd->add_flag("--no-socket", options->no_socket, "Leave out the power socket in front of the seed");
+  cmd->add_flag("--synthesize-order", options->synthesize_order,
+                "Ask Z3 for a parent-first assembly order that keeps every site open in turn, or prove none exists");
+  cmd->add_option("--order-file", options->order_file,
+                  "With --synthesize-order: write the order found to this file, for check --order ('-': stdout)")
+      ->check(non_empty());
   cmd->callback([options] { run(*options); });
 }
 

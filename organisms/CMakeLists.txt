@@ -17,6 +17,7 @@ morphcheck_add_library(organisms
     src/grid.cpp
     src/enumerate.cpp
     src/shape_analysis.cpp
+    src/assembly_order.cpp
     src/shape_file.cpp
     src/text_escape.cpp
     src/shape_library.cpp
@@ -24,4 +25,5 @@ morphcheck_add_library(organisms
     src/ascii_drawing.cpp
     src/svg_drawing.cpp
     ${MORPHCHECK_SHAPE_DATA}
-  PUBLIC fmt::fmt)
+  PUBLIC fmt::fmt
+  PRIVATE PkgConfig::Z3)

@@ -1,6 +1,7 @@
 morphcheck_add_library(reports
   SOURCES
     src/check_report.cpp
+    src/any_k_report.cpp
     src/trace_builder.cpp
     src/trace_step_writer.cpp
     src/trace_verify.cpp

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 
+#include "morphcheck/organisms/assembly_order.hpp"
+
 namespace morphcheck::model {
 
 namespace {
@@ -32,9 +34,20 @@ std::uint64_t next_serial() {
 }  // namespace
 
 AbstractModel::AbstractModel(Instance instance)
-    : instance_(std::move(instance)), serial_(next_serial()), layout_(instance_.target, instance_.grid), plan_(SingleEntryPlan::of(instance_.target)) {
+    : instance_(std::move(instance)), serial_(next_serial()), layout_(instance_.target, instance_.grid),       plan_(instance_.order.empty() ? SingleEntryPlan::of(instance_.target)
+                                    : SingleEntryPlan::of_order(instance_.target, instance_.order)) {
   const std::size_t n = instance_.target.size();
+  if (!instance_.order.empty()) {
+    if (instance_.protocol.strategy != Strategy::SingleEntry) throw ModelError("an assembly order applies to the single-entry strategy only");
+    if (const auto problem = organisms::order_problem(instance_.target, instance_.order)) {
+      throw ModelError(fmt::format("not an assembly order of this shape: {}", *problem));
+    }
+  }
   if (n > 32) throw ModelError(fmt::format("the checker handles organisms of at most 32 robots, this one has {}", n));
+  if (instance_.free_cap != 0 && (instance_.free_cap < kMinFreeCap || instance_.free_cap > kMaxFreeCap)) {
+    throw ModelError(fmt::format("--cap must be between {} and {}, got {}", kMinFreeCap, kMaxFreeCap, instance_.free_cap));
+  }
+  if (instance_.free_cap != 0) instance_.free_robots = instance_.free_cap;  // c robots flocking: "c or more"
   if (instance_.free_robots < 1 || instance_.free_robots > kMaxFreeRobots) {
     throw ModelError(fmt::format("--free-robots must be between 1 and {}, got {}", kMaxFreeRobots, instance_.free_robots));
   }
@@ -46,11 +59,32 @@ AbstractModel::AbstractModel(Instance instance)
   build_codebooks();
   for (NodeId node = 1; node < n; ++node) target_nodes_ |= 1u << node;
   for (std::size_t s = 0; s < sites_.size(); ++s) site_fields_.push_back(codec_.add(site_book_.size() - 1));
-  free_group_ = codec_.add_group(free_book_.size(), free_slots());
   const bool tracks_sync = instance_.protocol.strategy == Strategy::SingleEntry &&
                            instance_.protocol.variant == Variant::Paper && instance_.faults.bus_loss;
   if (tracks_sync) {
     for (std::size_t i = 0; i < n; ++i) sync_fields_.push_back(codec_.add(1));
+  }
+  if (instance_.free_cap == 0) {
+    free_groups_.push_back(codec_.add_group(free_book_.size(), free_slots()));
+  } else {
+    // Any K: as many slots as the state vector holds, a word's worth per group.
+    int per_word = 0;
+    for (std::uint64_t max = 1; max <= (~std::uint64_t{0} >> 1) / free_book_.size(); max *= free_book_.size()) ++per_word;
+    while (capped_slots_ < kMaxFreeSlots) {
+      const int count = std::min(per_word, kMaxFreeSlots - capped_slots_);
+      StateCodec trial = codec_;
+      try {
+        trial.add_group(free_book_.size(), count);
+      } catch (const std::length_error&) {
+        break;
+      }
+      free_groups_.push_back(codec_.add_group(free_book_.size(), count));
+      capped_slots_ += count;
+    }
+    if (capped_slots_ < 2 * instance_.free_cap) {
+      throw ModelError(fmt::format("the capped model of any K does not fit this shape's state vector ({} free-robot slots)",
+                                   capped_slots_));
+    }
   }
   for (std::size_t s = 0; s < sites_.size(); ++s) {
     const NodeId child = sites_[s].child;
@@ -253,9 +287,16 @@ std::uint8_t AbstractModel::site_code(const SiteState& s) const {
 
 void AbstractModel::initial_state(std::uint64_t* out) const {
   std::fill(out, out + words(), 0);
-  std::array<std::uint16_t, kMaxFreeRobots + 1> codes{};
+  std::array<std::uint16_t, kMaxFreeSlots> codes{};
   for (int k = 0; k < instance_.free_robots; ++k) codes[static_cast<std::size_t>(k)] = flocking_code_;
-  StateCodec::set_group(out, free_group_, codes.data());
+  store_free_codes(out, codes.data());
+}
+
+void AbstractModel::store_free_codes(std::uint64_t* words, const std::uint16_t* codes) const {
+  for (const FieldGroup& g : free_groups_) {
+    StateCodec::set_group(words, g, codes);
+    codes += g.count;
+  }
 }
 
 void AbstractModel::decode(const std::uint64_t* words, Decoded& out) const {
@@ -265,7 +306,11 @@ void AbstractModel::decode(const std::uint64_t* words, Decoded& out) const {
     out.site_code[s] = code;
     out.site_core[s] = site_core_[code];
   }
-  StateCodec::get_group(words, free_group_, out.free_code.data());
+  std::uint16_t* codes = out.free_code.data();
+  for (const FieldGroup& g : free_groups_) {
+    StateCodec::get_group(words, g, codes);
+    codes += g.count;
+  }
   out.out_of_sync = 0;
   for (std::size_t i = 0; i < sync_fields_.size(); ++i) {
     if (StateCodec::get(words, sync_fields_[i]) != 0) out.out_of_sync |= 1u << i;

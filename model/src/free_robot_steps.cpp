@@ -30,6 +30,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
     const FreeRobot next = free_robot_after(f, step.next, ev, site);
     auto start = [&, slot] {
       c.b.begin();
+      c.b.set_actor(slot);
       if (!step.joins_organism) c.b.set_free(slot, next);
       if (c.b.recording()) {
         c.b.note_free(c.d.free_code[slot], RobotEvent::of(ev),
@@ -132,6 +133,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
         return;  // far away, or (permissive) without a body: death would change nothing
       }
       c.b.begin();
+      c.b.set_actor(slot);
       FreeRobot body = f;
       body.dead = true;
       body.robot.releasing = false;

@@ -194,6 +194,7 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
     l.phantom = target < 0;
     l.lost_link = cut == organisms::kNoNode ? 0 : static_cast<std::uint8_t>(cut + 1);
     int pushed = 0;
+    if (target >= 0) c.b.set_actor(target);  // the latched robot; its companions in c(s) are pushed
     for (int i = 0; i < c.slots; ++i) {
       const FreeRobot& f = free_book_[c.d.free_code[i]];
       if (!f.present) continue;

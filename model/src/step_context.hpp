@@ -2,12 +2,19 @@
 // Internal to the model library: what the step generators share while they
 // build the successors of one state.
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <functional>
+#include <optional>
+#include <stdexcept>
 #include <new>
 #include <type_traits>
 
 #include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/model/model_limitation.hpp"
 #include "organism_facts.hpp"
 
 namespace morphcheck::model {
@@ -20,11 +27,17 @@ class SuccessorBuilder {
 
   void begin() {
     words_ = d_.words;
-    free_ = d_.free_code;
+    std::copy(d_.free_code.begin(), d_.free_code.end(), free_.begin());
+    std::fill(free_.begin() + kMaxFreeSlots, free_.end(), std::uint16_t{0});
     sync_ = d_.out_of_sync;
     free_touched_ = false;
+    actor_ = -1;
     inputs_.clear();
   }
+  /// The free robot (by its slot) whose step this is: in the capped model
+  /// of any K, the others of its local state may be c - 1 or still "c or
+  /// more" after it leaves (emit_capped).
+  void set_actor(int slot) { actor_ = slot; }
   /// Whether core inputs are being recorded (only for traces: the text is costly).
   bool recording() const { return recording_; }
   void note_free(std::uint16_t code, const RobotEvent& e, std::string after) {
@@ -40,7 +53,10 @@ class SuccessorBuilder {
   void clear_free(int slot) { free_[slot] = 0; free_touched_ = true; }
   void add_free(std::uint16_t code) {
     free_touched_ = true;
-    for (int k = 0; k < m_.free_slots(); ++k) {
+    // The capped model may hold a token more than its slots until emit
+    // clips the counts (kFreeWork).
+    const int k_end = m_.free_cap() > 0 ? kFreeWork : m_.free_slots();
+    for (int k = 0; k < k_end; ++k) {
       if (free_[k] == 0) { free_[k] = code; return; }
     }
   }
@@ -52,6 +68,10 @@ class SuccessorBuilder {
     return m_.site_book_[StateCodec::get(words_.data(), m_.site_fields_[static_cast<std::size_t>(s)])];
   }
   void emit(const Label& label) {
+    if (free_touched_ && m_.free_cap() > 0) {
+      emit_capped(label);
+      return;
+    }
     if (free_touched_) {
       // Keep the multiset canonical: codes sorted, largest first.
       const int k = m_.free_slots();
@@ -61,13 +81,9 @@ class SuccessorBuilder {
         for (; j > 0 && free_[j - 1] < v; --j) free_[j] = free_[j - 1];
         free_[j] = v;
       }
-      StateCodec::set_group(words_.data(), m_.free_group_, free_.data());
+      m_.store_free_codes(words_.data(), free_.data());
     }
-    if (sync_ != d_.out_of_sync) {
-      for (std::size_t i = 0; i < m_.sync_fields_.size(); ++i) {
-        StateCodec::set(words_.data(), m_.sync_fields_[i], (sync_ >> i) & 1u);
-      }
-    }
+    write_sync();
     if (recording_) sink_.inputs(inputs_);
     sink_(words_.data(), label);
   }
@@ -79,12 +95,81 @@ class SuccessorBuilder {
   }
 
  private:
+  // Room for the slots and the tokens a step may add before emit_capped clips them.
+  static constexpr int kFreeWork = kMaxFreeSlots + 2;
+  using FreeWork = std::array<std::uint16_t, kFreeWork>;
+
+  void write_sync() {
+    if (sync_ != d_.out_of_sync) {
+      for (std::size_t i = 0; i < m_.sync_fields_.size(); ++i) {
+        StateCodec::set(words_.data(), m_.sync_fields_[i], (sync_ >> i) & 1u);
+      }
+    }
+  }
+
+  /// The capped model's abstraction of a multiset: codes sorted, largest
+  /// first, each clipped to c copies ("c or more" absorbs arrivals).
+  void normalise_capped(FreeWork& codes) const {
+    std::sort(codes.begin(), codes.end(), std::greater<>());
+    const int cap = m_.free_cap();
+    int out = 0;
+    for (int i = 0; i < kFreeWork && codes[i] != 0; ++i) {
+      if (out >= cap && codes[out - cap] == codes[i]) continue;  // already c copies of this code
+      codes[out++] = codes[i];
+    }
+    if (out > m_.free_slots()) {
+      throw ModelLimitation(fmt::format("the capped model of any K needs more than {} free-robot tokens (cap {}) in one state",
+                                        m_.free_slots(), cap));
+    }
+    std::fill(codes.begin() + out, codes.end(), std::uint16_t{0});
+  }
+
+  /// Emits the built successor of the capped model and, when the actor came
+  /// from a local state holding "c or more" robots, the successor in which
+  /// that state (or wherever the step sent the actor's companions) still
+  /// holds c or more: the abstract step covers every concrete count.
+  void emit_capped(const Label& label) {
+    write_sync();
+    FreeWork built = free_;
+    std::optional<FreeWork> also;
+    if (actor_ >= 0) {
+      const std::uint16_t x = d_.free_code[actor_];
+      int copies = 0;
+      std::uint16_t rest = 0;  // what the actor's companions became (all alike: one record, one fate)
+      for (int i = 0; i < m_.free_slots(); ++i) {
+        if (d_.free_code[i] != x) continue;
+        ++copies;
+        if (i == actor_) continue;
+        if (rest != 0 && free_[i] != rest) throw std::logic_error("robots in one local state took different steps");
+        rest = free_[i];
+      }
+      if (copies >= m_.free_cap()) {
+        if (rest == 0) throw std::logic_error("a saturated local state lost every copy in a one-robot step");
+        FreeWork more = free_;
+        more[kFreeWork - 1] = rest;  // one more companion: the free slots end in zeros before sorting
+        normalise_capped(more);
+        also = more;
+      }
+    }
+    normalise_capped(built);
+    if (also && *also == built) also.reset();
+    m_.store_free_codes(words_.data(), built.data());
+    if (recording_) sink_.inputs(inputs_);
+    sink_(words_.data(), label);
+    if (also) {
+      m_.store_free_codes(words_.data(), also->data());
+      if (recording_) sink_.inputs(inputs_);
+      sink_(words_.data(), label);
+    }
+  }
+
   const AbstractModel& m_;
   const Decoded& d_;
   SuccessorSink& sink_;
   StateWords words_{};
-  std::array<std::uint16_t, kMaxFreeRobots + 1> free_{};
+  FreeWork free_{};
   std::uint32_t sync_ = 0;
+  int actor_ = -1;
   bool free_touched_ = false;
   bool recording_ = false;
   std::vector<CoreInput> inputs_;

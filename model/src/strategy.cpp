@@ -55,6 +55,16 @@ SingleEntryPlan SingleEntryPlan::of(const organisms::Tree& tree) {
   return {organisms::sorted_node_list(tree), organisms::recruitment_node_list(tree)};
 }
 
+SingleEntryPlan SingleEntryPlan::of_order(const organisms::Tree& tree, const std::vector<NodeId>& order) {
+  SingleEntryPlan plan;
+  plan.sorted = order;
+  for (std::size_t i = 1; i < order.size(); ++i) {
+    const organisms::Node& node = tree.node(order[i]);
+    plan.recruitment.push_back({node.parent, node.side_in_parent});
+  }
+  return plan;
+}
+
 SideList due_faces(const ProtocolDef& def, const SingleEntryPlan& plan, NodeId id, int count) {
   SideList out;
   if (def.mutation == Mutation::MissingTurnGuard) {

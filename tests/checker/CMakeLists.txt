@@ -14,3 +14,9 @@ morphcheck_add_test(liveness_test
   SOURCES liveness_toy_test.cpp liveness_protocol_test.cpp liveness_random_test.cpp liveness_single_pass_test.cpp
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker liveness)
+
+# --free-robots any: the capped model and its concrete re-check.
+morphcheck_add_test(any_k_test
+  SOURCES any_k_test.cpp
+  LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
+  LABELS checker)

@@ -35,3 +35,9 @@ morphcheck_add_test(gate_test
 
 # Issue 8: the simulation from the command line.
 morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)
+
+# Issue 11: check --free-robots any, shape --synthesize-order, check --order.
+morphcheck_add_test(any_k_order_cli_test
+  SOURCES run_command.cpp any_k_order_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS cli)

@@ -9,3 +9,9 @@ morphcheck_add_test(organisms_test
     drawing_test.cpp
   LIBS morphcheck::organisms
   LABELS organisms)
+
+# Assembly orders: Z3 synthesis against the pre-analysis, order files.
+morphcheck_add_test(assembly_order_test
+  SOURCES assembly_order_test.cpp
+  LIBS morphcheck::organisms
+  LABELS organisms)

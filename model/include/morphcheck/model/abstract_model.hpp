@@ -25,6 +25,9 @@
 namespace morphcheck::model {
 
 inline constexpr int kMaxSites = 64;
+/// Slots for free-robot codes: K (+1 for a dead body) for a concrete K; the
+/// capped model of any K uses as many as its state vector holds, up to this.
+inline constexpr int kMaxFreeSlots = 24;
 
 /// An instance the model cannot represent (too large, bad parameters).
 class ModelError : public std::runtime_error {
@@ -47,7 +50,9 @@ struct Decoded {
   /// Per site, its record without the messages in flight to it (its face
   /// and child phase): the organism robots' local states are made of these.
   std::array<std::uint8_t, kMaxSites> site_core{};
-  std::array<std::uint16_t, kMaxFreeRobots + 1> free_code{};  // sorted, largest first; 0 = empty slot
+  // Sorted, largest first; 0 = empty slot. Capped model (any K): a code
+  // appears at most c times, and c times means "c or more robots".
+  std::array<std::uint16_t, kMaxFreeSlots> free_code{};
   std::uint32_t out_of_sync = 0;  // single entry, bus-loss: robots that missed a MSG-NewRobotAttached
 };
 
@@ -103,8 +108,13 @@ class AbstractModel {
 
   const SiteState& site(const Decoded& d, int s) const { return site_book_[d.site_code[s]]; }
   const FreeRobot& free_robot(std::uint16_t code) const { return free_book_[code]; }
-  /// Slots for free robots: K, and one more for a dead body when `death` is on.
-  int free_slots() const { return instance_.free_robots + (instance_.faults.death ? 1 : 0); }
+  /// Slots for free robots: K, and one more for a dead body when `death` is
+  /// on; the capped model (any K): the tokens its state vector holds.
+  int free_slots() const { return capped_slots_ > 0 ? capped_slots_ : instance_.free_robots + (instance_.faults.death ? 1 : 0); }
+  /// Any K: the cap c on each local state's count; 0 for a concrete K.
+  int free_cap() const { return instance_.free_cap; }
+  /// Writes the free-robot codes (free_slots() of them, sorted) into a state.
+  void store_free_codes(std::uint64_t* words, const std::uint16_t* codes) const;
   /// The site robot `node` opens on `side`, or -1 if it never does.
   int face_site(NodeId node, Side side) const { return node_face_site_[node][static_cast<int>(side)]; }
   /// The organism robot at `node` as its controller knows itself (its
@@ -212,7 +222,8 @@ class AbstractModel {
   std::vector<FaceStep> face_table_;               // face_table_index -> face_step of the model's protocol
   StateCodec codec_;
   std::vector<Field> site_fields_;
-  FieldGroup free_group_;                          // the free robots' codes, one mixed-radix number
+  std::vector<FieldGroup> free_groups_;            // the free robots' codes, mixed-radix numbers (one for a concrete K)
+  int capped_slots_ = 0;                           // any K: free-robot slots; 0 for a concrete K
   std::vector<Field> sync_fields_;                 // single entry, bus-loss only
   std::uint16_t flocking_code_ = 0;
   std::uint16_t dead_away_code_ = 0;               // a dead body pushed out of the way (death fault)

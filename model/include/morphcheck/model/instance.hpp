@@ -2,6 +2,8 @@
 // One instance to check (model.md §3): a shape, a protocol, K free robots,
 // a fault model and the world's physics.
 
+#include <vector>
+
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/protocol.hpp"
 #include "morphcheck/model/world.hpp"
@@ -11,15 +13,25 @@
 namespace morphcheck::model {
 
 inline constexpr int kMaxFreeRobots = 8;
+/// Any K (`--free-robots any`): the count of free robots in each local
+/// state is capped at c, c copies of a state standing for "c or more".
+/// Every guard of the model compares a count with 2 at most, so a cap below
+/// 2 would blur them (docs/checker.md, "Any K").
+inline constexpr int kMinFreeCap = 2;
+inline constexpr int kMaxFreeCap = 8;
 
 struct Instance {
   organisms::Tree target;          // the shape to assemble
   ProtocolDef protocol;
   int free_robots = 1;             // K: free robots roaming at once, 1..kMaxFreeRobots
+  int free_cap = 0;                // 0: exactly K free robots; c (kMinFreeCap..kMaxFreeCap): any K, counts capped at c
   FaultSet faults;
   organisms::GridOptions grid;
   WorldKind world = WorldKind::Exclusive;  // bodies on the grid (model.md §3), or none
   bool stalled_keep_cell = true;   // exclusive world: a stalled robot keeps its cell until it has recovered
+  /// Single entry: the assembly order the robots' lists follow (every node
+  /// once, parent before child); empty: the paper's pre-order.
+  std::vector<organisms::NodeId> order;
   bool jostling = true;            // two robots aligning or docking at one face may stall each other
 };
 

@@ -52,6 +52,10 @@ struct SingleEntryPlan {
   std::vector<NodeId> sorted;                          // sortedNodeList
   std::vector<organisms::Recruitment> recruitment;     // recruitmentNodeList
   static SingleEntryPlan of(const organisms::Tree& tree);
+  /// The plan for another assembly order (organisms/assembly_order.hpp):
+  /// robots join in `order`, each recruited by its parent; the caller has
+  /// checked it is one (seed first, parent before child).
+  static SingleEntryPlan of_order(const organisms::Tree& tree, const std::vector<NodeId>& order);
 };
 
 /// Organism information a recruiter hands its new child.

@@ -1,0 +1,92 @@
+#include "any_k_check.hpp"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <iostream>
+#include <optional>
+
+#include "atomic_write.hpp"
+#include "commands.hpp"
+#include "morphcheck/checker/any_k.hpp"
+#include "morphcheck/properties/property.hpp"
+#include "morphcheck/reports/any_k_report.hpp"
+#include "morphcheck/reports/trace.hpp"
+#include "morphcheck/reports/trace_builder.hpp"
+
+namespace morphcheck::cli {
+
+std::optional<int> parse_free_robots(const std::string& word) {
+  if (word == "any") return std::nullopt;
+  int k = 0;
+  const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), k);
+  if (ec != std::errc{} || end != word.data() + word.size() || word.empty()) {
+    throw InputError(fmt::format("--free-robots: '{}' is neither 'any' nor a number of free robots from 1 to {}", word,
+                                 model::kMaxFreeRobots));
+  }
+  return k;
+}
+
+int run_any_k_check(const std::string& shape_name, const std::vector<model::Instance>& instances,
+                    const checker::CheckDef& def, const AnyKCheckOptions& o) {
+  checker::AnyKDef any;
+  if (o.cap != 0) any.cap = o.cap;
+  any.max_k = o.max_k;
+  int code = 0;
+  std::vector<std::string> json_docs;
+  std::optional<std::string> trace_json;
+  std::string trace_property;
+  std::vector<checker::AnyKResult> results;
+  for (const model::Instance& inst : instances) {
+    try {
+      results.push_back(checker::check_any_k(inst, def, any));
+    } catch (const model::ModelError& e) {
+      throw InputError(e.what());
+    }
+    const checker::AnyKResult& r = results.back();
+    const reports::CheckContext ctx{shape_name, r.capped.stats.threads};
+    if (o.json) {
+      json_docs.push_back(reports::any_k_to_json(r, ctx));
+    } else {
+      std::cout << reports::any_k_to_text(r, ctx);
+    }
+    for (const auto& outcome : r.outcomes) {
+      if (outcome.verdict != checker::AnyKVerdict::Violated || !outcome.witness) continue;
+      for (const auto& po : outcome.witness->result.outcomes) {
+        if (po.property != outcome.property || !po.trace) continue;
+        const auto property = static_cast<properties::PropertyId>(po.property);
+        const reports::Trace trace = reports::build_trace(*outcome.witness->system, *po.trace, property, shape_name);
+        if (!o.json) fmt::print("  {} (K = {}): {}\n", properties::info(property).name, outcome.k, trace.violation);
+        if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
+        if (!o.trace_file.empty() && !trace_json) {
+          trace_json = reports::trace_to_json(trace);
+          trace_property = properties::info(property).name;
+        }
+      }
+    }
+    const int c = reports::exit_code_for(r);
+    if (c == 1 || (c == 3 && code == 0)) code = c;
+  }
+  if (o.json) {
+    if (json_docs.size() == 1) {
+      std::cout << json_docs.front();
+    } else {
+      std::cout << "[\n";
+      for (std::size_t i = 0; i < json_docs.size(); ++i) std::cout << json_docs[i] << (i + 1 < json_docs.size() ? ",\n" : "");
+      std::cout << "]\n";
+    }
+  }
+  if (trace_json) {
+    std::cout.flush();
+    try {
+      write_file_atomically(o.trace_file, *trace_json);
+    } catch (const std::runtime_error& e) {
+      fmt::print(stderr, "morphcheck: error: {}\n", e.what());
+      return kExitBadInput;
+    }
+    if (!o.json && o.trace_file != "-") fmt::print("  counterexample to {} written to {}\n", trace_property, o.trace_file);
+  }
+  return code;
+}
+
+}  // namespace morphcheck::cli
