@@ -20,3 +20,8 @@ morphcheck_add_test(symbolic_test
   SOURCES symbolic_drift_test.cpp
   LIBS morphcheck::checker morphcheck::organisms fmt::fmt
   LABELS checker z3)
+# --free-robots any: the capped model and its concrete re-check.
+morphcheck_add_test(any_k_test
+  SOURCES any_k_test.cpp
+  LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
+  LABELS checker)

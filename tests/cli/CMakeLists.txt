@@ -38,3 +38,8 @@ morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_t
 
 # Issue 9: replaying counterexamples with the real controller in Box2D.
 morphcheck_add_test(replay_cli_test SOURCES run_command.cpp replay_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)
+# Issue 11: check --free-robots any, shape --synthesize-order, check --order.
+morphcheck_add_test(any_k_order_cli_test
+  SOURCES run_command.cpp any_k_order_cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS cli)
