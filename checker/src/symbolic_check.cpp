@@ -117,7 +117,7 @@ struct BmcHit {
   int k = 0;
 };
 
-std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds) {
+std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds, PropertyMask& unknown) {
   z3::context& ctx = enc.ctx();
   z3::solver solver(ctx);
   if (seconds > 0) {
@@ -138,12 +138,18 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
   std::map<int, BmcHit> hits;
   auto ask = [&](PropertyId p, const z3::expr& bad, int last_frame, bool step) {
     const int bitn = static_cast<int>(p);
-    if (!(wanted & properties::bit(p)) || hits.count(bitn)) return;
+    if (!(wanted & properties::bit(p)) || hits.count(bitn) || (unknown & properties::bit(p))) return;
     const z3::expr lit = ctx.bool_const(fmt::format("ask_{}_{}_{}", bitn, last_frame, step).c_str());
     solver.add(z3::implies(lit, bad));
     z3::expr_vector assumptions(ctx);
     assumptions.push_back(lit);
-    if (solver.check(assumptions) != z3::sat) return;
+    z3::check_result answer = z3::unknown;
+    try {
+      answer = solver.check(assumptions);
+    } catch (const z3::exception&) {
+    }
+    if (answer == z3::unknown) unknown |= properties::bit(p);  // the time limit: never "no violation"
+    if (answer != z3::sat) return;
     const z3::model mdl = solver.get_model();
     BmcHit hit;
     for (int i = 0; i <= last_frame; ++i) hit.path.push_back(enc.read(mdl, frames[static_cast<std::size_t>(i)]));
@@ -172,7 +178,7 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
     solver.add(step_frame(trans));
     bool all_found = true;
     for (int p = 0; p < properties::kPropertyCount; ++p) {
-      if ((wanted >> p) & 1u) all_found = all_found && hits.count(p);
+      if ((wanted >> p) & 1u) all_found = all_found && (hits.count(p) || ((unknown >> p) & 1u));
     }
     if (all_found) break;
   }
@@ -206,7 +212,11 @@ z3::check_result prove(SymbolicEncoding& enc, PropertyId p, double seconds) {
   z3::expr err_rule = z3::forall(both, z3::implies(inv(xs) && bad, err()));
   fp.add_rule(err_rule, ctx.str_symbol("bad"));
   z3::expr query = err();
-  return fp.query(query);
+  try {
+    return fp.query(query);
+  } catch (const z3::exception&) {
+    return z3::unknown;  // the time limit ("canceled"), or Spacer gave up
+  }
 }
 
 }  // namespace
@@ -221,8 +231,12 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
   std::map<int, BmcHit> hits;
   std::vector<Verdict> verdicts(properties::kPropertyCount, Verdict::Incomplete);
   if (def.depth > 0) {
-    hits = bmc(enc, m.instance().free_robots, def.depth, wanted, def.time_limit_seconds);
-    for (int p = 0; p < properties::kPropertyCount; ++p) verdicts[static_cast<std::size_t>(p)] = hits.count(p) ? Verdict::Violated : Verdict::Bounded;
+    PropertyMask unknown = 0;
+    hits = bmc(enc, m.instance().free_robots, def.depth, wanted, def.time_limit_seconds, unknown);
+    for (int p = 0; p < properties::kPropertyCount; ++p) {
+      verdicts[static_cast<std::size_t>(p)] = hits.count(p) ? Verdict::Violated : ((unknown >> p) & 1u) ? Verdict::Incomplete : Verdict::Bounded;
+    }
+    if (unknown) r.incomplete_reason = "z3 stopped (time limit)";
     r.stats.depth = static_cast<std::uint32_t>(def.depth);
   } else {
     out.all_k = true;
@@ -232,11 +246,12 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       const z3::check_result c = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds);
       if (c == z3::unsat) verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
       if (c == z3::sat) refuted |= PropertyMask{1} << p;
-      if (c == z3::unknown) r.incomplete_reason = "z3 gave up (time limit or unknown)";
+      if (c == z3::unknown) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
     }
     if (refuted) {
       // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots.
-      hits = bmc(enc, 0, def.search_depth, refuted, def.time_limit_seconds);
+      PropertyMask unknown = 0;
+      hits = bmc(enc, 0, def.search_depth, refuted, def.time_limit_seconds, unknown);
       for (int p = 0; p < properties::kPropertyCount; ++p) {
         if (!((refuted >> p) & 1u)) continue;
         verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;

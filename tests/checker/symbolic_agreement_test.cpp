@@ -1,0 +1,169 @@
+// Agreement of the Z3 engine with the explicit engine (docs/checker.md, "The
+// Z3 engine"): for shapes of up to 4 robots, both strategies, both worlds,
+// with and without IR loss, paper and hardened, the explicit search at
+// K = 1, 2, 3 and Z3's BMC at the same K give the same verdict for every
+// safety property and the same shortest counterexample length; a property
+// Spacer proves for all K holds at K = 1, 2, 3.
+//
+// ctest runs a sample drawn with a fixed seed. The whole matrix (71 shapes x
+// 16 configurations) runs with MORPHCHECK_Z3_AGREEMENT=full:
+//   MORPHCHECK_Z3_AGREEMENT=full build/default/tests/checker/symbolic_agreement_test
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <random>
+
+#include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/symbolic.hpp"
+#include "morphcheck/organisms/enumerate.hpp"
+#include "morphcheck/organisms/sequence.hpp"
+
+namespace morphcheck::checker {
+namespace {
+
+struct Config {
+  std::string sequence;
+  model::Strategy strategy;
+  model::Variant variant;
+  model::WorldKind world;
+  bool ir_loss;
+};
+
+std::string name(const Config& c) {
+  return fmt::format("{} {} {} {} {}", c.sequence, model::to_string(c.strategy), model::to_string(c.variant),
+                     model::to_string(c.world), c.ir_loss ? "ir-loss" : "none");
+}
+
+std::vector<Config> matrix() {
+  std::vector<Config> out;
+  for (std::size_t n = 1; n <= 4; ++n) {
+    for (const std::string& seq : organisms::all_sequences(n)) {
+      for (auto st : {model::Strategy::SingleEntry, model::Strategy::MultipleEntries}) {
+        for (auto v : {model::Variant::Paper, model::Variant::Hardened}) {
+          for (auto w : {model::WorldKind::Exclusive, model::WorldKind::Permissive}) {
+            for (bool loss : {false, true}) out.push_back({seq, st, v, w, loss});
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+std::unique_ptr<model::AbstractModel> make_model(const Config& c, int k) {
+  model::Instance inst;
+  inst.target = organisms::parse_sequence(c.sequence);
+  inst.protocol = {c.strategy, c.variant, model::Mutation::None};
+  inst.free_robots = k;
+  inst.faults = model::faults_for(inst.protocol, model::parse_faults(c.ir_loss ? "ir-loss" : "none"));
+  inst.world = c.world;
+  return std::make_unique<model::AbstractModel>(std::move(inst));
+}
+
+/// Compares one configuration at K = 1, 2, 3; returns a description of the
+/// first disagreement, or "".
+std::string compare(const Config& c) {
+  for (int k = 1; k <= 3; ++k) {
+    std::unique_ptr<model::AbstractModel> m;
+    try {
+      m = make_model(c, k);
+    } catch (const model::ModelError&) {
+      return "";  // an instance neither engine takes
+    }
+    const ProtocolSystem sys(*m);
+    CheckDef def;
+    def.threads = 1;
+    CheckResult explicit_result;
+    try {
+      explicit_result = breadth_first_search(sys, def);
+    } catch (const std::exception&) {
+      return "";  // a run the explicit model cannot represent (ModelLimitation)
+    }
+    if (!explicit_result.exhausted) return "";
+    int depth = 6;
+    for (const auto& o : explicit_result.outcomes) {
+      if (o.verdict == Verdict::Violated) depth = std::max(depth, static_cast<int>(o.trace ? o.trace->length() : o.depth));
+    }
+    SymbolicDef sdef;
+    sdef.depth = depth;
+    const SymbolicResult z = symbolic_check(*m, sdef);
+    for (std::size_t i = 0; i < explicit_result.outcomes.size(); ++i) {
+      const PropertyOutcome& e = explicit_result.outcomes[i];
+      const PropertyOutcome& s = z.result.outcomes[i];
+      const std::string prop(properties::info(static_cast<properties::PropertyId>(e.property)).name);
+      const std::size_t e_len = e.trace ? e.trace->length() : e.depth;
+      if (e.verdict == Verdict::Violated) {
+        const std::size_t s_len = s.trace ? s.trace->length() : s.depth;
+        if (s.verdict != Verdict::Violated || s_len != e_len) {
+          return fmt::format("{} K={} {}: explicit violated in {} steps, z3 {} ({})", name(c), k, prop, e_len,
+                             to_string(s.verdict), s_len);
+        }
+      } else if (e.verdict == Verdict::Holds && s.verdict != Verdict::Bounded) {
+        return fmt::format("{} K={} {}: explicit holds, z3 {}", name(c), k, prop, to_string(s.verdict));
+      }
+    }
+  }
+  return "";
+}
+
+TEST(SymbolicAgreement, SampleOfTheMatrix) {
+  const std::vector<Config> all = matrix();
+  ASSERT_EQ(all.size(), 71u * 16u);
+  std::mt19937 rng(20261213);
+  const bool full = std::getenv("MORPHCHECK_Z3_AGREEMENT") && std::string(std::getenv("MORPHCHECK_Z3_AGREEMENT")) == "full";
+  std::vector<Config> chosen;
+  if (full) {
+    chosen = all;
+  } else {
+    for (int i = 0; i < 2; ++i) chosen.push_back(all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)]);
+  }
+  int compared = 0;
+  for (const Config& c : chosen) {
+    SCOPED_TRACE(name(c));
+    const std::string why = compare(c);
+    EXPECT_EQ(why, "");
+    ++compared;
+    if (full) fmt::print("{} {}\n", name(c), why.empty() ? "agree" : why);
+  }
+  EXPECT_EQ(compared, static_cast<int>(chosen.size()));
+}
+
+TEST(SymbolicAgreement, AllKProofMeetsNoViolationAtSmallK) {
+  // B0, single entry, hardened, permissive: Spacer proves every property for all K.
+  const Config c{"B0", model::Strategy::SingleEntry, model::Variant::Hardened, model::WorldKind::Permissive, false};
+  const auto m = make_model(c, 1);
+  SymbolicDef def;
+  def.properties = properties::bit(properties::PropertyId::NoDoubleDocking) | properties::bit(properties::PropertyId::NoDeadlock);
+  const SymbolicResult z = symbolic_check(*m, def);
+  ASSERT_TRUE(z.all_k);
+  for (const auto& o : z.result.outcomes) EXPECT_EQ(o.verdict, Verdict::Holds) << o.property;
+  for (int k = 1; k <= 3; ++k) {
+    const auto mk = make_model(c, k);
+    const ProtocolSystem sys(*mk);
+    CheckDef cdef;
+    cdef.properties = def.properties;
+    const CheckResult r = breadth_first_search(sys, cdef);
+    for (const auto& o : r.outcomes) EXPECT_EQ(o.verdict, Verdict::Holds) << "K=" << k << " property " << o.property;
+  }
+}
+
+TEST(SymbolicAgreement, AllKRefutesWithAReplayedTrace) {
+  // B0, multiple entries, paper: a lost-lock phantom (lock-on-sender) for every K.
+  const Config c{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, false};
+  const auto m = make_model(c, 1);
+  SymbolicDef def;
+  def.properties = properties::bit(properties::PropertyId::LockOnSender);
+  const SymbolicResult z = symbolic_check(*m, def);
+  ASSERT_EQ(z.result.outcomes.size(), 1u);
+  EXPECT_EQ(z.result.outcomes[0].verdict, Verdict::Violated);
+  ASSERT_TRUE(z.result.outcomes[0].trace);
+  EXPECT_EQ(z.result.outcomes[0].trace->length(), 9u);  // the explicit engine's, K = 2 (docs/findings.md)
+  EXPECT_TRUE(z.result.outcomes[0].trace->ends_with_violating_step);
+}
+
+}  // namespace
+}  // namespace morphcheck::checker
