@@ -126,7 +126,7 @@ int run_check(const CheckOptions& o) {
     }
     // --engine z3 (check_z3.hpp): its traces are states of the explicit model at their K.
     std::optional<Z3Run> z3_run;
-    if (o.engine == "z3") z3_run = run_z3(*model, def.properties, o.depth, o.time_limit, liveness.any());
+    if (o.engine == "z3") z3_run = run_z3(*model, def.properties, o.depth, o.time_limit, liveness.any(), def.stop);
     const checker::ProtocolSystem system(z3_run && z3_run->trace_model ? *z3_run->trace_model : *model);
     const checker::CheckResult result = z3_run ? z3_run->result : checker::breadth_first_search(system, def);
     // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).

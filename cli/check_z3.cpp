@@ -9,7 +9,7 @@
 namespace morphcheck::cli {
 
 Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, int depth, double time_limit,
-             bool liveness_requested) {
+             bool liveness_requested, const std::atomic<bool>* stop) {
   if (liveness_requested) {
     throw InputError("--engine z3 decides the safety properties only; always-assemblable and eventually-assembled "
                      "need the explicit engine");
@@ -18,6 +18,7 @@ Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties
   def.properties = properties;
   def.depth = depth;
   def.time_limit_seconds = time_limit;
+  def.stop = stop;
   checker::SymbolicResult r;
   try {
     r = checker::symbolic_check(model, def);

@@ -20,7 +20,7 @@ struct Z3Run {
 
 /// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
 Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, int depth, double time_limit,
-             bool liveness_requested);
+             bool liveness_requested, const std::atomic<bool>* stop);
 /// The check report's JSON with the engine's fields added.
 std::string with_z3_json(const std::string& doc, const Z3Run& run);
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <thread>
 
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/symbolic.hpp"
@@ -224,6 +225,26 @@ z3::check_result prove(SymbolicEncoding& enc, PropertyId p, double seconds) {
 SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& def) {
   const auto start = std::chrono::steady_clock::now();
   SymbolicEncoding enc(m);
+  // An interrupt stops Z3 from outside: a watcher interrupts the context,
+  // and the query in progress returns unknown (incomplete).
+  std::atomic<bool> done{false};
+  std::thread watcher;
+  if (def.stop) {
+    watcher = std::thread([&] {
+      while (!done.load()) {
+        if (def.stop->load()) enc.ctx().interrupt();  // again and again: every later query stops too
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    });
+  }
+  struct Join {
+    std::atomic<bool>& done;
+    std::thread& t;
+    ~Join() {
+      done = true;
+      if (t.joinable()) t.join();
+    }
+  } join{done, watcher};
   SymbolicResult out;
   CheckResult& r = out.result;
   r.stats.state_words = m.words();
@@ -243,6 +264,10 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     PropertyMask refuted = 0;
     for (int p = 0; p < properties::kPropertyCount; ++p) {
       if (!((wanted >> p) & 1u)) continue;
+      if (def.stop && def.stop->load()) {
+        r.incomplete_reason = "interrupted";
+        continue;
+      }
       const z3::check_result c = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds);
       if (c == z3::unsat) verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
       if (c == z3::sat) refuted |= PropertyMask{1} << p;

@@ -5,6 +5,7 @@
 // K >= 1 with Z3's Horn-clause engine (Spacer). Violations are replayed on
 // the explicit model, so their traces are the explicit engine's.
 
+#include <atomic>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -55,6 +56,8 @@ struct SymbolicDef {
   int depth = 0;
   int search_depth = 60;
   double time_limit_seconds = 0;  // per property; 0: none
+  /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 struct SymbolicResult {
