@@ -130,6 +130,11 @@ int run_check(const CheckOptions& o) {
   // A trace records no order, so `trace` could not check it against its model.
   if (!o.order_file.empty() && !o.trace_file.empty()) throw InputError("--trace cannot record an --order (use --print-trace)");
   if (!any_k && (o.cap != 0 || o.max_k != 0)) throw InputError("--cap and --max-k need --free-robots any");
+  if (any_k && o.engine == "z3") {
+    throw InputError("--free-robots any is the explicit engine's answer for every K; --engine z3 gives its own "
+                     "(without --depth it proves for every K): choose one");
+  }
+  if (any_k && o.replay) throw InputError("--replay replays concrete counterexamples: it cannot be used with --free-robots any");
   if (any_k) {
     if (liveness.any()) throw InputError("--free-robots any decides the safety properties only, not always-assemblable or eventually-assembled");
     const int cap = o.cap != 0 ? o.cap : checker::kDefaultFreeCap;
