@@ -36,6 +36,7 @@ add_subdirectory(sim)
 add_subdirectory(properties)
 add_subdirectory(checker)
 add_subdirectory(reports)
+add_subdirectory(promela)
 add_subdirectory(cli)
 
 if(MORPHCHECK_BUILD_TESTS)

@@ -7,7 +7,7 @@ target_compile_definitions(morphcheck PRIVATE MORPHCHECK_VERSION="${PROJECT_VERS
 target_link_libraries(morphcheck PRIVATE
   morphcheck::organisms CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt Threads::Threads morphcheck::options)
 # The upper layers, once they exist as targets.
-foreach(layer IN ITEMS model sim properties checker reports)
+foreach(layer IN ITEMS model sim properties checker reports promela)
   if(TARGET morphcheck::${layer})
     target_link_libraries(morphcheck PRIVATE morphcheck::${layer})
   endif()

@@ -1,0 +1,7 @@
+morphcheck_add_library(promela
+  SOURCES
+    src/tabulate.cpp
+    src/emit.cpp
+    src/trail.cpp
+  PUBLIC morphcheck::reports
+  PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
