@@ -10,7 +10,7 @@
 # SPIN runs with its best settings for a single-process safety search:
 # -DSAFETY -DNOCLAIM -DCOLLAPSE (state compression; exact, unlike -DHC4),
 # -DNCORE=2 (both cores), -O2, a 2^24-slot hash table, -m large enough for
-# the depth-first stack, partial-order reduction on (the default; the
+# the depth-first stack (10^6 steps: the deepest of these instances is a few hundred), partial-order reduction on (the default; the
 # export is one process, so it has nothing to reduce). Bytes per state for
 # SPIN: "total actual memory usage" over "states, stored" (the hash table
 # included, as morphcheck's visited-set figure includes its table).
@@ -27,11 +27,12 @@ TABLE="$OUT/spin_head_to_head.md"
 INSTANCES=(
   "B0, multiple, K = 1|B0 --strategy multiple -k 1"
   "organism 1, single, K = 1|organism1 --strategy single -k 1"
-  "organism 2, multiple, K = 1|organism2 --strategy multiple -k 1"
+  "organism 1, multiple, K = 1|organism1 --strategy multiple -k 1"
   "BB00, multiple, K = 2|BB00 --strategy multiple -k 2"
-  "organism 1, single, K = 2|organism1 --strategy single -k 2"
-  "organism 2, multiple, K = 2|organism2 --strategy multiple -k 2"
+  "BLR000, single, K = 2|BLR000 --strategy single -k 2"
 )
+# Larger instances (organism 2 at K = 1: 7,305 commands; organism 2 at
+# K = 2: 7.75 M states) are beyond what the export is for: see docs/promela.md.
 
 {
   echo "| instance | tool | states | transitions | seconds | states/s | bytes/state | notes |"
@@ -67,7 +68,7 @@ EOF
   (cd "$dir" && spin -a model.pml > spin_a.txt && cc -O2 -w -DSAFETY -DNOCLAIM -DCOLLAPSE -DNCORE=2 -DMEMLIM=16000 -o pan pan.c)
   t2=$(date +%s.%N)
   set +e
-  (cd "$dir" && timeout "$LIMIT" ./pan -m100000000 -w24 -c1 -n > pan.txt 2>&1)
+  (cd "$dir" && timeout "$LIMIT" ./pan -m1000000 -w24 -c0 -n > pan.txt 2>&1)
   status=$?
   set -e
   read -r s_states s_trans s_secs s_mem < <(python3 - "$dir/pan.txt" <<'EOF'

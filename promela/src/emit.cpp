@@ -76,8 +76,8 @@ std::string emit_promela(const model::AbstractModel& m, const Footprint& fp, con
     out += fmt::format("int sy = {};\nint im = {};\n", t.initial[rest + 2], t.initial[rest + 3]);
   }
   out += "byte ninf = 0;\nbyte noff = 0;\n";
-  out += "/* A failed assertion names the property. */\n";
-  for (PropertyId p : properties::in_mask(safety)) out += fmt::format("hidden byte {} = 0;\n", variable_name(p));
+  out += "/* A failed assertion names the property (constants: no states; not hidden, which multi-core pan refuses). */\n";
+  for (PropertyId p : properties::in_mask(safety)) out += fmt::format("byte {} = 0;\n", variable_name(p));
   out += fmt::format("\n#define RUN (ninf != {} && noff == 0)\n\n", fp.target_nodes());
 
   auto asserts = [&](std::int64_t bits) {

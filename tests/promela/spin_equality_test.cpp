@@ -122,3 +122,24 @@ TEST(SpinExport, RefusesBeyondItsStateLimit) {
 
 }  // namespace
 }  // namespace morphcheck::testing
+
+namespace morphcheck::testing {
+namespace {
+
+// The equality is a test that can fail: a model with one command less
+// (one local rule of the model dropped) has other states.
+TEST(SpinExport, ADroppedCommandChangesSpinsCount) {
+  if (const std::string why = spin_missing(); !why.empty()) GTEST_SKIP() << "SPIN comparison skipped: " << why;
+  const CheckRun run = run_check(spec("organism1", kSingle, 1));
+  const promela::Export e = export_of(run, properties::kAllSafety);
+  const std::size_t line = e.promela.rfind("\n  :: d_step", e.promela.find("MC 100\\n"));
+  ASSERT_NE(line, std::string::npos);
+  std::string dropped = e.promela;
+  dropped.erase(line, dropped.find('\n', line + 1) - line);
+  const SpinResult spin = run_spin(dropped);
+  EXPECT_NE(spin.stored, run.result.stats.states) << spin.report;
+  std::filesystem::remove_all(spin.dir);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

@@ -1,0 +1,72 @@
+// The export and import-trail commands: what they write, and bad input
+// (message, exit code 2, nothing half-written).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "spin_runner.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string templ = (fs::temp_directory_path() / "morphcheck-export-XXXXXX").string();
+    if (mkdtemp(templ.data()) == nullptr) throw std::runtime_error("mkdtemp");
+    path = templ;
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+const std::string kBin = MORPHCHECK_BINARY;
+
+TEST(ExportCli, WritesTheModelAndItsMap) {
+  TempDir dir;
+  std::string out;
+  const fs::path pml = dir.path / "b0.pml";
+  ASSERT_EQ(run_shell(kBin + " export B0 -k 1 --promela '" + pml.string() + "'", out), 0) << out;
+  EXPECT_NE(out.find("12 states, 15 transitions, 15 guarded commands"), std::string::npos) << out;
+  EXPECT_EQ(read(pml).rfind("/* morphcheck-promela 1\n   instance: B0 --strategy multiple --variant paper -k 1", 0), 0u);
+  EXPECT_NE(read(pml.string() + ".map.json").find(R"("format":"morphcheck-promela-map","version":1)"), std::string::npos);
+}
+
+TEST(ExportCli, RefusesLivenessProperties) {
+  TempDir dir;
+  std::string out;
+  const fs::path pml = dir.path / "x.pml";
+  EXPECT_EQ(run_shell(kBin + " export B0 --property always-assemblable --promela '" + pml.string() + "'", out), 2);
+  EXPECT_NE(out.find("unknown property 'always-assemblable'"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(pml));
+}
+
+TEST(ExportCli, ImportRefusesAStepNotInTheMapAndWritesNothing) {
+  TempDir dir;
+  std::string out;
+  const fs::path pml = dir.path / "b0.pml";
+  ASSERT_EQ(run_shell(kBin + " export B0 --promela '" + pml.string() + "'", out), 0) << out;
+  std::ofstream(dir.path / "spin.out") << "      MC 0\n      MC 99\n";
+  const fs::path trace = dir.path / "t.json";
+  EXPECT_EQ(run_shell(kBin + " import-trail '" + pml.string() + ".map.json' '" + (dir.path / "spin.out").string() +
+                          "' --trace '" + trace.string() + "'",
+                      out),
+            2);
+  EXPECT_NE(out.find("line 2: step MC 99 is not in the map (15 entries)"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(trace));
+}
+
+}  // namespace
+}  // namespace morphcheck::testing
