@@ -91,10 +91,15 @@ EOF
 )
   note="export $(python3 -c "print(f'{$t1-$t0:.1f}')") s, cc $(python3 -c "print(f'{$t2-$t1:.1f}')") s, $(grep -o '[0-9]* guarded commands' "$dir/export.txt")"
   if [ "$status" = 124 ]; then note="$note; stopped after $LIMIT s (rate on the prefix)"; fi
-  s_rate=$(python3 -c "print(f'{$s_states/max($s_secs,1e-9):.3g}')")
+  # pan prints whole hundredths of a second: a 0 is below its resolution, no rate.
+  s_rate=$(python3 -c "print(f'{$s_states/$s_secs:.3g}' if $s_secs > 0 else '-')")
   s_bps=$(python3 -c "print(f'{$s_mem*1048576/max($s_states,1):.1f}')")
   echo "| $name | SPIN | $(printf '%.0f' "$s_states") | $(printf '%.0f' "$s_trans") | $s_secs | $s_rate | $s_bps | $note |" >> "$TABLE"
-  ratio=$(python3 -c "print(f'states/s morphcheck/SPIN {($c_states/max($c_secs,1e-9))/max($s_rate if False else $s_states/max($s_secs,1e-9),1e-9):.2g}x, bytes/state SPIN/morphcheck {$s_bps/max($c_bps,1e-9):.2g}x')")
+  ratio=$(python3 -c "
+c_rate = $c_states / max($c_secs, 1e-9)
+s_rate = $s_states / $s_secs if $s_secs > 0 else None
+speed = f'states/s morphcheck/SPIN {c_rate / s_rate:.2g}x' if s_rate else 'SPIN below its time resolution'
+print(f'{speed}, bytes/state SPIN/morphcheck {$s_bps / max($c_bps, 1e-9):.2g}x')")
   echo "| $name | ratio | | | | | | $ratio |" >> "$TABLE"
 done
 cat "$TABLE"
