@@ -6,7 +6,7 @@
 #include <iostream>
 #include <optional>
 
-#include "atomic_write.hpp"
+#include "check_output.hpp"
 #include "commands.hpp"
 #include "morphcheck/checker/any_k.hpp"
 #include "morphcheck/properties/property.hpp"
@@ -67,26 +67,8 @@ int run_any_k_check(const std::string& shape_name, const std::vector<model::Inst
     const int c = reports::exit_code_for(r);
     if (c == 1 || (c == 3 && code == 0)) code = c;
   }
-  if (o.json) {
-    if (json_docs.size() == 1) {
-      std::cout << json_docs.front();
-    } else {
-      std::cout << "[\n";
-      for (std::size_t i = 0; i < json_docs.size(); ++i) std::cout << json_docs[i] << (i + 1 < json_docs.size() ? ",\n" : "");
-      std::cout << "]\n";
-    }
-  }
-  if (trace_json) {
-    std::cout.flush();
-    try {
-      write_file_atomically(o.trace_file, *trace_json);
-    } catch (const std::runtime_error& e) {
-      fmt::print(stderr, "morphcheck: error: {}\n", e.what());
-      return kExitBadInput;
-    }
-    if (!o.json && o.trace_file != "-") fmt::print("  counterexample to {} written to {}\n", trace_property, o.trace_file);
-  }
-  return code;
+  if (o.json) print_json_documents(json_docs);
+  return write_trace_file(trace_json, o.trace_file, trace_property, o.json, code);
 }
 
 }  // namespace morphcheck::cli

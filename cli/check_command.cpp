@@ -17,7 +17,7 @@
 #include <vector>
 
 #include "any_k_check.hpp"
-#include "atomic_write.hpp"
+#include "check_output.hpp"
 #include "bounded_read.hpp"
 #include "commands.hpp"
 #include "instance_options.hpp"
@@ -234,28 +234,8 @@ int run_check(const CheckOptions& o) {
       json_docs[i] = j.dump(2) + "\n";
     }
   }
-  if (o.json) {
-    if (json_docs.size() == 1) {
-      std::cout << json_docs.front();
-    } else {
-      std::cout << "[\n";
-      for (std::size_t i = 0; i < json_docs.size(); ++i) std::cout << json_docs[i] << (i + 1 < json_docs.size() ? ",\n" : "");
-      std::cout << "]\n";
-    }
-  }
-  if (trace_json) {
-    std::cout.flush();
-    try {
-      write_file_atomically(o.trace_file, *trace_json);
-    } catch (const std::runtime_error& e) {
-      fmt::print(stderr, "morphcheck: error: {}\n", e.what());
-      return kExitBadInput;
-    }
-    if (!o.json && o.trace_file != "-") {
-      fmt::print("  counterexample to {} written to {}\n", trace_property, o.trace_file);
-    }
-  }
-  return code;
+  if (o.json) print_json_documents(json_docs);
+  return write_trace_file(trace_json, o.trace_file, trace_property, o.json, code);
 }
 
 }  // namespace
