@@ -238,10 +238,11 @@ int run_sweep(const SweepOptions& o) {
   // Mirror twins (cli/sweep_mirror.hpp): under multiple entries the second
   // of a shape and its mirror image takes the first's outcome. A shard that
   // lacks the first searches it without reporting it, so that shards merge
-  // into exactly the unsharded result. Off with --traces: every
-  // counterexample is then the case's own.
+  // into exactly the unsharded result. Off with --traces and --replay:
+  // every counterexample written or replayed is then the case's own (and
+  // a shard never replays another shard's).
   std::vector<std::optional<std::size_t>> representative(shapes.size());
-  if (!o.no_mirror && o.traces_dir.empty()) {
+  if (!o.no_mirror && o.traces_dir.empty() && !o.replay) {
     std::vector<organisms::Tree> trees;
     for (const ShapeEntry& e : shapes) trees.push_back(e.tree);
     representative = mirror_representatives(trees);
