@@ -163,7 +163,11 @@ std::pair<OrganismStep, OrganismStep> AbstractModel::lock_core_steps(const StepC
 void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, FaceEvent ev, FaceInput in,
                                const Label& label) const {
   const Site& site = sites_[s];
-  const auto [heard, closed] = lock_core_steps(c, s, ev, in);
+  // Named, not a structured binding: the lambda below captures them, which
+  // clang before 16 (the fuzz build's clang 14) does not allow.
+  const std::pair<OrganismStep, OrganismStep> core = lock_core_steps(c, s, ev, in);
+  const OrganismStep& heard = core.first;
+  const OrganismStep& closed = core.second;
   // The latch closes on the body in docking pose at c(s), if there is one:
   // a robot docking there, or (bodies on) one that stalled there.
   const int target = c.pose_slot[s];

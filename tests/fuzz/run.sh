@@ -26,7 +26,7 @@ organisms=(organisms/src/sequence.cpp organisms/src/tree.cpp organisms/src/shape
 build() {  # name sources...
   local name=$1; shift
   if [[ ! -x $out/fuzz_$name || -n $(find tests/fuzz "$@" -newer "$out/fuzz_$name" -name '*.[ch]pp' | head -1) ]]; then
-    "$cxx" "${flags[@]}" "$@" -lfmt -o "$out/fuzz_$name"
+    "$cxx" "${flags[@]}" "$@" -lfmt ${libs:-} -o "$out/fuzz_$name"
   fi
 }
 build sequence tests/fuzz/fuzz_sequence.cpp "${organisms[@]}"
@@ -40,7 +40,8 @@ if [[ ! -f $out/shape_library_data.cpp || -n $(find organisms/shapes -newer "$ou
   cmake "-DOUTPUT=$out/shape_library_data.cpp" "-DSHAPES=${shapes%;}" -P organisms/cmake/embed_shapes.cmake
 fi
 flags+=(-Iorganisms/src)
-build trace_verify tests/fuzz/fuzz_trace_verify.cpp reports/src/trace_{json,text,step_writer,verify}.cpp \
+# organisms/src/assembly_order.cpp (the order synthesis) links Z3.
+libs=-lz3 build trace_verify tests/fuzz/fuzz_trace_verify.cpp reports/src/trace_{json,text,step_writer,verify}.cpp \
   organisms/src/*.cpp "$out/shape_library_data.cpp" model/src/*.cpp properties/src/*.cpp checker/src/protocol_system*.cpp
 
 for name in ${FUZZ_READERS:-sequence shape_file trace trace_verify}; do
