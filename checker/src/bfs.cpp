@@ -67,12 +67,12 @@ struct ChunkOut {
 
 class ChunkVisitor final : public SuccessorVisitor {
  public:
-  ChunkVisitor(ChunkOut& out, int words, int threads, PropertyMask wanted)
-      : out_(out), words_(words), threads_(threads), wanted_(wanted) {}
+  ChunkVisitor(ChunkOut& out, const StateStore& store, int threads, PropertyMask wanted)
+      : out_(out), store_(store), words_(store.words()), threads_(threads), wanted_(wanted) {}
   void start(std::uint64_t index) { index_ = index; produced_ = 0; }
   std::uint64_t produced() const { return produced_; }
   void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask step_violations) override {
-    const std::uint64_t h = StateStore::hash(s, words_);
+    const std::uint64_t h = store_.key_hash(s);
     ChunkOut::Part& part = out_.parts[static_cast<std::size_t>(StateStore::shard_of(h) % threads_)];
     if (words_ == 1) {
       part.states.push_back(*s);
@@ -96,6 +96,7 @@ class ChunkVisitor final : public SuccessorVisitor {
 
  private:
   ChunkOut& out_;
+  const StateStore& store_;
   int words_;
   int threads_;
   PropertyMask wanted_;
@@ -130,12 +131,11 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   result.stats.state_words = words;
 
   detail::MemoryBudget budget(def.max_memory_bytes);
-  StateStore store(words);
+  StateStore store(words, def.store, system.state_bits());
   budget.add(store.bytes());
   std::vector<std::uint64_t> frontier(w);
   system.initial_state(frontier.data());
-  store.insert(StateStore::shard_of(StateStore::hash(frontier.data(), words)),
-               StateStore::hash(frontier.data(), words), frontier.data());
+  store.insert(StateStore::shard_of(store.key_hash(frontier.data())), store.key_hash(frontier.data()), frontier.data());
 
   std::vector<std::unique_ptr<Expander>> expanders;
   for (int t = 0; t < threads; ++t) expanders.push_back(system.make_expander());
@@ -185,7 +185,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         const std::size_t bytes_before = out.bytes();
         out.hit_mask = 0;
         for (Hit& h : out.hits) h.key = ~std::uint64_t{0};
-        ChunkVisitor visitor(out, words, threads, wanted & ~violated);
+        ChunkVisitor visitor(out, store, threads, wanted & ~violated);
         const std::size_t end = std::min(frontier_states, (c + 1) * kChunkStates);
         try {
           for (std::size_t i = c * kChunkStates; i < end; ++i) {
@@ -268,7 +268,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         for (std::size_t i = 0; i < n; ++i) {
           if (i + kAhead < n) {
             const std::uint64_t ahead = part.hashes[i + kAhead];
-            store.prefetch(StateStore::shard_of(ahead), ahead);
+            store.prefetch(StateStore::shard_of(ahead), ahead, &part.states[(i + kAhead) * w]);
           }
           const std::uint64_t h = part.hashes[i];
           const int j = StateStore::shard_of(h);

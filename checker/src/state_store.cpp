@@ -3,124 +3,339 @@
 #include <xxhash.h>
 
 #include <algorithm>
+#include <optional>
+#include <stdexcept>
+
+#include "compact_table.hpp"
+#include "leaf_table.hpp"
 
 namespace morphcheck::checker {
 
+using detail::BitMixer;
+using detail::CompactTable;
+using detail::LeafTable;
+
 namespace {
 constexpr std::size_t kInitialCapacity = 64;
-// Grow by half once three quarters are used: the load then stays between
-// 1/2 and 3/4, which keeps probes short and slots well used.
+// Plain layout: grow by half once three quarters are used, so the load
+// stays between 1/2 and 3/4, which keeps probes short and slots well used.
 constexpr double kMaxLoad = 0.75;
+// Tree compression: ids start this wide, and widen by kWiden bits at a time
+// (each widening rebuilds the shard's pair table; two bits at a time keeps
+// the rebuilds few and wastes at most a bit or so per id).
+constexpr int kInitialIdBits = 6;
+constexpr int kWiden = 2;
+constexpr int kMaxIdBits = 32;
+
+bool plain_full(std::size_t count, std::size_t capacity) {
+  return static_cast<double>(count + 1) > kMaxLoad * static_cast<double>(capacity);
+}
+std::size_t plain_grown(std::size_t capacity) { return capacity + capacity / 2; }
 }  // namespace
 
-StateStore::StateStore(int words)
-    : words_(words), marker_(std::uint64_t{1} << 63), shards_(kShards) {
+struct StateStore::Shard {
+  // plain
+  std::vector<std::uint64_t> slots;  // capacity * words
+  std::size_t capacity = 0;
+  std::size_t count = 0;
+  // compact: one word, the state's mixed bits below the shard's; longer,
+  // the mixed pair of the halves' ids
+  std::optional<CompactTable> table;
+  // compact, longer states
+  std::optional<LeafTable> left;
+  std::optional<LeafTable> right;
+  int left_bits = 0;
+  int right_bits = 0;
+  std::optional<BitMixer> pair_mix;
+};
+
+namespace {
+
+int left_words(int words) { return words / 2; }
+int right_words(int words) { return words - words / 2; }
+
+}  // namespace
+
+StateStore::StateStore(int words, StoreKind kind, int state_bits)
+    : words_(words), kind_(kind), key_bits_(63), shards_(kShards) {
+  if (words < 1) throw std::logic_error("StateStore: a state has at least one word");
+  if (kind_ == StoreKind::compact && words_ == 1 && state_bits > 0) key_bits_ = std::clamp(state_bits, 8, 63);
   for (Shard& s : shards_) {
-    s.capacity = kInitialCapacity;
-    s.slots.assign(s.capacity * static_cast<std::size_t>(words_), 0);
+    if (kind_ == StoreKind::plain) {
+      s.capacity = kInitialCapacity;
+      s.slots.assign(s.capacity * static_cast<std::size_t>(words_), 0);
+    } else if (words_ == 1) {
+      s.table.emplace(key_bits_ - kShardBits);
+    } else {
+      s.left.emplace(left_words(words_));
+      s.right.emplace(right_words(words_));
+      s.left_bits = kInitialIdBits;
+      s.right_bits = kInitialIdBits;
+      s.pair_mix.emplace(s.left_bits + s.right_bits);
+      s.table.emplace(s.left_bits + s.right_bits);
+    }
   }
 }
+
+StateStore::~StateStore() = default;
 
 std::uint64_t StateStore::hash(const std::uint64_t* state, int words) {
   return XXH3_64bits(state, sizeof(std::uint64_t) * static_cast<std::size_t>(words));
 }
 
-std::size_t StateStore::slot_of(const Shard& s, std::uint64_t hash) const {
+namespace {
+
+// One-word compact states: the mix of the state's key_bits bits, at the top
+// of the word (so shard_of reads its top bits), and what remains below the
+// shard bits: the value the shard's table keeps.
+std::uint64_t one_word_mix(const BitMixer& mixer, std::uint64_t state) {
+  if (state > mixer.mask()) throw std::logic_error("a state has bits set beyond the width its system declared");
+  return mixer.mix(state) << (64 - mixer.bits());
+}
+
+const BitMixer& mixer_for(int bits) {
+  // One mixer per width, built once (the widths are few: 8..63).
+  static const std::vector<BitMixer> mixers = [] {
+    std::vector<BitMixer> m;
+    for (int b = 8; b <= 64; ++b) m.emplace_back(b);
+    return m;
+  }();
+  return mixers[static_cast<std::size_t>(bits - 8)];
+}
+
+}  // namespace
+
+std::uint64_t StateStore::key_hash(const std::uint64_t* state) const {
+  if (kind_ == StoreKind::compact && words_ == 1) return one_word_mix(mixer_for(key_bits_), *state);
+  return hash(state, words_);
+}
+
+namespace {
+
+std::uint64_t one_word_rest(std::uint64_t key_hash, int key_bits) {
+  return (key_hash << StateStore::kShardBits) >> (64 - (key_bits - StateStore::kShardBits));
+}
+
+std::uint64_t pair_key(std::uint32_t left, std::uint32_t right, int left_bits) {
+  return static_cast<std::uint64_t>(left) | (static_cast<std::uint64_t>(right) << left_bits);
+}
+
+}  // namespace
+
+// ---- tree compression: growth -------------------------------------------
+
+namespace {
+
+struct TreeGrowth {
+  int left_bits;
+  int right_bits;
+  bool rebuild;  // the pair table is rebuilt (wider ids or more room)
+};
+
+template <class S>
+TreeGrowth tree_growth(const S& s) {
+  TreeGrowth g{s.left_bits, s.right_bits, false};
+  auto widen = [&](std::size_t ids, int& bits) {
+    if (ids < (std::size_t{1} << bits)) return;
+    if (bits + kWiden > kMaxIdBits) throw std::length_error("a visited-set shard passed 2^32 distinct state halves");
+    bits += kWiden;
+    g.rebuild = true;
+  };
+  widen(s.left->size(), g.left_bits);
+  widen(s.right->size(), g.right_bits);
+  if (s.table->full()) g.rebuild = true;
+  return g;
+}
+
+template <class S>
+bool tree_needs_growth(const S& s) {
+  return s.left->full() || s.right->full() || tree_growth(s).rebuild;
+}
+
+template <class S>
+std::size_t tree_grown_bytes(const S& s) {
+  const TreeGrowth g = tree_growth(s);
+  std::size_t n = (s.left->full() ? s.left->grown_bytes() : s.left->bytes()) +
+                  (s.right->full() ? s.right->grown_bytes() : s.right->bytes());
+  if (!g.rebuild) return n + s.table->bytes();
+  const std::size_t capacity = s.table->full() ? CompactTable::grown(s.table->capacity()) : s.table->capacity();
+  return n + CompactTable::bytes_for(g.left_bits + g.right_bits, capacity);
+}
+
+template <class S>
+void tree_grow(S& s) {
+  if (s.left->full()) s.left->grow();
+  if (s.right->full()) s.right->grow();
+  const TreeGrowth g = tree_growth(s);
+  if (!g.rebuild) return;
+  const std::size_t capacity = s.table->full() ? CompactTable::grown(s.table->capacity()) : s.table->capacity();
+  CompactTable wider(g.left_bits + g.right_bits, capacity);
+  const BitMixer& old_mix = *s.pair_mix;
+  const BitMixer new_mix(g.left_bits + g.right_bits);
+  const std::uint64_t left_mask = (std::uint64_t{1} << s.left_bits) - 1;
+  s.table->for_each([&](std::uint64_t v) {
+    const std::uint64_t key = old_mix.unmix(v);
+    wider.insert(new_mix.mix(pair_key(static_cast<std::uint32_t>(key & left_mask),
+                                      static_cast<std::uint32_t>(key >> s.left_bits), g.left_bits)));
+  });
+  s.table.emplace(std::move(wider));
+  s.pair_mix.emplace(new_mix);
+  s.left_bits = g.left_bits;
+  s.right_bits = g.right_bits;
+}
+
+}  // namespace
+
+// ---- plain layout ---------------------------------------------------------
+
+namespace {
+
+template <class S>
+std::size_t plain_slot(const S& s, std::uint64_t hash) {
   // The shard took the top bits; map the rest onto [0, capacity).
-  const std::uint64_t rest = hash << kShardBits;
+  const std::uint64_t rest = hash << StateStore::kShardBits;
   __extension__ using Wide = unsigned __int128;
   return static_cast<std::size_t>((static_cast<Wide>(rest) * s.capacity) >> 64);
 }
 
-bool StateStore::equal(const std::uint64_t* slot, const std::uint64_t* state) const {
-  for (int w = 0; w < words_ - 1; ++w) if (slot[w] != state[w]) return false;
-  return slot[words_ - 1] == (state[words_ - 1] | marker_);
+constexpr std::uint64_t kMarker = std::uint64_t{1} << 63;
+
+bool plain_equal(const std::uint64_t* slot, const std::uint64_t* state, std::size_t w) {
+  for (std::size_t i = 0; i + 1 < w; ++i) if (slot[i] != state[i]) return false;
+  return slot[w - 1] == (state[w - 1] | kMarker);
 }
 
-namespace {
-bool full(std::size_t count, std::size_t capacity) {
-  return static_cast<double>(count + 1) > kMaxLoad * static_cast<double>(capacity);
-}
-std::size_t grown(std::size_t capacity) { return capacity + capacity / 2; }
-}  // namespace
-
-std::size_t StateStore::growth_bytes(int shard) const {
-  const Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (!full(s.count, s.capacity)) return 0;
-  return grown(s.capacity) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t);
-}
-
-bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* state) {
-  Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (full(s.count, s.capacity)) grow(s);
-  const auto w = static_cast<std::size_t>(words_);
-  std::size_t i = slot_of(s, hash);
-  for (;;) {
-    std::uint64_t* slot = &s.slots[i * w];
-    if ((slot[w - 1] & marker_) == 0) {
-      std::copy(state, state + w, slot);
-      slot[w - 1] |= marker_;
-      ++s.count;
-      return true;
-    }
-    if (equal(slot, state)) return false;
-    if (++i == s.capacity) i = 0;
-  }
-}
-
-void StateStore::grow(Shard& s) {
-  Shard bigger;
-  bigger.capacity = grown(s.capacity);
-  const auto w = static_cast<std::size_t>(words_);
+template <class S>
+void plain_grow(S& s, int words) {
+  S bigger;
+  bigger.capacity = plain_grown(s.capacity);
+  const auto w = static_cast<std::size_t>(words);
   bigger.slots.assign(bigger.capacity * w, 0);
   std::vector<std::uint64_t> plain(w);
   for (std::size_t i = 0; i < s.capacity; ++i) {
     const std::uint64_t* slot = &s.slots[i * w];
-    if ((slot[w - 1] & marker_) == 0) continue;
+    if ((slot[w - 1] & kMarker) == 0) continue;
     std::copy(slot, slot + w, plain.begin());
-    plain[w - 1] &= ~marker_;
-    std::size_t j = slot_of(bigger, hash(plain.data(), words_));
-    while ((bigger.slots[j * w + w - 1] & marker_) != 0) {
+    plain[w - 1] &= ~kMarker;
+    std::size_t j = plain_slot(bigger, StateStore::hash(plain.data(), words));
+    while ((bigger.slots[j * w + w - 1] & kMarker) != 0) {
       if (++j == bigger.capacity) j = 0;
     }
     std::copy(slot, slot + w, &bigger.slots[j * w]);
   }
-  bigger.count = s.count;
-  s = std::move(bigger);
+  s.slots = std::move(bigger.slots);
+  s.capacity = bigger.capacity;
+}
+
+}  // namespace
+
+// ---- the interface ----------------------------------------------------------
+
+bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* state) {
+  Shard& s = shards_[static_cast<std::size_t>(shard)];
+  if (kind_ == StoreKind::compact) {
+    if (words_ == 1) return s.table->insert(one_word_rest(hash, key_bits_));
+    if (tree_needs_growth(s)) tree_grow(s);
+    const int lw = left_words(words_);
+    const std::uint32_t l = s.left->intern(state, LeafTable::hash(state, static_cast<std::size_t>(lw)));
+    const std::uint32_t r = s.right->intern(state + lw, LeafTable::hash(state + lw, static_cast<std::size_t>(words_ - lw)));
+    return s.table->insert(s.pair_mix->mix(pair_key(l, r, s.left_bits)));
+  }
+  if (plain_full(s.count, s.capacity)) plain_grow(s, words_);
+  const auto w = static_cast<std::size_t>(words_);
+  std::size_t i = plain_slot(s, hash);
+  for (;;) {
+    std::uint64_t* slot = &s.slots[i * w];
+    if ((slot[w - 1] & kMarker) == 0) {
+      std::copy(state, state + w, slot);
+      slot[w - 1] |= kMarker;
+      ++s.count;
+      return true;
+    }
+    if (plain_equal(slot, state, w)) return false;
+    if (++i == s.capacity) i = 0;
+  }
+}
+
+void StateStore::prefetch(int shard, std::uint64_t hash, const std::uint64_t* state) const {
+  const Shard& s = shards_[static_cast<std::size_t>(shard)];
+  if (kind_ == StoreKind::plain) {
+    __builtin_prefetch(&s.slots[plain_slot(s, hash) * static_cast<std::size_t>(words_)]);
+  } else if (words_ == 1) {
+    s.table->prefetch(one_word_rest(hash, key_bits_));
+  } else {
+    // The pair's slot depends on the ids: only the halves' index slots are known.
+    const int lw = left_words(words_);
+    s.left->prefetch(LeafTable::hash(state, static_cast<std::size_t>(lw)));
+    s.right->prefetch(LeafTable::hash(state + lw, static_cast<std::size_t>(words_ - lw)));
+  }
 }
 
 std::int64_t StateStore::find(const std::uint64_t* state) const {
-  const std::uint64_t h = hash(state, words_);
+  const std::uint64_t h = key_hash(state);
   const int shard = shard_of(h);
   std::size_t base = 0;
-  for (int k = 0; k < shard; ++k) base += shards_[static_cast<std::size_t>(k)].capacity;
+  for (int k = 0; k < shard; ++k) {
+    const Shard& o = shards_[static_cast<std::size_t>(k)];
+    base += kind_ == StoreKind::plain ? o.capacity : o.table->positions();
+  }
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
+  if (kind_ == StoreKind::compact) {
+    std::int64_t at = -1;
+    if (words_ == 1) {
+      at = s.table->find(one_word_rest(h, key_bits_));
+    } else {
+      const int lw = left_words(words_);
+      const std::int64_t l = s.left->find(state, LeafTable::hash(state, static_cast<std::size_t>(lw)));
+      const std::int64_t r = s.right->find(state + lw, LeafTable::hash(state + lw, static_cast<std::size_t>(words_ - lw)));
+      if (l < 0 || r < 0) return -1;
+      at = s.table->find(s.pair_mix->mix(pair_key(static_cast<std::uint32_t>(l), static_cast<std::uint32_t>(r), s.left_bits)));
+    }
+    return at < 0 ? -1 : static_cast<std::int64_t>(base) + at;
+  }
   const auto w = static_cast<std::size_t>(words_);
-  std::size_t i = slot_of(s, h);
+  std::size_t i = plain_slot(s, h);
   for (;;) {
     const std::uint64_t* slot = &s.slots[i * w];
-    if ((slot[w - 1] & marker_) == 0) return -1;
-    if (equal(slot, state)) return static_cast<std::int64_t>(base + i);
+    if ((slot[w - 1] & kMarker) == 0) return -1;
+    if (plain_equal(slot, state, w)) return static_cast<std::int64_t>(base + i);
     if (++i == s.capacity) i = 0;
   }
 }
 
 std::size_t StateStore::total_slots() const {
   std::size_t n = 0;
-  for (const Shard& s : shards_) n += s.capacity;
+  for (const Shard& s : shards_) n += kind_ == StoreKind::plain ? s.capacity : s.table->positions();
   return n;
 }
 
 std::size_t StateStore::size() const {
   std::size_t n = 0;
-  for (const Shard& s : shards_) n += s.count;
+  for (const Shard& s : shards_) n += kind_ == StoreKind::plain ? s.count : s.table->size();
   return n;
 }
 
 std::size_t StateStore::bytes() const {
   std::size_t n = 0;
-  for (const Shard& s : shards_) n += s.slots.capacity() * sizeof(std::uint64_t);
+  for (int k = 0; k < kShards; ++k) n += shard_bytes(k);
   return n;
+}
+
+std::size_t StateStore::shard_bytes(int shard) const {
+  const Shard& s = shards_[static_cast<std::size_t>(shard)];
+  if (kind_ == StoreKind::plain) return s.slots.capacity() * sizeof(std::uint64_t);
+  if (words_ == 1) return s.table->bytes();
+  return s.table->bytes() + s.left->bytes() + s.right->bytes();
+}
+
+std::size_t StateStore::growth_bytes(int shard) const {
+  const Shard& s = shards_[static_cast<std::size_t>(shard)];
+  if (kind_ == StoreKind::plain) {
+    if (!plain_full(s.count, s.capacity)) return 0;
+    return plain_grown(s.capacity) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t);
+  }
+  if (words_ == 1) return s.table->full() ? s.table->grown_bytes() : 0;
+  return tree_needs_growth(s) ? tree_grown_bytes(s) : 0;
 }
 
 }  // namespace morphcheck::checker

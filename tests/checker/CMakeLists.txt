@@ -25,3 +25,10 @@ morphcheck_add_test(any_k_test
   SOURCES any_k_test.cpp
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker)
+
+# The visited set (compact and plain layouts) against an oracle.
+morphcheck_add_test(state_store_test
+  SOURCES state_store_test.cpp
+  LIBS morphcheck::checker morphcheck::organisms
+  LABELS checker)
+target_include_directories(state_store_test PRIVATE ${PROJECT_SOURCE_DIR}/checker/src)

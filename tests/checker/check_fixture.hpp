@@ -26,6 +26,7 @@ struct RunSpec {
   bool jostling = true;
   model::WorldKind world = model::WorldKind::Exclusive;
   bool stalled_keep_cell = true;
+  checker::StoreKind store = checker::StoreKind::compact;
 };
 
 struct CheckRun {
@@ -60,6 +61,7 @@ inline CheckRun run_check(const RunSpec& spec) {
   def.properties = spec.properties;
   def.threads = spec.threads;
   def.max_states = spec.max_states;
+  def.store = spec.store;
   run.result = checker::breadth_first_search(*run.system, def);
   return run;
 }

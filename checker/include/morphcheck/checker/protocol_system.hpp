@@ -13,6 +13,7 @@ class ProtocolSystem final : public TransitionSystem {
   explicit ProtocolSystem(const model::AbstractModel& model);
 
   int words() const override { return model_.words(); }
+  int state_bits() const override { return model_.bits_used(); }
   void initial_state(std::uint64_t* out) const override { model_.initial_state(out); }
   std::unique_ptr<Expander> make_expander() const override;
   PropertyMask properties() const override { return properties::kAllSafety; }

@@ -1,8 +1,15 @@
 #pragma once
-// The visited set: exact (lossless) states in open-addressing tables split
-// into shards by hash, so that each shard can be filled by one thread with
-// no locks. A slot holds the state's words with the top bit of the last
-// word set as the "in use" marker.
+// The visited set: exact (lossless) states, split into shards by hash so
+// that each shard can be filled by one thread with no locks.
+//
+// Two layouts (docs/checker.md, "Visited set"):
+// - compact (the default): a one-word state is mixed by a bijection; the
+//   top bits of the mix choose the shard and the home slot, and only the
+//   rest is kept, bit-packed (quotienting). A longer state is split in two
+//   halves, each interned per shard as a dense id, and the pair of ids is
+//   stored the same way (tree compression).
+// - plain: each slot holds the state's words, with the top bit of the last
+//   word set as the "in use" marker.
 
 #include <cstddef>
 #include <cstdint>
@@ -10,54 +17,55 @@
 
 namespace morphcheck::checker {
 
+enum class StoreKind { compact, plain };
+
 class StateStore {
  public:
   static constexpr int kShardBits = 6;
   static constexpr int kShards = 1 << kShardBits;
 
-  explicit StateStore(int words);
+  /// `state_bits`: how many low bits of a one-word state can be set (0: 63);
+  /// the compact layout stores fewer bits when there are fewer.
+  explicit StateStore(int words, StoreKind kind = StoreKind::compact, int state_bits = 0);
+  ~StateStore();
+  StateStore(const StateStore&) = delete;
+  StateStore& operator=(const StateStore&) = delete;
 
   int words() const { return words_; }
+  StoreKind kind() const { return kind_; }
+  /// A general-purpose hash of a state (XXH3).
   static std::uint64_t hash(const std::uint64_t* state, int words);
+  /// The hash insert and prefetch take: its top bits are the shard.
+  std::uint64_t key_hash(const std::uint64_t* state) const;
   static int shard_of(std::uint64_t hash) { return static_cast<int>(hash >> (64 - kShardBits)); }
 
-  /// Inserts into its shard; true if the state was new. Only one thread may
-  /// insert into a given shard at a time.
+  /// Inserts into its shard (`hash` is key_hash(state)); true if the state
+  /// was new. Only one thread may insert into a given shard at a time.
   bool insert(int shard, std::uint64_t hash, const std::uint64_t* state);
-  /// Hints the cache that a state with this hash will be inserted soon: the
-  /// table is far larger than the caches and the search is bound by misses.
-  void prefetch(int shard, std::uint64_t hash) const {
-    const Shard& s = shards_[static_cast<std::size_t>(shard)];
-    __builtin_prefetch(&s.slots[slot_of(s, hash) * static_cast<std::size_t>(words_)]);
-  }
-  /// Global slot index of a stored state, or -1.
+  /// Hints the cache that this state will be inserted soon: the table is
+  /// far larger than the caches and the search is bound by misses.
+  void prefetch(int shard, std::uint64_t hash, const std::uint64_t* state) const;
+  /// Index of a stored state in [0, total_slots()), distinct per state, or
+  /// -1. Valid until the next insert.
   std::int64_t find(const std::uint64_t* state) const;
-  /// Slots in all shards (what find's indices range over).
+  /// What find's indices range over.
   std::size_t total_slots() const;
 
   std::size_t size() const;
   std::size_t bytes() const;
-  /// Bytes of one shard's table.
-  std::size_t shard_bytes(int shard) const {
-    return shards_[static_cast<std::size_t>(shard)].slots.capacity() * sizeof(std::uint64_t);
-  }
-  /// Bytes of the table the next insert into this shard would allocate (it
-  /// grows by half when three quarters full), or 0 when it fits: the search
-  /// asks before inserting, to stay within a memory limit.
+  /// Bytes of one shard's tables.
+  std::size_t shard_bytes(int shard) const;
+  /// Bytes the shard's tables will take after the next insert into it when
+  /// that insert grows them (it always does then, first thing), or 0: the
+  /// search asks before inserting, to stay within a memory limit.
   std::size_t growth_bytes(int shard) const;
 
  private:
-  struct Shard {
-    std::vector<std::uint64_t> slots;  // capacity * words
-    std::size_t capacity = 0;
-    std::size_t count = 0;
-  };
-  std::size_t slot_of(const Shard& s, std::uint64_t hash) const;
-  void grow(Shard& s);
-  bool equal(const std::uint64_t* slot, const std::uint64_t* state) const;
+  struct Shard;
 
   int words_;
-  std::uint64_t marker_;
+  StoreKind kind_;
+  int key_bits_;  // one-word compact: the width of the mixed state
   std::vector<Shard> shards_;
 };
 

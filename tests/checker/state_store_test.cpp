@@ -1,0 +1,319 @@
+// The visited set against an oracle (std::unordered_set): both layouts, one
+// and several words, random states and states chosen to collide (same
+// shard, same home, same remainder bits), across growths, every shard; find
+// gives each stored state its own index; the memory accounting's
+// growth_bytes predicts the shard's size after the insert exactly; and a
+// search gives the same counts and verdicts with either layout.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+#include <unordered_set>
+#include <vector>
+
+#include "check_fixture.hpp"
+#include "compact_table.hpp"
+#include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/state_store.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using checker::StateStore;
+using checker::StoreKind;
+using checker::detail::BitMixer;
+using checker::detail::CompactTable;
+
+struct VecHash {
+  std::size_t operator()(const std::vector<std::uint64_t>& v) const {
+    return static_cast<std::size_t>(StateStore::hash(v.data(), static_cast<int>(v.size())));
+  }
+};
+using Oracle = std::unordered_set<std::vector<std::uint64_t>, VecHash>;
+
+TEST(BitMixer, IsABijectionAndUnmixInvertsIt) {
+  for (int bits = 8; bits <= 64; ++bits) {
+    const BitMixer m(bits);
+    std::mt19937_64 rng(static_cast<std::uint64_t>(bits));
+    for (int i = 0; i < 2000; ++i) {
+      const std::uint64_t x = rng() & m.mask();
+      const std::uint64_t y = m.mix(x);
+      ASSERT_LE(y, m.mask());
+      ASSERT_EQ(m.unmix(y), x) << bits;
+    }
+  }
+  const BitMixer eight(8);
+  std::set<std::uint64_t> images;
+  for (std::uint64_t x = 0; x < 256; ++x) images.insert(eight.mix(x));
+  EXPECT_EQ(images.size(), 256u);
+}
+
+// The table alone: every insert's answer, size, and find against the oracle.
+void check_table(int rest_bits, const std::vector<std::uint64_t>& values) {
+  CompactTable t(rest_bits);
+  std::unordered_set<std::uint64_t> oracle;
+  for (std::uint64_t v : values) {
+    ASSERT_EQ(t.insert(v), oracle.insert(v).second) << "value " << v;
+  }
+  ASSERT_EQ(t.size(), oracle.size());
+  std::set<std::int64_t> positions;
+  for (std::uint64_t v : oracle) {
+    const std::int64_t p = t.find(v);
+    ASSERT_GE(p, 0);
+    ASSERT_LT(static_cast<std::size_t>(p), t.positions());
+    positions.insert(p);
+  }
+  EXPECT_EQ(positions.size(), oracle.size()) << "two values share a position";
+  std::vector<std::uint64_t> listed;
+  t.for_each([&](std::uint64_t v) { listed.push_back(v); });
+  std::sort(listed.begin(), listed.end());
+  std::vector<std::uint64_t> expected(oracle.begin(), oracle.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(listed, expected) << "for_each does not rebuild the values exactly";
+}
+
+TEST(CompactTable, RandomValuesAcrossGrowthsAtManyWidths) {
+  for (int bits : {1, 5, 12, 20, 33, 50, 57, 63, 64}) {
+    std::mt19937_64 rng(static_cast<std::uint64_t>(bits) * 7);
+    const std::uint64_t mask = bits >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
+    std::vector<std::uint64_t> values;
+    for (int i = 0; i < 60000; ++i) values.push_back(rng() & mask);
+    for (int i = 0; i < 20000; ++i) values.push_back(values[rng() % values.size()]);  // repeats
+    SCOPED_TRACE(bits);
+    check_table(bits, values);
+  }
+}
+
+TEST(CompactTable, ValuesOfOneHomeOverflowIntoTheStashAndStayExact) {
+  // Consecutive values share their home at every size (the divisor is
+  // 2^57 / capacity): more of them than the displacement can reach, so
+  // the overflow path (growth, then the stash) is taken.
+  std::vector<std::uint64_t> values;
+  for (std::uint64_t i = 0; i < 400; ++i) values.push_back((std::uint64_t{1} << 40) + i);
+  for (std::uint64_t i = 0; i < 400; ++i) values.push_back((std::uint64_t{1} << 40) + i);
+  // and a crowd of ordinary ones around them, across growths
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 5000; ++i) values.push_back(rng() >> 7);
+  check_table(57, values);
+}
+
+TEST(CompactTable, SameRemaindersInDifferentHomesAreDifferentValues) {
+  // Values that differ only in their home bits: their slots hold equal
+  // remainders, told apart by position and displacement alone.
+  CompactTable t(30);
+  std::vector<std::uint64_t> values;
+  const std::uint64_t step = (std::uint64_t{1} << 30) / 64;  // the divisor at 64 homes
+  for (std::uint64_t home = 0; home < 64; ++home) values.push_back(home * step + 5);
+  std::unordered_set<std::uint64_t> oracle;
+  for (std::uint64_t v : values) ASSERT_EQ(t.insert(v), oracle.insert(v).second);
+  for (std::uint64_t v : values) EXPECT_GE(t.find(v), 0);
+  EXPECT_EQ(t.find(3 * step + 6), -1);
+  EXPECT_EQ(t.size(), 64u);
+}
+
+// A store against the oracle, with the memory accounting's promise checked
+// on every insert.
+// `stash_slack`: bytes the compact stash (values colliding past the
+// displacement's reach, which a growth may place again) can move a shard's
+// size from what growth_bytes predicted; 0 for inputs that do not collide.
+void check_store(StoreKind kind, int words, int state_bits, const std::vector<std::vector<std::uint64_t>>& states,
+                 std::size_t stash_slack = 0) {
+  StateStore store(words, kind, state_bits);
+  Oracle oracle;
+  std::vector<int> per_shard(StateStore::kShards, 0);
+  for (const auto& s : states) {
+    const std::uint64_t h = store.key_hash(s.data());
+    const int shard = StateStore::shard_of(h);
+    ++per_shard[static_cast<std::size_t>(shard)];
+    store.prefetch(shard, h, s.data());
+    const std::size_t growth = store.growth_bytes(shard);
+    const std::size_t before = store.shard_bytes(shard);
+    ASSERT_EQ(store.insert(shard, h, s.data()), oracle.insert(s).second);
+    if (growth != 0) {
+      ASSERT_LE(store.shard_bytes(shard), growth + stash_slack) << "growth_bytes mispredicted the grown shard";
+      ASSERT_GE(store.shard_bytes(shard) + stash_slack, growth) << "growth_bytes mispredicted the grown shard";
+    } else {
+      // (only the compact stash of values that collide past the reach of
+      // the displacement grows unannounced, by one small entry)
+      ASSERT_LE(store.shard_bytes(shard), before + (stash_slack ? 32 : 0)) << "a shard grew unannounced";
+    }
+  }
+  ASSERT_EQ(store.size(), oracle.size());
+  std::set<std::int64_t> indices;
+  for (const auto& s : oracle) {
+    const std::int64_t i = store.find(s.data());
+    ASSERT_GE(i, 0);
+    ASSERT_LT(static_cast<std::size_t>(i), store.total_slots());
+    indices.insert(i);
+  }
+  EXPECT_EQ(indices.size(), oracle.size()) << "two states share an index";
+  if (states.size() > 10000) {
+    for (int n : per_shard) EXPECT_GT(n, 0) << "a shard received nothing";
+  }
+  // States never inserted are not found.
+  std::mt19937_64 rng(99);
+  const std::uint64_t mask = state_bits > 0 && words == 1 ? (std::uint64_t{1} << state_bits) - 1 : ~std::uint64_t{0} >> 1;
+  for (int i = 0; i < 2000; ++i) {
+    std::vector<std::uint64_t> s(static_cast<std::size_t>(words));
+    for (auto& w : s) w = rng() & mask;
+    if (!oracle.count(s)) {
+      EXPECT_EQ(store.find(s.data()), -1);
+    }
+  }
+}
+
+std::vector<std::vector<std::uint64_t>> random_states(int words, std::uint64_t mask, int n, int distinct_halves,
+                                                      std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::uint64_t> pool;  // a small pool makes halves repeat, as in a real model
+  for (int i = 0; i < distinct_halves; ++i) pool.push_back(rng() & mask);
+  std::vector<std::vector<std::uint64_t>> out;
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::uint64_t> s(static_cast<std::size_t>(words));
+    for (auto& w : s) w = distinct_halves > 0 ? pool[rng() % pool.size()] : rng() & mask;
+    out.push_back(std::move(s));
+  }
+  for (int i = 0; i < n / 4; ++i) out.push_back(out[rng() % out.size()]);
+  return out;
+}
+
+TEST(StateStore, CompactOneWordMatchesTheOracle) {
+  for (int bits : {8, 20, 40, 63}) {
+    SCOPED_TRACE(bits);
+    const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
+    check_store(StoreKind::compact, 1, bits, random_states(1, mask, 60000, 0, static_cast<std::uint64_t>(bits)));
+  }
+}
+
+TEST(StateStore, CompactOneWordStatesChosenToCollideInEveryShard) {
+  // Through the inverse mix: for each shard, runs of states whose mixed
+  // rest is consecutive (one home, different remainders), and states whose
+  // rests differ only in their home bits (equal remainders).
+  const int bits = 50;
+  const BitMixer mix(bits);
+  std::vector<std::vector<std::uint64_t>> states;
+  for (std::uint64_t shard = 0; shard < 64; ++shard) {
+    const std::uint64_t top = shard << (bits - 6);
+    for (std::uint64_t i = 0; i < 100; ++i) states.push_back({mix.unmix(top | ((std::uint64_t{7} << 30) + i))});
+    for (std::uint64_t home = 0; home < 100; ++home) states.push_back({mix.unmix(top | (home << 37) | 11)});
+  }
+  const auto first = states;
+  states.insert(states.end(), first.begin(), first.end());
+  check_store(StoreKind::compact, 1, bits, states, 200 * 32);
+}
+
+TEST(StateStore, CompactOneWordRefusesBitsBeyondTheDeclaredWidth) {
+  StateStore store(1, StoreKind::compact, 10);
+  const std::uint64_t s = std::uint64_t{1} << 12;
+  EXPECT_THROW(store.key_hash(&s), std::logic_error);
+}
+
+TEST(StateStore, CompactMultiWordMatchesTheOracle) {
+  const std::uint64_t mask = ~std::uint64_t{0} >> 1;
+  for (int words : {2, 3, 4}) {
+    SCOPED_TRACE(words);
+    // halves drawn from a small pool (ids widen a few times) and all distinct (ids widen to 16 bits and more)
+    check_store(StoreKind::compact, words, 0, random_states(words, mask, 11000, 300, 5 + static_cast<std::uint64_t>(words)));
+    check_store(StoreKind::compact, words, 0, random_states(words, mask, 11000, 0, 50 + static_cast<std::uint64_t>(words)));
+  }
+}
+
+TEST(StateStore, PlainMatchesTheOracle) {
+  const std::uint64_t mask = ~std::uint64_t{0} >> 1;
+  check_store(StoreKind::plain, 1, 0, random_states(1, mask, 30000, 0, 1));
+  check_store(StoreKind::plain, 2, 0, random_states(2, mask, 30000, 200, 2));
+}
+
+// A two-word system: a walk over a grid of (x, y) with x in word 0 and y in
+// word 1, where x steps by 1 or 7 mod 1000 and y by 1 mod 200; the property
+// "x + y != 1100" is violated, so a counterexample is rebuilt through find.
+class GridSystem final : public checker::TransitionSystem {
+ public:
+  int words() const override { return 2; }
+  void initial_state(std::uint64_t* out) const override { out[0] = 0; out[1] = 0; }
+  checker::PropertyMask properties() const override { return 1; }
+  checker::PropertyMask deadlock_property() const override { return 0; }
+  std::unique_ptr<checker::Expander> make_expander() const override { return std::make_unique<Ex>(); }
+
+ private:
+  class Ex final : public checker::Expander {
+   public:
+    checker::Expansion expand(const std::uint64_t* s, checker::SuccessorVisitor& visit, checker::PropertyMask) override {
+      const std::uint64_t a[2] = {(s[0] + 1) % 1000, s[1]};
+      const std::uint64_t b[2] = {(s[0] + 7) % 1000, s[1]};
+      const std::uint64_t c[2] = {s[0], (s[1] + 1) % 200};
+      visit(a, 0, 0);
+      visit(b, 1, 0);
+      visit(c, 2, 0);
+      checker::Expansion e;
+      e.state_violations = s[0] + s[1] == 1100 ? 1 : 0;
+      return e;
+    }
+  };
+};
+
+TEST(StateStore, SearchGivesTheSameCountsWithEitherLayoutAndAnyThreads) {
+  const GridSystem sys;
+  std::vector<checker::CheckResult> results;
+  for (StoreKind kind : {StoreKind::compact, StoreKind::plain}) {
+    for (int threads : {1, 2}) {
+      checker::CheckDef def;
+      def.store = kind;
+      def.threads = threads;
+      def.properties = 0;  // explore everything
+      results.push_back(checker::breadth_first_search(sys, def));
+    }
+  }
+  for (const auto& r : results) {
+    EXPECT_TRUE(r.exhausted);
+    EXPECT_EQ(r.stats.states, 1000u * 200u);
+    EXPECT_EQ(r.stats.transitions, 3u * 1000u * 200u);
+    EXPECT_EQ(r.stats.depth, results[0].stats.depth);
+  }
+  // the compact layout keeps a state in less than the plain one's 2 words
+  EXPECT_LT(results[0].stats.bytes_per_state, results[2].stats.bytes_per_state / 2);
+}
+
+TEST(StateStore, CounterexampleRebuiltThroughTheCompactStore) {
+  const GridSystem sys;
+  checker::CheckDef def;
+  def.properties = 1;
+  const checker::CheckResult r = checker::breadth_first_search(sys, def);
+  ASSERT_EQ(r.outcomes.size(), 1u);
+  ASSERT_EQ(r.outcomes[0].verdict, checker::Verdict::Violated);
+  ASSERT_TRUE(r.outcomes[0].trace.has_value());
+  const auto& states = r.outcomes[0].trace->states;
+  ASSERT_FALSE(states.empty());
+  EXPECT_EQ(states.back()[0] + states.back()[1], 1100u);
+  EXPECT_EQ(states.size() - 1, r.outcomes[0].depth);
+  for (std::size_t i = 0; i + 1 < states.size(); ++i) {
+    const auto& s = states[i];
+    const auto& t = states[i + 1];
+    const bool step = (t[1] == s[1] && (t[0] == (s[0] + 1) % 1000 || t[0] == (s[0] + 7) % 1000)) ||
+                      (t[0] == s[0] && t[1] == (s[1] + 1) % 200);
+    EXPECT_TRUE(step) << "step " << i << " is not a transition";
+  }
+  def.store = StoreKind::plain;
+  const checker::CheckResult p = checker::breadth_first_search(sys, def);
+  EXPECT_EQ(p.outcomes[0].depth, r.outcomes[0].depth);
+}
+
+TEST(StateStore, ProtocolInstanceSameWithEitherLayout) {
+  RunSpec spec{.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss"};
+  const CheckRun compact = run_check(spec);
+  spec.store = StoreKind::plain;
+  const CheckRun plain = run_check(spec);
+  EXPECT_EQ(compact.result.stats.states, plain.result.stats.states);
+  EXPECT_EQ(compact.result.stats.transitions, plain.result.stats.transitions);
+  ASSERT_EQ(compact.result.outcomes.size(), plain.result.outcomes.size());
+  for (std::size_t i = 0; i < compact.result.outcomes.size(); ++i) {
+    EXPECT_EQ(compact.result.outcomes[i].verdict, plain.result.outcomes[i].verdict);
+    EXPECT_EQ(compact.result.outcomes[i].depth, plain.result.outcomes[i].depth);
+  }
+  EXPECT_LT(compact.result.stats.bytes_per_state, plain.result.stats.bytes_per_state);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing
