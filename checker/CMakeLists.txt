@@ -13,6 +13,7 @@ morphcheck_add_library(checker
     src/sweep.cpp
     src/symbolic_encoding.cpp
     src/symbolic_check.cpp
+    src/symbolic_invariant.cpp
     src/any_k.cpp
   PUBLIC morphcheck::model morphcheck::properties
   PRIVATE PkgConfig::XXHASH PkgConfig::Z3 Threads::Threads Boost::graph fmt::fmt)

@@ -25,9 +25,9 @@ Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties
   } catch (const checker::SymbolicUnsupported& e) {
     throw InputError(e.what());
   }
-  Z3Run run{std::move(r.result), r.trace_model, r.trace_k, r.all_k, depth, {}};
+  Z3Run run{std::move(r.result), r.trace_model, r.trace_k, r.all_k, depth, {}, r.z3};
   if (run.all_k) {
-    run.note = "  engine z3: 'holds' is proved for every K >= 1 (Spacer)";
+    run.note = "  engine z3: 'holds' is proved for every K >= 1 (an inductive invariant: Houdini's, or Spacer's)";
   } else {
     run.note = fmt::format("  engine z3: bounded model checking at K = {} to depth {}", model.instance().free_robots, depth);
   }
@@ -36,8 +36,60 @@ Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties
   return run;
 }
 
+std::string z3_stats_line(const Z3Run& run) {
+  const checker::SymbolicStats& z = run.z3;
+  std::string line = fmt::format("  z3: {} variables per state, {} guarded commands", z.variables, z.commands);
+  if (run.all_k && z.invariant_inductive) {
+    line += fmt::format("; invariant: {} of {} candidate facts kept in {} Houdini rounds, {:.2f} s ({} site codes and {} free "
+                        "codes never occur), {} propert{} proved by it alone",
+                        z.invariant_facts, z.invariant_candidates, z.invariant_rounds, z.invariant_seconds,
+                        z.excluded_site_codes, z.excluded_free_codes, z.proved_by_invariant,
+                        z.proved_by_invariant == 1 ? "y" : "ies");
+  } else if (run.all_k) {
+    line += fmt::format("; no invariant (Houdini stopped after {} rounds, {:.2f} s)", z.invariant_rounds,
+                        z.invariant_seconds);
+  }
+  if (run.all_k) {
+    line += fmt::format("; Spacer: {} proved, {} refuted, {} undecided, deepest level {}, {:.2f} s", z.spacer_proved,
+                        z.spacer_refuted, z.spacer_unknown, z.spacer_max_level, z.spacer_seconds);
+  }
+  if (z.bmc_k_max > 0) {
+    const std::string ks = z.bmc_k_min == z.bmc_k_max ? fmt::format("K = {}", z.bmc_k_min)
+                                                      : fmt::format("K = {}..{}", z.bmc_k_min, z.bmc_k_max);
+    line += fmt::format("; BMC at {} unrolled to depth {}, {:.2f} s", ks, z.bmc_depth, z.bmc_seconds);
+  }
+  return line + fmt::format("; {:.2f} s in all\n", run.result.stats.seconds);
+}
+
 std::string with_z3_json(const std::string& doc, const Z3Run& run) {
   nlohmann::json j = nlohmann::json::parse(doc);
+  // Z3 stores no states: the explicit search's counters would be zeros, so
+  // the engine's own figures replace them (docs/checker.md, "The Z3 engine").
+  const checker::SymbolicStats& z = run.z3;
+  const bool bmc_run = z.bmc_k_max > 0;
+  j["stats"] = {{"seconds", run.result.stats.seconds},
+                {"variables", z.variables},
+                {"commands", z.commands},
+                {"invariant", run.all_k ? nlohmann::json{{"inductive", z.invariant_inductive},
+                                                         {"rounds", z.invariant_rounds},
+                                                         {"seconds", z.invariant_seconds},
+                                                         {"candidates", z.invariant_candidates},
+                                                         {"facts", z.invariant_facts},
+                                                         {"excluded_site_codes", z.excluded_site_codes},
+                                                         {"excluded_free_codes", z.excluded_free_codes},
+                                                         {"proved", z.proved_by_invariant}}
+                                        : nlohmann::json(nullptr)},
+                {"spacer", run.all_k ? nlohmann::json{{"proved", z.spacer_proved},
+                                                      {"refuted", z.spacer_refuted},
+                                                      {"undecided", z.spacer_unknown},
+                                                      {"max_level", z.spacer_max_level},
+                                                      {"seconds", z.spacer_seconds}}
+                                     : nlohmann::json(nullptr)},
+                {"bmc", bmc_run ? nlohmann::json{{"depth", z.bmc_depth},
+                                                 {"k_min", z.bmc_k_min},
+                                                 {"k_max", z.bmc_k_max},
+                                                 {"seconds", z.bmc_seconds}}
+                                : nlohmann::json(nullptr)}};
   j["engine"] = {{"name", "z3"},
                  {"all_k", run.all_k},
                  {"bmc_depth", run.all_k ? nlohmann::json(nullptr) : nlohmann::json(run.depth)},

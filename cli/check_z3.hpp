@@ -16,7 +16,11 @@ struct Z3Run {
   bool all_k = false;
   int depth = 0;
   std::string note;  // for the text report: what "holds" means here, the K of the traces
+  checker::SymbolicStats z3;
 };
+
+/// The text report's statistics line for this engine (what Z3 did; no state count).
+std::string z3_stats_line(const Z3Run& run);
 
 /// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
 Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, int depth, double time_limit,

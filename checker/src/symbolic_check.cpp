@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 
 #include "morphcheck/checker/protocol_system.hpp"
@@ -32,6 +33,15 @@ SymbolicState symbolic_state(const model::AbstractModel& m, const std::uint64_t*
 SymbolicModel::SymbolicModel(const model::AbstractModel& m) : enc_(std::make_unique<SymbolicEncoding>(m)) {}
 SymbolicModel::~SymbolicModel() = default;
 int SymbolicModel::rules() const { return static_cast<int>(enc_->rules().size()); }
+
+const DomainInvariant& SymbolicModel::invariant() const {
+  if (!invariant_) invariant_ = std::make_shared<DomainInvariant>(find_domain_invariant(*enc_, 0));
+  return *invariant_;
+}
+bool SymbolicModel::in_domain_invariant(const SymbolicState& s) const { return invariant().holds(s); }
+int SymbolicModel::invariant_facts() const {
+  return invariant().inductive ? static_cast<int>(invariant().facts.size()) : -1;
+}
 
 std::vector<SymbolicState> SymbolicModel::successors(const SymbolicState& s) const {
   z3::solver solver(enc_->ctx());
@@ -118,7 +128,8 @@ struct BmcHit {
   int k = 0;
 };
 
-std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds, PropertyMask& unknown) {
+std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds, PropertyMask& unknown,
+                          int& depth_reached) {
   z3::context& ctx = enc.ctx();
   z3::solver solver(ctx);
   if (seconds > 0) {
@@ -151,20 +162,52 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
     }
     if (answer == z3::unknown) unknown |= properties::bit(p);  // the time limit: never "no violation"
     if (answer != z3::sat) return;
-    const z3::model mdl = solver.get_model();
-    BmcHit hit;
-    for (int i = 0; i <= last_frame; ++i) hit.path.push_back(enc.read(mdl, frames[static_cast<std::size_t>(i)]));
-    hit.step = step;
-    hit.k = mdl.eval(frames[0].k, true).get_numeral_int();
+    auto read_hit = [&] {
+      const z3::model mdl = solver.get_model();
+      BmcHit hit;
+      for (int i = 0; i <= last_frame; ++i) hit.path.push_back(enc.read(mdl, frames[static_cast<std::size_t>(i)]));
+      hit.step = step;
+      hit.k = mdl.eval(frames[0].k, true).get_numeral_int();
+      return hit;
+    };
+    BmcHit hit = read_hit();
+    // K free: this depth is the shortest length over every K searched; of
+    // the K that reach it, report the smallest (ask again below the K found).
+    while (k == 0 && hit.k > 1) {
+      const z3::expr below = ctx.bool_const(fmt::format("below_{}_{}_{}_{}", bitn, last_frame, step, hit.k).c_str());
+      solver.add(z3::implies(below, frames[0].k < hit.k));
+      z3::expr_vector smaller(ctx);
+      smaller.push_back(lit);
+      smaller.push_back(below);
+      z3::check_result again = z3::unknown;
+      try {
+        again = solver.check(smaller);
+      } catch (const z3::exception&) {
+      }
+      if (again == z3::unknown) {
+        unknown |= properties::bit(p);  // not known to be the smallest K: no verdict from a guess
+        return;
+      }
+      if (again != z3::sat) break;
+      hit = read_hit();
+    }
     hits.emplace(bitn, std::move(hit));
   };
   for (int d = 0; d <= depth; ++d) {
+    depth_reached = d;
     const Frame& f = frames[static_cast<std::size_t>(d)];
     for (int p = 0; p < properties::kPropertyCount; ++p) {
       ask(static_cast<PropertyId>(p), enc.rename(enc.state_bad(static_cast<PropertyId>(p)), enc.x(), f), d, false);
     }
-    if (d == depth) break;
+    auto all_found = [&] {
+      for (int p = 0; p < properties::kPropertyCount; ++p) {
+        if (((wanted >> p) & 1u) && !hits.count(p) && !((unknown >> p) & 1u)) return false;
+      }
+      return true;
+    };
+    if (d == depth || all_found()) break;
     frames.push_back(enc.make_frame(fmt::format("f{}_", d + 1)));
+    depth_reached = d + 1;  // the step properties are asked on paths of d + 1 steps
     const Frame& g = frames.back();
     auto step_frame = [&](const z3::expr& e) {
       z3::expr_vector from(ctx), to(ctx);
@@ -176,48 +219,137 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
       return copy.substitute(from, to);
     };
     for (PropertyId p : {PropertyId::NoOverlap, PropertyId::LockOnSender}) ask(p, step_frame(enc.step_bad(p)), d + 1, true);
+    if (all_found()) break;
     solver.add(step_frame(trans));
-    bool all_found = true;
-    for (int p = 0; p < properties::kPropertyCount; ++p) {
-      if ((wanted >> p) & 1u) all_found = all_found && (hits.count(p) || ((unknown >> p) & 1u));
-    }
-    if (all_found) break;
   }
   return hits;
 }
 
+/// Spacer's answer and the deepest level (frame) it opened: 0 when its
+/// statistics do not say.
+struct SpacerRun {
+  z3::check_result answer = z3::unknown;
+  int max_level = 0;
+};
+
+int spacer_level(z3::fixedpoint& fp) {
+  int level = 0;
+  try {
+    const z3::stats st = fp.statistics();
+    for (unsigned i = 0; i < st.size(); ++i) {
+      if (st.key(i) == "SPACER max depth" && st.is_uint(i)) level = std::max(level, static_cast<int>(st.uint_value(i)));
+    }
+  } catch (const z3::exception&) {
+  }
+  return level;
+}
+
+/// Extra Spacer parameters for experiments (docs/performance.md, "Z3
+/// engine"): MORPHCHECK_SPACER_PARAMS="spacer.global=true,xform.slice=false".
+/// Values true/false or a number; anything else is a symbol.
+void experiment_params(z3::params& params) {
+  const char* env = std::getenv("MORPHCHECK_SPACER_PARAMS");
+  if (!env) return;
+  std::string all(env);
+  std::size_t at = 0;
+  while (at < all.size()) {
+    std::size_t end = all.find(',', at);
+    if (end == std::string::npos) end = all.size();
+    const std::string item = all.substr(at, end - at);
+    at = end + 1;
+    const std::size_t eq = item.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("MORPHCHECK_SPACER_PARAMS: '" + item + "' is not KEY=VALUE");
+    const std::string key = item.substr(0, eq), value = item.substr(eq + 1);
+    if (value == "true" || value == "false") {
+      params.set(key.c_str(), value == "true");
+    } else if (!value.empty() && value.find_first_not_of("0123456789") == std::string::npos) {
+      params.set(key.c_str(), static_cast<unsigned>(std::stoul(value)));
+    } else {
+      params.set(key.c_str(), value.c_str());
+    }
+  }
+}
+
+/// Whether no state satisfying the (inductive) invariant violates p, nor
+/// any step from one: then p holds in every reachable state, for every K.
+bool excluded_by(SymbolicEncoding& enc, const DomainInvariant& dom, PropertyId p, double seconds) {
+  z3::context& ctx = enc.ctx();
+  z3::solver solver(ctx);
+  if (seconds > 0) {
+    z3::params params(ctx);
+    params.set("timeout", static_cast<unsigned>(seconds * 1000));
+    solver.set(params);
+  }
+  solver.add(dom.over(enc, enc.x()));
+  solver.add(is_step_property(p) ? enc.state_bad(p) || enc.step_bad(p) : enc.state_bad(p));
+  try {
+    return solver.check() == z3::unsat;
+  } catch (const z3::exception&) {
+    return false;
+  }
+}
+
 /// Spacer: is a state violating p (or a violating step) reachable for some K >= 1?
-z3::check_result prove(SymbolicEncoding& enc, PropertyId p, double seconds) {
+/// With an inductive domain invariant the unused counters are replaced by 0
+/// (and left out of the invariant relation) and each step is taken only from
+/// a state in the invariant: the same reachable states, fewer variables.
+SpacerRun prove(SymbolicEncoding& enc, PropertyId p, double seconds, const DomainInvariant& dom) {
   z3::context& ctx = enc.ctx();
   z3::fixedpoint fp(ctx);
   z3::params params(ctx);
   params.set("engine", "spacer");
   if (seconds > 0) params.set("timeout", static_cast<unsigned>(seconds * 1000));
+  experiment_params(params);
   fp.set(params);
+  // The unused counters, in X and in Y, become 0.
+  z3::expr_vector gone(ctx), zeros(ctx), xs(ctx), ys(ctx);
+  for (std::size_t c = 0; c < enc.x().count.size(); ++c) {
+    if (dom.inductive && dom.code_unused(static_cast<int>(c) + 1)) {
+      gone.push_back(enc.x().count[c]);
+      gone.push_back(enc.y().count[c]);
+      zeros.push_back(ctx.int_val(0));
+      zeros.push_back(ctx.int_val(0));
+    }
+  }
+  auto kept = [&](const Frame& f, z3::expr_vector& out) {
+    for (const auto& v : f.site) out.push_back(v);
+    for (std::size_t c = 0; c < f.count.size(); ++c) {
+      if (!(dom.inductive && dom.code_unused(static_cast<int>(c) + 1))) out.push_back(f.count[c]);
+    }
+    out.push_back(f.k);
+  };
+  kept(enc.x(), xs);
+  kept(enc.y(), ys);
+  auto shrunk = [&](const z3::expr& e) {
+    z3::expr copy = e;
+    return gone.empty() ? copy : copy.substitute(gone, zeros);
+  };
   z3::sort_vector sorts(ctx);
-  const z3::expr_vector xs = enc.x().all();
   for (unsigned i = 0; i < xs.size(); ++i) sorts.push_back(ctx.int_sort());
   z3::func_decl inv = ctx.function("inv", sorts, ctx.bool_sort());
   z3::func_decl err = ctx.function("err", 0, nullptr, ctx.bool_sort());
   fp.register_relation(inv);
   fp.register_relation(err);
-  const z3::expr_vector ys = enc.y().all();
   z3::expr_vector both(ctx);  // (a copy of an expr_vector shares it)
   for (const auto& v : xs) both.push_back(v);
   for (const auto& v : ys) both.push_back(v);
-  z3::expr init_rule = z3::forall(xs, z3::implies(enc.initial(), inv(xs)));
+  const z3::expr lemma = shrunk(dom.over(enc, enc.x()));
+  z3::expr init_rule = z3::forall(xs, z3::implies(shrunk(enc.initial()), inv(xs)));
   fp.add_rule(init_rule, ctx.str_symbol("init"));
-  z3::expr step_rule = z3::forall(both, z3::implies(inv(xs) && enc.transition(), inv(ys)));
+  z3::expr step_rule = z3::forall(both, z3::implies(inv(xs) && lemma && shrunk(enc.transition()), inv(ys)));
   fp.add_rule(step_rule, ctx.str_symbol("step"));
   const z3::expr bad = is_step_property(p) ? enc.state_bad(p) || enc.step_bad(p) : enc.state_bad(p);
-  z3::expr err_rule = z3::forall(both, z3::implies(inv(xs) && bad, err()));
+  z3::expr err_rule = z3::forall(both, z3::implies(inv(xs) && lemma && shrunk(bad), err()));
   fp.add_rule(err_rule, ctx.str_symbol("bad"));
   z3::expr query = err();
+  SpacerRun run;
   try {
-    return fp.query(query);
+    run.answer = fp.query(query);
   } catch (const z3::exception&) {
-    return z3::unknown;  // the time limit ("canceled"), or Spacer gave up
+    run.answer = z3::unknown;  // the time limit ("canceled"), or Spacer gave up
   }
+  run.max_level = spacer_level(fp);
+  return run;
 }
 
 }  // namespace
@@ -248,35 +380,71 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
   SymbolicResult out;
   CheckResult& r = out.result;
   r.stats.state_words = m.words();
+  SymbolicStats& zs = out.z3;
+  zs.variables = static_cast<int>(enc.x().all().size());
+  zs.commands = static_cast<int>(enc.rules().size());
+  auto since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
   const PropertyMask wanted = def.properties & properties::kAllSafety;
   std::map<int, BmcHit> hits;
   std::vector<Verdict> verdicts(properties::kPropertyCount, Verdict::Incomplete);
   if (def.depth > 0) {
     PropertyMask unknown = 0;
-    hits = bmc(enc, m.instance().free_robots, def.depth, wanted, def.time_limit_seconds, unknown);
+    const auto t = std::chrono::steady_clock::now();
+    hits = bmc(enc, m.instance().free_robots, def.depth, wanted, def.time_limit_seconds, unknown, zs.bmc_depth);
+    zs.bmc_seconds = since(t);
+    zs.bmc_k_min = zs.bmc_k_max = m.instance().free_robots;
     for (int p = 0; p < properties::kPropertyCount; ++p) {
       verdicts[static_cast<std::size_t>(p)] = hits.count(p) ? Verdict::Violated : ((unknown >> p) & 1u) ? Verdict::Incomplete : Verdict::Bounded;
     }
     if (unknown) r.incomplete_reason = "z3 stopped (time limit)";
-    r.stats.depth = static_cast<std::uint32_t>(def.depth);
+    r.stats.depth = static_cast<std::uint32_t>(zs.bmc_depth);
   } else {
     out.all_k = true;
     PropertyMask refuted = 0;
+    const auto houdini = std::chrono::steady_clock::now();
+    const DomainInvariant dom = find_domain_invariant(enc, def.time_limit_seconds);
+    zs.invariant_seconds = since(houdini);
+    zs.invariant_rounds = dom.rounds;
+    zs.invariant_inductive = dom.inductive;
+    zs.invariant_candidates = dom.candidates;
+    zs.invariant_facts = static_cast<int>(dom.facts.size());
+    zs.excluded_site_codes = dom.count(DomainInvariant::Kind::SiteNot);
+    zs.excluded_free_codes = dom.count(DomainInvariant::Kind::CodeUnused);
     for (int p = 0; p < properties::kPropertyCount; ++p) {
       if (!((wanted >> p) & 1u)) continue;
       if (def.stop && def.stop->load()) {
         r.incomplete_reason = "interrupted";
         continue;
       }
-      const z3::check_result c = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds);
+      if (dom.inductive && excluded_by(enc, dom, static_cast<PropertyId>(p), def.time_limit_seconds)) {
+        // The invariant alone excludes every violation: proved, no Spacer needed.
+        verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
+        ++zs.proved_by_invariant;
+        continue;
+      }
+      const auto t = std::chrono::steady_clock::now();
+      const SpacerRun run = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds, dom);
+      zs.spacer_seconds += since(t);
+      zs.spacer_max_level = std::max(zs.spacer_max_level, run.max_level);
+      const z3::check_result c = run.answer;
+      if (c == z3::unsat) ++zs.spacer_proved;
+      if (c == z3::sat) ++zs.spacer_refuted;
+      if (c == z3::unknown) ++zs.spacer_unknown;
       if (c == z3::unsat) verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
       if (c == z3::sat) refuted |= PropertyMask{1} << p;
       if (c == z3::unknown) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
     }
     if (refuted) {
-      // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots.
+      // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots,
+      // at the smallest K that has one of that length.
       PropertyMask unknown = 0;
-      hits = bmc(enc, 0, def.search_depth, refuted, def.time_limit_seconds, unknown);
+      const auto t = std::chrono::steady_clock::now();
+      hits = bmc(enc, 0, def.search_depth, refuted, def.time_limit_seconds, unknown, zs.bmc_depth);
+      zs.bmc_seconds = since(t);
+      zs.bmc_k_min = 1;
+      zs.bmc_k_max = model::kMaxFreeRobots;
       for (int p = 0; p < properties::kPropertyCount; ++p) {
         if (!((refuted >> p) & 1u)) continue;
         verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;

@@ -110,4 +110,35 @@ class SymbolicEncoding {
   std::vector<z3::expr> step_bad_;
 };
 
+/// An inductive invariant found by Houdini (symbolic_invariant.cpp): facts
+/// about one site or one or two free codes. Holds in every reachable state
+/// for every K when `inductive`; otherwise it says nothing.
+struct DomainInvariant {
+  enum class Kind {
+    SiteNot,           // site a never has site code b
+    CodeUnused,        // no robot has free code a
+    AtMostOne,         // at most one robot has free code a
+    CodeExcludesSite,  // while a robot has code a, site b does not have site code c
+    CodesExclusive,    // no robots with codes a and b at once
+  };
+  struct Fact {
+    Kind kind;
+    int a, b, c;
+    bool holds(const SymbolicState& s) const;
+  };
+  std::vector<Fact> facts;
+  int candidates = 0;
+  int site_codes = 0;
+  bool inductive = false;
+  int rounds = 0;
+  /// Over frame f: the domain and every fact.
+  z3::expr over(SymbolicEncoding& enc, const Frame& f) const;
+  bool holds(const SymbolicState& s) const;
+  int count(Kind k) const;
+  bool code_unused(int code) const;
+};
+/// Houdini over those candidates, all rounds within `seconds` (0: no
+/// limit). Not inductive when Z3 gave up.
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds);
+
 }  // namespace morphcheck::checker

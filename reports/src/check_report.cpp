@@ -69,6 +69,7 @@ std::string check_to_text(const checker::ProtocolSystem& system, const checker::
     out += fmt::format("  {:<20} {}{}\n", property_name(o.property), checker::to_string(o.verdict), detail);
   }
   const auto& s = r.stats;
+  if (!ctx.stats_line.empty()) return out + ctx.stats_line;
   out += fmt::format("  {} states, {} transitions, depth {}, {:.2f} s, {:.1f} bytes/state, {} thread{}\n", s.states,
                      s.transitions, s.depth, s.seconds, s.bytes_per_state, s.threads, s.threads == 1 ? "" : "s");
   return out;

@@ -17,9 +17,14 @@ morphcheck_add_test(liveness_test
 
 # The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
 morphcheck_add_test(symbolic_test
-  SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp
+  SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp symbolic_invariant_test.cpp
   LIBS morphcheck::checker morphcheck::organisms fmt::fmt
   LABELS checker z3)
+morphcheck_add_test(symbolic_cli_test
+  SOURCES symbolic_cli_test.cpp ../cli/run_command.cpp
+  LIBS nlohmann_json::nlohmann_json fmt::fmt
+  LABELS cli z3)
+target_include_directories(symbolic_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../cli)
 # --free-robots any: the capped model and its concrete re-check.
 morphcheck_add_test(any_k_test
   SOURCES any_k_test.cpp

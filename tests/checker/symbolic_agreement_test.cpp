@@ -6,13 +6,16 @@
 // Spacer proves for all K holds at K = 1, 2, 3.
 //
 // ctest runs a sample drawn with a fixed seed. The whole matrix (71 shapes x
-// 16 configurations) runs with MORPHCHECK_Z3_AGREEMENT=full:
-//   MORPHCHECK_Z3_AGREEMENT=full build/default/tests/checker/symbolic_agreement_test
+// 16 configurations) runs with MORPHCHECK_Z3_AGREEMENT=full, a slice with
+// robots:N (shapes of at most N robots) or shapes:B0,BB00 (those shapes):
+//   MORPHCHECK_Z3_AGREEMENT=full build/default/tests/checker/symbolic_test --gtest_filter='SymbolicAgreement.Sample*'
+// printing one line per configuration.
 
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <random>
 
@@ -114,10 +117,26 @@ TEST(SymbolicAgreement, SampleOfTheMatrix) {
   const std::vector<Config> all = matrix();
   ASSERT_EQ(all.size(), 71u * 16u);
   std::mt19937 rng(20261213);
-  const bool full = std::getenv("MORPHCHECK_Z3_AGREEMENT") && std::string(std::getenv("MORPHCHECK_Z3_AGREEMENT")) == "full";
+  // MORPHCHECK_Z3_AGREEMENT: "full" (every configuration), "robots:N"
+  // (every shape of at most N robots), "shapes:SEQ,SEQ" (every
+  // configuration of those sequences); unset: the sample.
+  const std::string slice = std::getenv("MORPHCHECK_Z3_AGREEMENT") ? std::getenv("MORPHCHECK_Z3_AGREEMENT") : "";
+  const bool full = !slice.empty();
   std::vector<Config> chosen;
-  if (full) {
+  if (slice == "full") {
     chosen = all;
+  } else if (slice.rfind("robots:", 0) == 0) {
+    const std::size_t n = std::stoul(slice.substr(7));
+    for (const Config& c : all) {
+      if (organisms::parse_sequence(c.sequence).size() <= n) chosen.push_back(c);
+    }
+  } else if (slice.rfind("shapes:", 0) == 0) {
+    const std::string list = "," + slice.substr(7) + ",";
+    for (const Config& c : all) {
+      if (list.find("," + c.sequence + ",") != std::string::npos) chosen.push_back(c);
+    }
+  } else if (full) {
+    FAIL() << "MORPHCHECK_Z3_AGREEMENT: expected full, robots:N or shapes:SEQ,SEQ, got '" << slice << "'";
   } else {
     for (int i = 0; i < 2; ++i) chosen.push_back(all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)]);
   }
@@ -127,7 +146,10 @@ TEST(SymbolicAgreement, SampleOfTheMatrix) {
     const std::string why = compare(c);
     EXPECT_EQ(why, "");
     ++compared;
-    if (full) fmt::print("{} {}\n", name(c), why.empty() ? "agree" : why);
+    if (full) {
+      fmt::print("{} {}\n", name(c), why.empty() ? "agree" : why);
+      std::fflush(stdout);  // a long slice shows its progress
+    }
   }
   EXPECT_EQ(compared, static_cast<int>(chosen.size()));
 }
@@ -163,6 +185,69 @@ TEST(SymbolicAgreement, AllKRefutesWithAReplayedTrace) {
   ASSERT_TRUE(z.result.outcomes[0].trace);
   EXPECT_EQ(z.result.outcomes[0].trace->length(), 9u);  // the explicit engine's, K = 2 (docs/findings.md)
   EXPECT_TRUE(z.result.outcomes[0].trace->ends_with_violating_step);
+  EXPECT_EQ(z.trace_k, 2);
+}
+
+TEST(SymbolicAgreement, AllKCounterexampleHasTheShortestLengthAtTheSmallestK) {
+  // The rule: an all-K counterexample is a shortest one over every K
+  // searched, and among the K with one of that length, the smallest. B0,
+  // multiple entries, paper: lock-on-sender and no-deadlock, 9 steps from
+  // K = 2 on (K = 3 has 9-step ones too); K = 1 has none.
+  const Config c{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, false};
+  const auto m = make_model(c, 1);
+  SymbolicDef def;
+  def.properties = properties::bit(properties::PropertyId::LockOnSender) | properties::bit(properties::PropertyId::NoDeadlock);
+  const SymbolicResult z = symbolic_check(*m, def);
+  ASSERT_EQ(z.result.outcomes.size(), 2u);
+  EXPECT_EQ(z.trace_k, 2);
+  for (const auto& o : z.result.outcomes) {
+    EXPECT_EQ(o.verdict, Verdict::Violated) << o.property;
+    ASSERT_TRUE(o.trace) << o.property;  // both at K = 2: both have the trace model's K
+    EXPECT_EQ(o.trace->length(), 9u) << o.property;
+  }
+  EXPECT_EQ(z.z3.bmc_k_min, 1);
+  EXPECT_EQ(z.z3.bmc_k_max, model::kMaxFreeRobots);
+  EXPECT_EQ(z.z3.bmc_depth, 9);  // BMC stopped once both were found
+  EXPECT_EQ(z.z3.spacer_refuted, 2);
+  // The K below has no counterexample of that length, and the K above has
+  // one of the same length (so the smallest K was chosen, not the only one).
+  for (const auto& [k, expect] : {std::pair{1, Verdict::Bounded}, std::pair{3, Verdict::Violated}}) {
+    const auto mk = make_model(c, k);
+    SymbolicDef bdef;
+    bdef.properties = def.properties;
+    bdef.depth = 9;
+    const SymbolicResult b = symbolic_check(*mk, bdef);
+    for (const auto& o : b.result.outcomes) {
+      EXPECT_EQ(o.verdict, expect) << "K=" << k << " property " << o.property;
+      if (expect == Verdict::Violated) {
+        EXPECT_EQ(o.depth, 9u) << "K=" << k << " property " << o.property;
+      }
+    }
+  }
+}
+
+TEST(SymbolicAgreement, StatisticsSayWhatZ3Did) {
+  // No state count (Z3 stores none): the relation's size, Spacer's answers
+  // and BMC's depth. B0, single entry, hardened, permissive: two proofs.
+  const Config c{"B0", model::Strategy::SingleEntry, model::Variant::Hardened, model::WorldKind::Permissive, false};
+  const auto m = make_model(c, 1);
+  SymbolicDef def;
+  def.properties = properties::bit(properties::PropertyId::ShapeCorrect) | properties::bit(properties::PropertyId::NoDeadlock);
+  const SymbolicResult z = symbolic_check(*m, def);
+  EXPECT_EQ(z.result.stats.states, 0u);
+  EXPECT_TRUE(z.z3.invariant_inductive);
+  EXPECT_GT(z.z3.invariant_facts, 0);
+  EXPECT_LE(z.z3.invariant_facts, z.z3.invariant_candidates);
+  EXPECT_EQ(z.z3.spacer_proved + z.z3.proved_by_invariant, 2);
+  EXPECT_EQ(z.z3.spacer_refuted, 0);
+  EXPECT_EQ(z.z3.spacer_unknown, 0);
+  if (z.z3.spacer_proved > 0) {
+    EXPECT_GT(z.z3.spacer_max_level, 0);
+  }
+  EXPECT_EQ(z.z3.bmc_depth, 0);  // nothing refuted: no BMC
+  EXPECT_EQ(z.z3.bmc_k_max, 0);
+  EXPECT_EQ(z.z3.variables, static_cast<int>(m->sites().size()) + m->free_codes() - 1 + 1);
+  EXPECT_GT(z.z3.commands, 0);
 }
 
 }  // namespace

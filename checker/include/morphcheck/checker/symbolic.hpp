@@ -32,6 +32,7 @@ struct SymbolicState {
 SymbolicState symbolic_state(const model::AbstractModel& m, const std::uint64_t* words);
 
 class SymbolicEncoding;
+struct DomainInvariant;
 
 /// The symbolic relation of one model, for tests (the drift guard): the
 /// successors Z3 finds for a state, by enumerating the relation's models.
@@ -43,15 +44,25 @@ class SymbolicModel {
   /// Bit p set when s violates state property p (no-deadlock included).
   PropertyMask state_violations(const SymbolicState& s) const;
   int rules() const;
+  /// The invariant the all-K proofs assume (symbolic_invariant.cpp; found
+  /// on first use, no time limit): must hold in every reachable state, for
+  /// every K.
+  bool in_domain_invariant(const SymbolicState& s) const;
+  /// How many facts it kept; -1 when it was not found inductive.
+  int invariant_facts() const;
 
  private:
+  const DomainInvariant& invariant() const;
   std::unique_ptr<SymbolicEncoding> enc_;
+  mutable std::shared_ptr<DomainInvariant> invariant_;
 };
 
 struct SymbolicDef {
   PropertyMask properties = ~PropertyMask{0};
   /// 0: prove every property for all K >= 1 (Spacer); a violation is then
-  /// searched for by BMC at K = 1 .. kMaxFreeRobots up to `search_depth`.
+  /// searched for by BMC at K = 1 .. kMaxFreeRobots up to `search_depth`,
+  /// and reported at its shortest length and, among the K that reach that
+  /// length, the smallest K.
   /// D > 0: BMC to depth D at the instance's K only.
   int depth = 0;
   int search_depth = 60;
@@ -60,8 +71,33 @@ struct SymbolicDef {
   const std::atomic<bool>* stop = nullptr;
 };
 
+/// What Z3 did, for the report's statistics line: Z3 stores no states, so
+/// there is no state count; instead the relation's size, Spacer's queries
+/// and the deepest level it reached, and the depth BMC unrolled to.
+struct SymbolicStats {
+  int variables = 0;  // per state: one per site, one counter per free code, K
+  int commands = 0;   // guarded commands of the transition relation
+  int spacer_proved = 0, spacer_refuted = 0, spacer_unknown = 0;
+  int spacer_max_level = 0;  // the deepest frame (level) Spacer opened, over its queries
+  // The invariant given to Spacer (symbolic_invariant.cpp): found inductive
+  // (else nothing is assumed), in how many Houdini rounds, how many of the
+  // candidate facts it kept, of which "site s never has code k" and "no
+  // robot has code c"; and how many properties it proved alone.
+  bool invariant_inductive = false;
+  int invariant_rounds = 0;
+  int invariant_candidates = 0, invariant_facts = 0;
+  int excluded_site_codes = 0, excluded_free_codes = 0;
+  int proved_by_invariant = 0;
+  double invariant_seconds = 0;
+  double spacer_seconds = 0;
+  int bmc_depth = 0;           // steps BMC unrolled (0: BMC not run)
+  int bmc_k_min = 0, bmc_k_max = 0;  // the K it searched
+  double bmc_seconds = 0;
+};
+
 struct SymbolicResult {
   CheckResult result;
+  SymbolicStats z3;
   /// The explicit model the traces are states of (the instance at the K of
   /// the violation); null when nothing was violated.
   std::shared_ptr<model::AbstractModel> trace_model;

@@ -15,6 +15,9 @@ inline constexpr int kCheckVersion = 1;
 struct CheckContext {
   std::string shape;       // as the user named it
   int threads = 1;
+  /// When set, printed instead of the explicit search's statistics line
+  /// (the Z3 engine stores no states; check_z3.cpp says what it did).
+  std::string stats_line;
 };
 
 std::string check_to_text(const checker::ProtocolSystem& system, const checker::CheckResult& result,

@@ -1,0 +1,57 @@
+// `morphcheck check --engine z3` from the command line: the statistics line
+// says what Z3 did (no state count: Z3 stores no states), and the JSON's
+// stats object carries the same figures (docs/checker.md, "The Z3 engine").
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_command.hpp"
+
+namespace morphcheck::testing {
+namespace {
+
+using nlohmann::json;
+
+TEST(SymbolicCli, BmcStatisticsLineHasNoStateCount) {
+  const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--depth", "4", "--free-robots", "2",
+                                 "--property", "shape-correct", "-q"});
+  EXPECT_EQ(r.exit_code, 3) << r.err;  // no violation up to depth 4: never a pass
+  EXPECT_NE(r.out.find("shape-correct        no violation up to depth 4"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(" states,"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" guarded commands; BMC at K = 2 unrolled to depth 4, "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Spacer"), std::string::npos) << r.out;
+}
+
+TEST(SymbolicCli, AllKStatisticsNameSpacerAndTheCounterexampleSearch) {
+  const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
+                                 "--property", "lock-on-sender", "-q"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("lock-on-sender       violated  (counterexample of 9 steps)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; counterexamples at K = 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; Spacer: 0 proved, 1 refuted, 0 undecided, deepest level "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; BMC at K = 1..8 unrolled to depth 9, "), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find(" states,"), std::string::npos) << r.out;
+}
+
+TEST(SymbolicCli, JsonStatsAreZ3s) {
+  const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
+                                 "--property", "lock-on-sender", "-q", "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = json::parse(r.out);
+  const json& s = j.at("stats");
+  EXPECT_FALSE(s.contains("states"));
+  EXPECT_FALSE(s.contains("transitions"));
+  EXPECT_GT(s.at("variables").get<int>(), 0);
+  EXPECT_GT(s.at("commands").get<int>(), 0);
+  EXPECT_EQ(s.at("spacer").at("refuted"), 1);
+  EXPECT_EQ(s.at("spacer").at("proved"), 0);
+  EXPECT_EQ(s.at("bmc").at("depth"), 9);
+  EXPECT_EQ(s.at("bmc").at("k_min"), 1);
+  EXPECT_EQ(s.at("bmc").at("k_max"), 8);
+  EXPECT_EQ(j.at("engine").at("trace_k"), 2);
+  EXPECT_EQ(j.at("verdicts").at(0).at("trace_length"), 9);
+}
+
+}  // namespace
+}  // namespace morphcheck::testing

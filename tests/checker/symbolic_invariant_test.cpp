@@ -1,0 +1,121 @@
+// The domain invariant the Z3 engine's all-K proofs assume
+// (checker/src/symbolic_invariant.cpp): Houdini's "site s never has code k"
+// and "no robot has free code c" must hold in every state the explicit
+// model reaches, at every K tried, and must rule something out.
+
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+
+#include <deque>
+#include <set>
+
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/symbolic.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+
+namespace morphcheck::checker {
+namespace {
+
+struct Config {
+  std::string shape;
+  model::Strategy strategy;
+  model::Variant variant;
+  model::WorldKind world;
+  std::string faults;
+};
+
+model::Instance instance(const Config& c, int k) {
+  model::Instance inst;
+  inst.target = organisms::resolve_shape(c.shape).tree;
+  inst.protocol = {c.strategy, c.variant, model::Mutation::None};
+  inst.free_robots = k;
+  inst.faults = model::faults_for(inst.protocol, model::parse_faults(c.faults));
+  inst.world = c.world;
+  return inst;
+}
+
+/// Every reachable state of the explicit model (small instances only).
+std::vector<SymbolicState> reachable(const model::AbstractModel& m) {
+  const ProtocolSystem sys(m);
+  auto ex = sys.make_expander();
+  struct Collect final : SuccessorVisitor {
+    int words;
+    std::vector<std::vector<std::uint64_t>> out;
+    explicit Collect(int w) : words(w) {}
+    void operator()(const std::uint64_t* s, std::uint64_t, PropertyMask) override { out.emplace_back(s, s + words); }
+  };
+  std::set<std::vector<std::uint64_t>> seen;
+  std::deque<std::vector<std::uint64_t>> queue;
+  std::vector<std::uint64_t> init(static_cast<std::size_t>(sys.words()));
+  sys.initial_state(init.data());
+  seen.insert(init);
+  queue.push_back(init);
+  std::vector<SymbolicState> out;
+  while (!queue.empty()) {
+    const std::vector<std::uint64_t> s = queue.front();
+    queue.pop_front();
+    out.push_back(symbolic_state(m, s.data()));
+    Collect c(sys.words());
+    ex->expand(s.data(), c);
+    for (auto& t : c.out) {
+      if (seen.insert(t).second) queue.push_back(std::move(t));
+    }
+  }
+  return out;
+}
+
+class SymbolicInvariant : public ::testing::TestWithParam<Config> {};
+
+TEST_P(SymbolicInvariant, HoldsInEveryReachableStateAtEveryK) {
+  const Config& c = GetParam();
+  const model::AbstractModel m1(instance(c, 1));
+  const SymbolicModel z(m1);  // the relation does not depend on K
+  ASSERT_GT(z.invariant_facts(), 0) << "not found inductive, or nothing kept";
+  for (int k = 1; k <= 3; ++k) {
+    const model::AbstractModel m(instance(c, k));
+    const std::vector<SymbolicState> states = reachable(m);
+    ASSERT_GT(states.size(), 1u);
+    int outside = 0;
+    for (const auto& s : states) outside += z.in_domain_invariant(s) ? 0 : 1;
+    EXPECT_EQ(outside, 0) << c.shape << " K=" << k << ": " << states.size() << " states";
+  }
+}
+
+TEST(SymbolicInvariantGuard, AStateBreakingAFactIsOutside) {
+  // The check can fail: the initial state with two robots at once in a
+  // non-Flocking code breaks "at most one robot has code c" or "no robot
+  // has code c", whichever was kept for it.
+  const model::AbstractModel m(instance({"B0", model::Strategy::MultipleEntries, model::Variant::Paper,
+                                         model::WorldKind::Exclusive, "none"}, 1));
+  const SymbolicModel z(m);
+  ASSERT_GT(z.invariant_facts(), 0);
+  std::vector<std::uint64_t> init(static_cast<std::size_t>(m.words()));
+  const ProtocolSystem sys(m);
+  sys.initial_state(init.data());
+  const SymbolicState s0 = symbolic_state(m, init.data());
+  EXPECT_TRUE(z.in_domain_invariant(s0));
+  int outside = 0;
+  for (int c = 1; c < m.free_codes(); ++c) {
+    if (c == m.flocking_code()) continue;
+    SymbolicState s = s0;
+    s.count[static_cast<std::size_t>(c - 1)] = 2;
+    outside += z.in_domain_invariant(s) ? 0 : 1;
+  }
+  EXPECT_GT(outside, 0);
+}
+
+using model::Strategy;
+using model::Variant;
+using model::WorldKind;
+
+INSTANTIATE_TEST_SUITE_P(
+    Instances, SymbolicInvariant,
+    ::testing::Values(Config{"B0", Strategy::MultipleEntries, Variant::Paper, WorldKind::Exclusive, "none"},
+                      Config{"B0", Strategy::SingleEntry, Variant::Hardened, WorldKind::Permissive, "ir-loss"},
+                      Config{"BB00", Strategy::MultipleEntries, Variant::Hardened, WorldKind::Exclusive, "ir-loss"},
+                      Config{"BB00", Strategy::MultipleEntries, Variant::Paper, WorldKind::Permissive, "death"},
+                      Config{"BB00", Strategy::SingleEntry, Variant::Hardened, WorldKind::Exclusive, "stall,dock-fail"}));
+
+}  // namespace
+}  // namespace morphcheck::checker
