@@ -8,6 +8,8 @@
 # question: shape, question, exit code, verdict summary, user+sys CPU
 # seconds, wall seconds. A run still going after LIMIT seconds of wall time
 # is stopped (SIGTERM, then SIGKILL 20 s later) and shows exit 124/137.
+# On a loaded machine the CPU seconds are the figure to compare: a wall
+# limit may stop a run that has had a small share of a core.
 #
 #   bench/any_k_z3_performance.sh MORPHCHECK SHAPE [LIMIT] [VARIANT] [STRATEGY] [DEPTHS] [ALL_K_LIMIT]
 #
@@ -37,7 +39,7 @@ measure() {
   code=$?
   end=$(date +%s.%N)
   local cpu wall summary
-  cpu=$(awk '{printf "%.1f", $1 + $2}' "$tmp.time" 2>/dev/null || echo "?")
+  cpu=$(tail -n 1 "$tmp.time" 2>/dev/null | awk '{printf "%.1f", $1 + $2}')  # (time says "Command exited with non-zero status N" first)
   wall=$(awk -v a="$start" -v b="$end" 'BEGIN {printf "%.1f", b - a}')
   # The verdict lines, one word per property (holds, violated, no, incomplete, ...).
   summary=$(awk '/^  [a-z-]+ +(holds|violated|no violation|incomplete|inconclusive)/ {print $1 "=" $2}' "$tmp" | paste -sd, -)
