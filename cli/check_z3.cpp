@@ -46,8 +46,8 @@ std::string z3_stats_line(const Z3Run& run) {
                         z.excluded_site_codes, z.excluded_free_codes, z.proved_by_invariant,
                         z.proved_by_invariant == 1 ? "y" : "ies");
   } else if (run.all_k) {
-    line += fmt::format("; no invariant (Houdini stopped after {} rounds, {:.2f} s)", z.invariant_rounds,
-                        z.invariant_seconds);
+    line += fmt::format("; no invariant (Houdini stopped in round {} of {} candidates, {:.2f} s)", z.invariant_rounds,
+                        z.invariant_candidates, z.invariant_seconds);
   }
   if (run.all_k) {
     line += fmt::format("; Spacer: {} proved, {} refuted, {} undecided, deepest level {}, {:.2f} s", z.spacer_proved,

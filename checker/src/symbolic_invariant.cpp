@@ -129,6 +129,12 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
   }
   const z3::expr next_in_domain = enc.rename(enc.domain(), x, y);
   std::vector<bool> kept(cands.size(), true);
+  auto give_up = [&] {  // nothing assumed; the report still says how far Houdini got
+    DomainInvariant none;
+    none.rounds = inv.rounds;
+    none.candidates = static_cast<int>(cands.size());
+    return none;
+  };
   for (int round = 1;; ++round) {
     inv.rounds = round;
     z3::expr_vector assumptions(ctx), broken(ctx);
@@ -144,7 +150,7 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
     if (seconds > 0) {
       // One budget for every round.
       const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (left <= 0) return DomainInvariant{};
+      if (left <= 0) return give_up();
       z3::params params(ctx);
       params.set("timeout", static_cast<unsigned>(left * 1000) + 1);
       solver.set(params);
@@ -155,7 +161,7 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
     } catch (const z3::exception&) {
     }
     if (r == z3::unsat) break;  // no step leaves the kept candidates: inductive
-    if (r == z3::unknown) return DomainInvariant{};  // not known inductive: assume nothing
+    if (r == z3::unknown) return give_up();  // not known inductive: assume nothing
     const z3::model mdl = solver.get_model();
     int dropped = 0;
     for (std::size_t i = 0; i < cands.size(); ++i) {
@@ -163,7 +169,7 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
       kept[i] = false;
       ++dropped;
     }
-    if (dropped == 0) return DomainInvariant{};  // the domain itself is left: assume nothing
+    if (dropped == 0) return give_up();  // the domain itself is left: assume nothing
   }
   for (std::size_t i = 0; i < cands.size(); ++i) {
     if (kept[i]) inv.facts.push_back(cands[i]);
