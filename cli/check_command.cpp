@@ -69,6 +69,7 @@ struct CheckOptions {
   bool replay = false;   // replay each counterexample in Box2D (replay_option.hpp)
   std::string engine = "explicit";  // or z3 (check_z3.hpp)
   int depth = 0;                     // --engine z3: BMC to this depth; 0: prove for all K
+  std::string reduction = "none";    // or por: partial-order reduction (docs/checker.md)
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
@@ -133,6 +134,16 @@ int run_check(const CheckOptions& o) {
   if (any_k && o.engine == "z3") {
     throw InputError("--free-robots any is the explicit engine's answer for every K; --engine z3 gives its own "
                      "(without --depth it proves for every K): choose one");
+  }
+  if (o.reduction == "por") {
+    // The reduction preserves the safety properties only (docs/checker.md).
+    if (liveness.any()) {
+      throw InputError("--reduction por preserves the safety properties only, not always-assemblable or eventually-assembled "
+                       "(a reduced graph can drop the paths they are about): use --reduction none for those");
+    }
+    if (any_k) throw InputError("--reduction por is for a concrete K, not --free-robots any");
+    if (o.engine != "explicit") throw InputError("--reduction por is the explicit engine's: it cannot be used with --engine z3");
+    def.reduction = true;
   }
   if (any_k && o.replay) throw InputError("--replay replays concrete counterexamples: it cannot be used with --free-robots any");
   if (any_k) {
@@ -296,6 +307,9 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--engine", opts->engine,
                   "explicit (breadth-first search at K), or z3: prove for every K >= 1 (Spacer), or with --depth "
                   "bounded model checking at K")->check(CLI::IsMember({"explicit", "z3"}))->capture_default_str();
+  cmd->add_option("--reduction", opts->reduction,
+                  "none, or por: partial-order reduction of independent sites (safety properties only; counterexamples "
+                  "may be longer than the shortest)")->check(CLI::IsMember({"none", "por"}))->capture_default_str();
   cmd->add_option("--depth", opts->depth, "--engine z3: bounded model checking to this many steps")
       ->check(CLI::Range(1, 100000));
   // ",,," is no list of faults or properties: refused, not read as "none".

@@ -20,4 +20,5 @@ morphcheck_add_library(model
     src/face_steps.cpp
     src/organism_steps.cpp
     src/describe.cpp
+    src/partial_order.cpp
   PUBLIC morphcheck::organisms fmt::fmt)

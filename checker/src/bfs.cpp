@@ -12,6 +12,7 @@
 #include "counterexample.hpp"
 #include "memory_budget.hpp"
 #include "morphcheck/checker/state_store.hpp"
+#include "reduction.hpp"
 
 namespace morphcheck::checker {
 
@@ -128,6 +129,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   CheckResult result;
   result.stats.threads = threads;
   result.stats.state_words = words;
+  result.stats.reduction = def.reduction;
 
   detail::MemoryBudget budget(def.max_memory_bytes);
   StateStore store(words);
@@ -157,6 +159,10 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   // The largest successor buffer a chunk has needed: what the next chunk is
   // assumed to need, with room for a vector doubling in flight.
   std::atomic<std::size_t> chunk_estimate{0};
+  // Partial-order reduction: the proviso asks the store (levels 0..depth).
+  const detail::StoreVisited visited(store);
+  std::atomic<std::uint64_t> reduced_expansions{0};
+  std::atomic<std::uint64_t> expansions{0};
   auto last_progress = Clock::now();
 
   for (;;) {
@@ -190,7 +196,9 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         try {
           for (std::size_t i = c * kChunkStates; i < end; ++i) {
             visitor.start(i);
-            const Expansion e = ex.expand(&frontier[i * w], visitor, wanted & ~violated);
+            const Expansion e = def.reduction ? ex.expand_reduced(&frontier[i * w], visitor, wanted & ~violated, visited)
+                                              : ex.expand(&frontier[i * w], visitor, wanted & ~violated);
+            if (e.reduced) reduced_expansions.fetch_add(1, std::memory_order_relaxed);
             PropertyMask bad = e.state_violations & wanted & ~violated;
             if (visitor.produced() == 0 && !e.final) bad |= deadlock & ~violated;
             while (bad) {
@@ -204,6 +212,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
               }
             }
           }
+          expansions.fetch_add(end - c * kChunkStates, std::memory_order_relaxed);
         } catch (const std::exception& e) {
           budget.release(estimate);
           stop(e.what());
@@ -326,6 +335,8 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   result.incomplete_reason = abort ? abort_reason : std::string{};
   result.stats.states = store.size();
   result.stats.transitions = transitions;
+  result.stats.reduced_expansions = reduced_expansions.load();
+  result.stats.full_expansions = expansions.load() - reduced_expansions.load();
   result.stats.depth = depth;
   result.stats.bytes_per_state = static_cast<double>(store.bytes()) / static_cast<double>(std::max<std::size_t>(1, store.size()));
   result.stats.peak_memory_bytes = std::max(budget.peak(), store.bytes());
@@ -349,7 +360,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     result.outcomes.push_back(std::move(o));
   }
   if (def.want_traces && !sites.empty()) {
-    auto traces = detail::rebuild_counterexamples(system, store, sites);
+    auto traces = detail::rebuild_counterexamples(system, store, sites, def.reduction);
     for (std::size_t i = 0; i < traces.size(); ++i) {
       result.outcomes[static_cast<std::size_t>(site_property[i])].trace = std::move(traces[i]);
     }

@@ -1,5 +1,6 @@
 #include "counterexample.hpp"
 #include "collect_successors.hpp"
+#include "reduction.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -7,32 +8,41 @@
 namespace morphcheck::checker::detail {
 
 std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& system, const StateStore& store,
-                                                    const std::vector<ViolationSite>& sites) {
+                                                    const std::vector<ViolationSite>& sites, bool reduction) {
   const int w = system.words();
   const auto uw = static_cast<std::size_t>(w);
   std::uint32_t max_depth = 0;
   for (const auto& s : sites) max_depth = std::max(max_depth, s.depth);
 
   // Replay the search: levels[k] holds the states at BFS depth k, in the
-  // order the search met them.
-  std::vector<bool> seen(store.total_slots(), false);
+  // order the search met them. With the partial-order reduction, each state
+  // is expanded as the search expanded it: the proviso asks the states of
+  // levels 0..k, as the search's store held them (reduction.hpp).
+  std::vector<std::uint32_t> level_of(store.total_slots(), detail::LevelVisited::kUnseen);
   std::vector<std::vector<std::uint64_t>> levels(1);
   levels[0].resize(uw);
   system.initial_state(levels[0].data());
-  seen[static_cast<std::size_t>(store.find(levels[0].data()))] = true;
+  level_of[static_cast<std::size_t>(store.find(levels[0].data()))] = 0;
   auto expander = system.make_expander();
   CollectSuccessors succ(w);
+  auto expand = [&](const std::uint64_t* state, std::uint32_t level) {
+    succ.clear();
+    if (reduction) {
+      expander->expand_reduced(state, succ, ~PropertyMask{0}, detail::LevelVisited(store, level_of, level));
+    } else {
+      expander->expand(state, succ);
+    }
+  };
   for (std::uint32_t k = 0; k < max_depth; ++k) {
     std::vector<std::uint64_t> next;
     const auto& level = levels[k];
     for (std::size_t i = 0; i < level.size(); i += uw) {
-      succ.clear();
-      expander->expand(&level[i], succ);
+      expand(&level[i], k);
       for (std::size_t j = 0; j < succ.states.size(); j += uw) {
         const std::int64_t slot = store.find(&succ.states[j]);
         if (slot < 0) throw std::logic_error("counterexample replay met a state the search never stored");
-        if (seen[static_cast<std::size_t>(slot)]) continue;
-        seen[static_cast<std::size_t>(slot)] = true;
+        if (level_of[static_cast<std::size_t>(slot)] != detail::LevelVisited::kUnseen) continue;
+        level_of[static_cast<std::size_t>(slot)] = k + 1;
         next.insert(next.end(), &succ.states[j], &succ.states[j] + uw);
       }
     }
@@ -49,8 +59,7 @@ std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& syst
       bool found = false;
       const auto& level = levels[k - 1];
       for (std::size_t i = 0; i < level.size() && !found; i += uw) {
-        succ.clear();
-        expander->expand(&level[i], succ);
+        expand(&level[i], k - 1);
         for (std::size_t j = 0; j < succ.labels.size(); ++j) {
           if (std::equal(current.begin(), current.end(), succ.states.begin() + static_cast<std::ptrdiff_t>(j * uw))) {
             rev_labels.push_back(succ.labels[j]);

@@ -24,6 +24,6 @@ struct ViolationSite {
 };
 
 std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& system, const StateStore& store,
-                                                    const std::vector<ViolationSite>& sites);
+                                                    const std::vector<ViolationSite>& sites, bool reduction = false);
 
 }  // namespace morphcheck::checker::detail

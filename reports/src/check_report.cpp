@@ -71,6 +71,14 @@ std::string check_to_text(const checker::ProtocolSystem& system, const checker::
   const auto& s = r.stats;
   out += fmt::format("  {} states, {} transitions, depth {}, {:.2f} s, {:.1f} bytes/state, {} thread{}\n", s.states,
                      s.transitions, s.depth, s.seconds, s.bytes_per_state, s.threads, s.threads == 1 ? "" : "s");
+  if (s.reduction) {
+    const std::string why = system.reduction_unsupported();
+    out += why.empty()
+               ? fmt::format("  partial-order reduction: {} states expanded with an ample set, {} fully; a counterexample "
+                             "is a run of the full model, not always the shortest\n",
+                             s.reduced_expansions, s.full_expansions)
+               : fmt::format("  partial-order reduction: off for this instance ({}): every state expanded fully\n", why);
+  }
   return out;
 }
 
@@ -96,6 +104,15 @@ std::string check_to_json(const checker::ProtocolSystem& system, const checker::
              {"bytes_per_state", s.bytes_per_state},
              {"peak_memory_bytes", s.peak_memory_bytes},
              {"state_words", s.state_words}}}};
+  // Partial-order reduction (docs/checker.md): counterexamples are real
+  // runs, not always the shortest.
+  doc["reduction"] = s.reduction ? "por" : "none";
+  if (s.reduction) {
+    doc["stats"]["reduced_expansions"] = s.reduced_expansions;
+    doc["stats"]["full_expansions"] = s.full_expansions;
+    const std::string why = system.reduction_unsupported();
+    doc["reduction_off_reason"] = why.empty() ? json(nullptr) : json(why);
+  }
   doc["incomplete_reason"] = r.incomplete_reason.empty() ? json(nullptr) : json(r.incomplete_reason);
   return doc.dump(2) + "\n";
 }

@@ -25,3 +25,8 @@ morphcheck_add_test(any_k_test
   SOURCES any_k_test.cpp
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker)
+# The partial-order reduction against the full search (docs/checker.md, "Partial-order reduction").
+morphcheck_add_test(partial_order_test
+  SOURCES partial_order_test.cpp
+  LIBS morphcheck::checker morphcheck::reports morphcheck::organisms
+  LABELS checker)

@@ -26,6 +26,7 @@ struct RunSpec {
   bool jostling = true;
   model::WorldKind world = model::WorldKind::Exclusive;
   bool stalled_keep_cell = true;
+  bool reduction = false;  // partial-order reduction (CheckDef::reduction)
 };
 
 struct CheckRun {
@@ -60,6 +61,7 @@ inline CheckRun run_check(const RunSpec& spec) {
   def.properties = spec.properties;
   def.threads = spec.threads;
   def.max_states = spec.max_states;
+  def.reduction = spec.reduction;
   run.result = checker::breadth_first_search(*run.system, def);
   return run;
 }

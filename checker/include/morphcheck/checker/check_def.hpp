@@ -33,6 +33,7 @@ struct CheckDef {
   const std::atomic<bool>* stop = nullptr;
   int threads = 1;                             // 0: one per hardware thread
   bool want_traces = true;                     // reconstruct counterexamples
+  bool reduction = false;                      // partial-order reduction (Expander::expand_reduced): safety only
   std::function<void(const Progress&)> on_progress;  // called about once a second, if set
   double progress_interval_seconds = 1.0;
 };

@@ -4,6 +4,7 @@
 
 #include "morphcheck/checker/transition_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/model/partial_order.hpp"
 #include "morphcheck/properties/evaluate.hpp"
 
 namespace morphcheck::checker {
@@ -17,6 +18,7 @@ class ProtocolSystem final : public TransitionSystem {
   std::unique_ptr<Expander> make_expander() const override;
   PropertyMask properties() const override { return properties::kAllSafety; }
   PropertyMask deadlock_property() const override { return properties::bit(properties::PropertyId::NoDeadlock); }
+  std::string reduction_unsupported() const override { return partial_order_.unsupported(); }
   // Liveness hooks (checker/liveness.hpp), in protocol_system_liveness.cpp.
   bool is_goal(const std::uint64_t* state) const override;
   std::uint32_t fairness_class(std::uint64_t label) const override;
@@ -25,10 +27,12 @@ class ProtocolSystem final : public TransitionSystem {
 
   const model::AbstractModel& model() const { return model_; }
   const properties::Evaluator& evaluator() const { return evaluator_; }
+  const model::PartialOrder& partial_order() const { return partial_order_; }
 
  private:
   const model::AbstractModel& model_;
   properties::Evaluator evaluator_;
+  model::PartialOrder partial_order_;
 };
 
 }  // namespace morphcheck::checker

@@ -47,6 +47,9 @@ struct Stats {
   std::size_t peak_memory_bytes = 0; // visited set plus queues, at the largest
   int threads = 1;
   int state_words = 1;
+  bool reduction = false;                // partial-order reduction was on
+  std::uint64_t reduced_expansions = 0;  // states expanded with an ample set only
+  std::uint64_t full_expansions = 0;     // states expanded with every successor
 };
 
 struct CheckResult {

@@ -23,6 +23,15 @@ struct Expansion {
   PropertyMask state_violations = 0;  // properties the expanded state violates
   bool final = false;                 // the run may end here: no deadlock if nothing follows
                                       // (only meaningful when there are no successors)
+  bool reduced = false;               // expand_reduced: only an ample set of the successors was reported
+};
+
+/// The states the search has stored so far (partial-order reduction's cycle
+/// proviso): while level d is expanded, exactly the states of levels 0..d.
+class VisitedSet {
+ public:
+  virtual ~VisitedSet() = default;
+  virtual bool contains(const std::uint64_t* state) const = 0;
 };
 
 /// Per-thread working memory of a system (caches, decoded buffers).
@@ -33,6 +42,13 @@ class Expander {
   /// that it violates; properties outside `undecided` need not be checked.
   virtual Expansion expand(const std::uint64_t* state, SuccessorVisitor& visit,
                            PropertyMask undecided = ~PropertyMask{0}) = 0;
+  /// Partial-order reduction (docs/checker.md): may report only an ample
+  /// set of the successors, none of which is in `visited` (the proviso:
+  /// every reduced edge leads to a new state). The default reports them all.
+  virtual Expansion expand_reduced(const std::uint64_t* state, SuccessorVisitor& visit, PropertyMask undecided,
+                                   const VisitedSet& /*visited*/) {
+    return expand(state, visit, undecided);
+  }
 };
 
 class TransitionSystem {
@@ -46,6 +62,8 @@ class TransitionSystem {
   virtual PropertyMask properties() const = 0;
   /// The property bit that stands for "no deadlock", or 0 if none.
   virtual PropertyMask deadlock_property() const = 0;
+  /// Why expand_reduced never reduces for this system (empty: it may).
+  virtual std::string reduction_unsupported() const { return "the system offers no partial-order reduction"; }
 
   // Liveness hooks (checker/liveness.hpp). The defaults are safe: no goal
   // (so a liveness property can only be violated, never wrongly hold), one
