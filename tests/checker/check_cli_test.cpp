@@ -38,6 +38,25 @@ TEST(CheckCli, LimitExitsThreeAndNeverSaysHolds) {
   EXPECT_NE(r.out.find("incomplete  (state limit reached)"), std::string::npos) << r.out;
 }
 
+TEST(CheckCli, ReductionRefusesLivenessAndSaysSoInJson) {
+  // Partial-order reduction (docs/checker.md): safety only.
+  const auto live = run_morphcheck({"check", "B0", "--reduction", "por", "--property", "always-assemblable", "-q"});
+  EXPECT_EQ(live.exit_code, 2);
+  EXPECT_NE(live.err.find("--reduction por preserves the safety properties only"), std::string::npos) << live.err;
+  const auto bad = run_morphcheck({"check", "B0", "--reduction", "stubborn", "-q"});
+  EXPECT_EQ(bad.exit_code, 2) << bad.err;
+  const auto r = run_morphcheck({"check", "BL00", "-k", "2", "--reduction", "por", "--json", "-q"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["reduction"], "por");
+  EXPECT_EQ(j["stats"]["states"], 218);
+  EXPECT_EQ(j["stats"]["reduced_expansions"].get<int>() + j["stats"]["full_expansions"].get<int>(), 218);
+  const auto off = run_morphcheck({"check", "BL00", "-k", "2", "--json", "-q"});
+  EXPECT_EQ(json::parse(off.out)["reduction"], "none");
+  const auto text = run_morphcheck({"check", "BL00", "-k", "2", "--reduction", "por", "-q"});
+  EXPECT_NE(text.out.find("a counterexample is a run of the full model, not always the shortest"), std::string::npos) << text.out;
+}
+
 TEST(CheckCli, BadInputExitsTwoWithTheReason) {
   auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss,gremlins"});
   EXPECT_EQ(r.exit_code, 2);
