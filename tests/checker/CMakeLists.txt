@@ -37,3 +37,9 @@ morphcheck_add_test(state_store_test
   LIBS morphcheck::checker morphcheck::organisms
   LABELS checker)
 target_include_directories(state_store_test PRIVATE ${PROJECT_SOURCE_DIR}/checker/src)
+
+# The partial-order reduction against the full search (docs/checker.md, "Partial-order reduction").
+morphcheck_add_test(partial_order_test
+  SOURCES partial_order_test.cpp
+  LIBS morphcheck::checker morphcheck::reports morphcheck::organisms
+  LABELS checker)

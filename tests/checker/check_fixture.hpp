@@ -27,6 +27,7 @@ struct RunSpec {
   model::WorldKind world = model::WorldKind::Exclusive;
   bool stalled_keep_cell = true;
   checker::StoreKind store = checker::StoreKind::compact;
+  bool reduction = false;  // partial-order reduction (CheckDef::reduction)
 };
 
 struct CheckRun {
@@ -62,6 +63,7 @@ inline CheckRun run_check(const RunSpec& spec) {
   def.threads = spec.threads;
   def.max_states = spec.max_states;
   def.store = spec.store;
+  def.reduction = spec.reduction;
   run.result = checker::breadth_first_search(*run.system, def);
   return run;
 }
