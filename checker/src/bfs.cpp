@@ -11,6 +11,7 @@
 
 #include "counterexample.hpp"
 #include "memory_budget.hpp"
+#include "worker_pool.hpp"
 #include "morphcheck/checker/state_store.hpp"
 
 namespace morphcheck::checker {
@@ -43,6 +44,21 @@ struct Hit {
 
 constexpr int kMaxThreads = 64;
 
+/// The thread that inserts the states of shard j: each thread owns a run of
+/// adjacent shards, so that the shards' counters and queues that sit side
+/// by side in memory are written by one thread (owning every threads-th
+/// shard made each insert write a cache line the other thread also wrote).
+int shard_owner(int shard, int threads) { return shard * threads / StateStore::kShards; }
+
+/// What a chunk's part is reserved for before the chunk is expanded: the
+/// successors per state seen so far, shared by the parts, with an eighth more
+/// (a vector doubling from empty copied each successor about twice and
+/// wasted a quarter on average).
+std::size_t part_reserve(std::size_t chunk_states, double successors_per_state, int threads) {
+  const double expected = static_cast<double>(chunk_states) * successors_per_state / threads;
+  return static_cast<std::size_t>(expected * 1.125) + 16;
+}
+
 /// One chunk's successors, split by the thread that will insert them (the
 /// owner of their shard), each part in generation order.
 struct ChunkOut {
@@ -73,7 +89,7 @@ class ChunkVisitor final : public SuccessorVisitor {
   std::uint64_t produced() const { return produced_; }
   void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask step_violations) override {
     const std::uint64_t h = StateStore::hash(s, words_);
-    ChunkOut::Part& part = out_.parts[static_cast<std::size_t>(StateStore::shard_of(h) % threads_)];
+    ChunkOut::Part& part = out_.parts[static_cast<std::size_t>(shard_owner(StateStore::shard_of(h), threads_))];
     if (words_ == 1) {
       part.states.push_back(*s);
     } else {
@@ -81,7 +97,13 @@ class ChunkVisitor final : public SuccessorVisitor {
     }
     part.hashes.push_back(h);
     ++produced_;
-    PropertyMask fresh = step_violations & wanted_;
+    if (const PropertyMask fresh = step_violations & wanted_) note_hits(s, label, fresh);
+  }
+
+ private:
+  // Out of line (violations are rare): kept in, it made the call operator
+  // too big for the appends above to be inlined (twice the instructions).
+  [[gnu::noinline]] void note_hits(const std::uint64_t* s, std::uint64_t label, PropertyMask fresh) {
     while (fresh) {
       const int p = std::countr_zero(fresh);
       fresh &= fresh - 1;
@@ -94,7 +116,6 @@ class ChunkVisitor final : public SuccessorVisitor {
     }
   }
 
- private:
   ChunkOut& out_;
   int words_;
   int threads_;
@@ -102,15 +123,6 @@ class ChunkVisitor final : public SuccessorVisitor {
   std::uint64_t index_ = 0;
   std::uint64_t produced_ = 0;
 };
-
-template <class Work>
-void run_parallel(int threads, Work&& work) {
-  if (threads <= 1) { work(0); return; }
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work, t);
-  work(0);
-  for (auto& th : pool) th.join();
-}
 
 }  // namespace
 
@@ -139,6 +151,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
 
   std::vector<std::unique_ptr<Expander>> expanders;
   for (int t = 0; t < threads; ++t) expanders.push_back(system.make_expander());
+  detail::WorkerPool pool(threads);
 
   PropertyMask violated = 0;
   std::array<detail::ViolationSite, kMaxProperties> where;
@@ -163,12 +176,16 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     const std::size_t frontier_states = frontier.size() / w;
     const std::size_t nchunks = (frontier_states + kChunkStates - 1) / kChunkStates;
     if (chunks.size() < nchunks) chunks.resize(nchunks);
+    // Successors per state so far, for reserving each chunk's parts (0 at
+    // the first level: nothing known yet).
+    const double successors_per_state =
+        transitions == 0 ? 0.0 : static_cast<double>(transitions) / static_cast<double>(std::max<std::size_t>(1, store.size() - frontier_states));
     std::atomic<std::size_t> next_chunk{0};
     std::atomic<std::uint64_t> level_transitions{0};
     const std::size_t stored = store.size();
 
     // Expand the level, chunk by chunk, in any order across threads.
-    run_parallel(threads, [&](int t) {
+    pool.run([&](int t) {
       Expander& ex = *expanders[static_cast<std::size_t>(t)];
       for (;;) {
         const std::size_t c = next_chunk.fetch_add(1);
@@ -178,15 +195,20 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         if (!budget.reserve(estimate)) { stop(kMemoryLimit); return; }
         ChunkOut& out = chunks[c];
         out.parts.resize(static_cast<std::size_t>(threads));
+        const std::size_t bytes_before = out.bytes();
+        const std::size_t end = std::min(frontier_states, (c + 1) * kChunkStates);
+        const std::size_t want = part_reserve(end - c * kChunkStates, successors_per_state, threads);
         for (auto& part : out.parts) {
           part.states.clear();
           part.hashes.clear();
+          if (successors_per_state > 0 && part.hashes.capacity() < want) {
+            part.states.reserve(want * w);
+            part.hashes.reserve(want);
+          }
         }
-        const std::size_t bytes_before = out.bytes();
         out.hit_mask = 0;
         for (Hit& h : out.hits) h.key = ~std::uint64_t{0};
         ChunkVisitor visitor(out, words, threads, wanted & ~violated);
-        const std::size_t end = std::min(frontier_states, (c + 1) * kChunkStates);
         try {
           for (std::size_t i = c * kChunkStates; i < end; ++i) {
             visitor.start(i);
@@ -255,12 +277,14 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     budget.release(frontier.capacity() * sizeof(std::uint64_t));
     std::vector<std::uint64_t>().swap(frontier);
 
-    // Insert the successors. Thread t owns the shards j with j % threads ==
-    // t and reads its part of every chunk in order, so each shard sees its
+    // Insert the successors. Thread t owns the shards j with
+    // shard_owner(j) == t and reads its part of every chunk in order, so each shard sees its
     // states in the same order whatever the number of threads. Every table
     // growth and queue growth is accounted before it happens.
-    run_parallel(threads, [&](int t) {
-      for (int j = t; j < StateStore::kShards; j += threads) next_by_shard[static_cast<std::size_t>(j)].clear();
+    pool.run([&](int t) {
+      for (int j = 0; j < StateStore::kShards; ++j) {
+        if (shard_owner(j, threads) == t) next_by_shard[static_cast<std::size_t>(j)].clear();
+      }
       for (std::size_t c = 0; c < nchunks; ++c) {
         const ChunkOut::Part& part = chunks[c].parts[static_cast<std::size_t>(t)];
         const std::size_t n = part.hashes.size();
@@ -295,15 +319,20 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         }
       }
     });
-    // The successor buffers are freed level by level, so that their memory
-    // goes back for the visited set rather than waiting for a level as big.
-    for (std::size_t c = 0; c < nchunks; ++c) {
+    // The successor buffers of as many chunks as the next level has are kept
+    // (their memory, still accounted, is what those chunks will fill again:
+    // freeing and growing them anew for every level cost a page fault per
+    // 4 KiB and a copy per doubling); the others are freed, so that their
+    // memory goes back for the visited set rather than waiting for a level
+    // as big.
+    std::size_t next_words = 0;
+    for (const auto& part : next_by_shard) next_words += part.size();
+    const std::size_t next_chunks = abort ? 0 : (next_words / w + kChunkStates - 1) / kChunkStates;
+    for (std::size_t c = next_chunks; c < nchunks; ++c) {
       budget.release(chunks[c].bytes());
       chunks[c].parts = {};
     }
     if (abort) break;
-    std::size_t next_words = 0;
-    for (const auto& part : next_by_shard) next_words += part.size();
     if (!budget.reserve(next_words * sizeof(std::uint64_t))) { stop(kMemoryLimit); break; }
     frontier.reserve(next_words);
     for (auto& part : next_by_shard) {
