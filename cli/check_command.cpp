@@ -59,7 +59,7 @@ struct CheckOptions {
   bool print_trace = false;
   std::uint64_t max_states = 0;
   std::string max_memory;
-  std::string store = "compact";  // --store: the visited set's layout
+  std::string store = "auto";  // --store: the visited set's layout
   double time_limit = 0;
   bool quiet = false;
   bool no_socket = false;
@@ -117,7 +117,9 @@ int run_check(const CheckOptions& o) {
   def.max_states = o.max_states;
   def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
   def.threads = o.threads;
-  def.store = o.store == "plain" ? checker::StoreKind::plain : checker::StoreKind::compact;
+  def.store = o.store == "plain"     ? checker::StoreKind::plain
+              : o.store == "compact" ? checker::StoreKind::compact
+                                     : checker::StoreKind::automatic;
   def.want_traces = true;
   const bool tty = isatty(fileno(stderr)) != 0;
   if (!o.quiet) def.on_progress = print_progress;
@@ -280,8 +282,9 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--max-memory", opts->max_memory, "Stop (incomplete) beyond this much memory, e.g. 512M, 4G")
       ->check(size_value("--max-memory"));
   cmd->add_option("--store", opts->store,
-                  "Visited set: compact (quotiented, tree-compressed) or plain (whole states)")
-      ->check(CLI::IsMember({"compact", "plain"}))->capture_default_str();
+                  "Visited set: compact (quotiented; longer states tree-compressed), plain (whole states), "
+                  "auto (compact for one-word states, else plain)")
+      ->check(CLI::IsMember({"auto", "compact", "plain"}))->capture_default_str();
   cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit")
       ->check(seconds(1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress lines on stderr");

@@ -57,7 +57,10 @@ int right_words(int words) { return words - words / 2; }
 }  // namespace
 
 StateStore::StateStore(int words, StoreKind kind, int state_bits)
-    : words_(words), kind_(kind), key_bits_(63), shards_(kShards) {
+    : words_(words),
+      kind_(kind != StoreKind::automatic ? kind : words == 1 ? StoreKind::compact : StoreKind::plain),
+      key_bits_(63),
+      shards_(kShards) {
   if (words < 1) throw std::logic_error("StateStore: a state has at least one word");
   if (kind_ == StoreKind::compact && words_ == 1 && state_bits > 0) key_bits_ = std::clamp(state_bits, 8, 63);
   for (Shard& s : shards_) {

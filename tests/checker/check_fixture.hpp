@@ -26,7 +26,7 @@ struct RunSpec {
   bool jostling = true;
   model::WorldKind world = model::WorldKind::Exclusive;
   bool stalled_keep_cell = true;
-  checker::StoreKind store = checker::StoreKind::compact;
+  checker::StoreKind store = checker::StoreKind::automatic;
 };
 
 struct CheckRun {

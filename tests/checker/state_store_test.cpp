@@ -280,6 +280,7 @@ TEST(StateStore, CounterexampleRebuiltThroughTheCompactStore) {
   const GridSystem sys;
   checker::CheckDef def;
   def.properties = 1;
+  def.store = StoreKind::compact;
   const checker::CheckResult r = checker::breadth_first_search(sys, def);
   ASSERT_EQ(r.outcomes.size(), 1u);
   ASSERT_EQ(r.outcomes[0].verdict, checker::Verdict::Violated);
@@ -302,6 +303,7 @@ TEST(StateStore, CounterexampleRebuiltThroughTheCompactStore) {
 
 TEST(StateStore, ProtocolInstanceSameWithEitherLayout) {
   RunSpec spec{.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss"};
+  spec.store = StoreKind::compact;
   const CheckRun compact = run_check(spec);
   spec.store = StoreKind::plain;
   const CheckRun plain = run_check(spec);
@@ -315,5 +317,16 @@ TEST(StateStore, ProtocolInstanceSameWithEitherLayout) {
   EXPECT_LT(compact.result.stats.bytes_per_state, plain.result.stats.bytes_per_state);
 }
 
+}  // namespace
+}  // namespace morphcheck::testing
+
+namespace morphcheck::testing {
+namespace {
+TEST(StateStore, AutomaticIsCompactForOneWordAndPlainForLonger) {
+  EXPECT_EQ(StateStore(1).kind(), StoreKind::compact);
+  EXPECT_EQ(StateStore(2).kind(), StoreKind::plain);
+  EXPECT_EQ(StateStore(2, StoreKind::compact).kind(), StoreKind::compact);
+  EXPECT_EQ(StateStore(1, StoreKind::plain).kind(), StoreKind::plain);
+}
 }  // namespace
 }  // namespace morphcheck::testing

@@ -34,7 +34,7 @@ struct CheckDef {
   const std::atomic<bool>* stop = nullptr;
   int threads = 1;                             // 0: one per hardware thread
   bool want_traces = true;                     // reconstruct counterexamples
-  StoreKind store = StoreKind::compact;        // the visited set's layout (state_store.hpp)
+  StoreKind store = StoreKind::automatic;      // the visited set's layout (state_store.hpp)
   std::function<void(const Progress&)> on_progress;  // called about once a second, if set
   double progress_interval_seconds = 1.0;
 };

@@ -3,7 +3,7 @@
 // that each shard can be filled by one thread with no locks.
 //
 // Two layouts (docs/checker.md, "Visited set"):
-// - compact (the default): a one-word state is mixed by a bijection; the
+// - compact (the default for one-word states): a one-word state is mixed by a bijection; the
 //   top bits of the mix choose the shard and the home slot, and only the
 //   rest is kept, bit-packed (quotienting). A longer state is split in two
 //   halves, each interned per shard as a dense id, and the pair of ids is
@@ -17,7 +17,9 @@
 
 namespace morphcheck::checker {
 
-enum class StoreKind { compact, plain };
+/// automatic: compact for one-word states, plain for longer ones (where the
+/// compact layout's tree compression is 2.3 times slower: docs/performance.md).
+enum class StoreKind { automatic, compact, plain };
 
 class StateStore {
  public:
@@ -26,7 +28,7 @@ class StateStore {
 
   /// `state_bits`: how many low bits of a one-word state can be set (0: 63);
   /// the compact layout stores fewer bits when there are fewer.
-  explicit StateStore(int words, StoreKind kind = StoreKind::compact, int state_bits = 0);
+  explicit StateStore(int words, StoreKind kind = StoreKind::automatic, int state_bits = 0);
   ~StateStore();
   StateStore(const StateStore&) = delete;
   StateStore& operator=(const StateStore&) = delete;
