@@ -12,6 +12,7 @@ morphcheck_add_library(checker
     src/liveness_metrics.cpp
     src/sweep.cpp
     src/symbolic_encoding.cpp
+    src/symbolic_rules.cpp
     src/symbolic_check.cpp
     src/any_k.cpp
   PUBLIC morphcheck::model morphcheck::properties

@@ -1,6 +1,7 @@
 // `morphcheck export --promela FILE SHAPE [check's instance options]`:
 // writes a Promela model of exactly the instance `check` explores, for
-// SPIN (docs/promela.md), and a side map that `import-trail` uses to read a
+// SPIN (docs/promela.md): `--from rules` (the default) from the Z3 engine's
+// transition system, `--from tables` tabulated from a search; and a side map that `import-trail` uses to read a
 // SPIN counterexample back. `import-trail MAP SPIN_OUTPUT --trace FILE`
 // turns the `spin -t` replay of a trail into a morphcheck-trace.
 
@@ -37,6 +38,7 @@ struct ExportOptions {
   std::string properties = "all";
   std::string promela_file;
   std::string map_file;
+  std::string from = "rules";  // rules: the Z3 engine's transition system; tables: tabulated from a search
   std::uint64_t max_states = 2'000'000;
   bool no_socket = false;
   bool no_jostling = false;
@@ -47,7 +49,7 @@ nlohmann::ordered_json options_json(const ExportOptions& o) {
   return {{"shape", o.shape},          {"strategy", o.strategy},         {"variant", o.instance.variant},
           {"mutant", o.instance.mutant}, {"free_robots", o.instance.free_robots}, {"faults", o.instance.faults},
           {"properties", o.properties}, {"world", o.instance.world},    {"stalled_leave_cell", o.stalled_leave_cell},
-          {"no_socket", o.no_socket},   {"no_jostling", o.no_jostling}};
+          {"no_socket", o.no_socket},   {"no_jostling", o.no_jostling}, {"from", o.from}};
 }
 
 /// The model of an instance from the options (shared with import-trail, which reads them back from the map).
@@ -95,7 +97,7 @@ int run_export(const ExportOptions& o) {
   def.options_json = options_json(o).dump();
   promela::Export out;
   try {
-    out = promela::export_promela(*b.system, def);
+    out = o.from == "tables" ? promela::export_promela(*b.system, def) : promela::export_promela_rules(*b.system, def);
   } catch (const promela::ExportError& e) {
     throw InputError(fmt::format("cannot export {}: {}", o.shape, e.what()));
   } catch (const model::ModelLimitation& e) {
@@ -109,9 +111,12 @@ int run_export(const ExportOptions& o) {
     fmt::print(stderr, "morphcheck: error: {}\n", e.what());
     return kExitBadInput;
   }
-  if (o.promela_file != "-") {
+  if (o.promela_file != "-" && o.from == "tables") {
     fmt::print("{}: {} states, {} transitions, {} guarded commands; map {}\n", o.promela_file, out.states, out.transitions,
                out.entries, map_file);
+  } else if (o.promela_file != "-") {
+    fmt::print("{}: {} guarded commands over {} variables ({} constant, left out), from the Z3 engine's rules at K = {}; map {}\n",
+               o.promela_file, out.entries, out.variables, out.constants, o.instance.free_robots, map_file);
   }
   return kExitSuccess;
 }
@@ -173,7 +178,8 @@ int run_import(const ImportOptions& o) {
 void register_export_command(CLI::App& app) {
   auto opts = std::make_shared<ExportOptions>();
   CLI::App* cmd = app.add_subcommand("export", "Write a Promela model of one instance, for SPIN (docs/promela.md)");
-  cmd->footer("Exit status: 0 written, 2 bad input or an instance the export cannot tabulate.");
+  cmd->footer("Exit status: 0 written, 2 bad input or an instance the export cannot handle (--from rules: one the Z3 engine's "
+             "encoding refuses; --from tables: one it cannot tabulate).");
   cmd->add_option("shape", opts->shape, "A library name, a .shape file or a symbol sequence")->required();
   cmd->add_option("--promela", opts->promela_file, "Write the Promela model to this file ('-': stdout)")->required()->check(non_empty());
   cmd->add_option("--map", opts->map_file, "Write the side map (for import-trail) here; default: the model's name + .map.json")
@@ -193,7 +199,11 @@ void register_export_command(CLI::App& app) {
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
   cmd->add_flag("--no-jostling", opts->no_jostling, "As for check");
   cmd->add_option("--mutant", opts->instance.mutant, "Plant a known bug, as for check")->capture_default_str();
-  cmd->add_option("--max-states", opts->max_states, "Refuse instances with more states (the export explores the instance once)")
+  cmd->add_option("--from", opts->from,
+                  "rules: from the Z3 engine's transition system (nothing explored; refuses what that encoding refuses); "
+                  "tables: tabulated from a search of the instance")
+      ->capture_default_str()->check(CLI::IsMember({"rules", "tables"}));
+  cmd->add_option("--max-states", opts->max_states, "Refuse instances with more states (--from tables explores the instance once)")
       ->capture_default_str()->check(unsigned_integer(1, UINT64_MAX));
   cmd->callback([opts] { set_exit_code(run_export(*opts)); });
 

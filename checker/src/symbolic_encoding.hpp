@@ -62,6 +62,8 @@ class SymbolicEncoding {
   z3::expr equals(const Frame& f, const SymbolicState& s);
   SymbolicState read(const z3::model& mdl, const Frame& f) const;
   const std::vector<Rule>& rules() const { return rules_; }
+  /// Over X: the run has ended (complete, or a robot locked off target); every rule's guard excludes it.
+  z3::expr run_ended() const { return complete_ || off_target_; }
 
  private:
   // The model's facts as formulas over X.

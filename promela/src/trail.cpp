@@ -12,6 +12,7 @@
 
 #include "footprint.hpp"
 #include "morphcheck/promela/export.hpp"
+#include "rules_trail.hpp"
 
 namespace morphcheck::promela {
 
@@ -37,6 +38,7 @@ ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::str
   } catch (const nlohmann::json::exception& e) {
     throw ExportError(fmt::format("the map is not JSON: {}", e.what()));
   }
+  if (map.value("format", "") == "morphcheck-promela-rules-map") return detail::import_rules_trail(system, map, spin_output, properties);
   if (map.value("format", "") != "morphcheck-promela-map" || map.value("version", 0) != kMapFormatVersion) {
     throw ExportError(fmt::format("not a morphcheck-promela-map version {} file", kMapFormatVersion));
   }

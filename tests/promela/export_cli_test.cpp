@@ -38,7 +38,7 @@ TEST(ExportCli, WritesTheModelAndItsMap) {
   TempDir dir;
   std::string out;
   const fs::path pml = dir.path / "b0.pml";
-  ASSERT_EQ(run_shell(kBin + " export B0 -k 1 --promela '" + pml.string() + "'", out), 0) << out;
+  ASSERT_EQ(run_shell(kBin + " export B0 -k 1 --from tables --promela '" + pml.string() + "'", out), 0) << out;
   EXPECT_NE(out.find("12 states, 15 transitions, 15 guarded commands"), std::string::npos) << out;
   EXPECT_EQ(read(pml).rfind("/* morphcheck-promela 1\n   instance: B0 --strategy multiple --variant paper -k 1", 0), 0u);
   EXPECT_NE(read(pml.string() + ".map.json").find(R"("format":"morphcheck-promela-map","version":1)"), std::string::npos);
@@ -57,7 +57,7 @@ TEST(ExportCli, ImportRefusesAStepNotInTheMapAndWritesNothing) {
   TempDir dir;
   std::string out;
   const fs::path pml = dir.path / "b0.pml";
-  ASSERT_EQ(run_shell(kBin + " export B0 --promela '" + pml.string() + "'", out), 0) << out;
+  ASSERT_EQ(run_shell(kBin + " export B0 --from tables --promela '" + pml.string() + "'", out), 0) << out;
   std::ofstream(dir.path / "spin.out") << "      MC 0\n      MC 99\n";
   const fs::path trace = dir.path / "t.json";
   EXPECT_EQ(run_shell(kBin + " import-trail '" + pml.string() + ".map.json' '" + (dir.path / "spin.out").string() +
@@ -66,6 +66,45 @@ TEST(ExportCli, ImportRefusesAStepNotInTheMapAndWritesNothing) {
             2);
   EXPECT_NE(out.find("line 2: step MC 99 is not in the map (15 entries)"), std::string::npos) << out;
   EXPECT_FALSE(fs::exists(trace));
+}
+
+TEST(ExportCli, TheDefaultIsFromTheRules) {
+  TempDir dir;
+  std::string out;
+  const fs::path pml = dir.path / "b0.pml";
+  ASSERT_EQ(run_shell(kBin + " export B0 -k 2 --promela '" + pml.string() + "'", out), 0) << out;
+  EXPECT_NE(out.find("from the Z3 engine's rules at K = 2"), std::string::npos) << out;
+  EXPECT_EQ(read(pml).rfind("/* morphcheck-promela-rules 1\n   instance: B0 --strategy multiple --variant paper -k 2", 0), 0u);
+  EXPECT_NE(read(pml.string() + ".map.json").find(R"("format":"morphcheck-promela-rules-map","version":1)"), std::string::npos);
+  // A step the map does not have.
+  std::ofstream(dir.path / "spin.out") << "      MC 9999\n";
+  const fs::path trace = dir.path / "t.json";
+  EXPECT_EQ(run_shell(kBin + " import-trail '" + pml.string() + ".map.json' '" + (dir.path / "spin.out").string() +
+                          "' --trace '" + trace.string() + "'",
+                      out),
+            2);
+  EXPECT_NE(out.find("line 1: step MC 9999 is not in the map"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(trace));
+}
+
+TEST(ExportCli, RulesRefuseWhatTheEncodingRefusesAndTablesDoNot) {
+  TempDir dir;
+  std::string out;
+  const fs::path pml = dir.path / "bb.pml";
+  const std::string instance = " export BB00 --strategy single --faults bus-loss --promela '" + pml.string() + "'";
+  EXPECT_EQ(run_shell(kBin + instance, out), 2);
+  EXPECT_NE(out.find("cannot export BB00: the rules export needs the Z3 engine's encoding, which refuses this instance"),
+            std::string::npos)
+      << out;
+  EXPECT_FALSE(fs::exists(pml));
+  EXPECT_EQ(run_shell(kBin + instance + " --from tables", out), 0) << out;
+  EXPECT_TRUE(fs::exists(pml));
+}
+
+TEST(ExportCli, FromIsRulesOrTables) {
+  std::string out;
+  EXPECT_EQ(run_shell(kBin + " export B0 --from graph --promela /dev/null", out), 2);
+  EXPECT_NE(out.find("--from"), std::string::npos) << out;
 }
 
 }  // namespace

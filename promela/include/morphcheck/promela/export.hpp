@@ -57,10 +57,25 @@ struct Export {
   std::uint64_t states = 0;        // what `check` stores for this instance (the tabulation's count)
   std::uint64_t transitions = 0;   // the model's transitions (self-loops included)
   std::uint64_t entries = 0;       // guarded commands in the Promela model
+  // From the rules (export_promela_rules): states and transitions are 0 (unknown: nothing is explored).
+  std::uint64_t variables = 0;     // state variables declared (sites and counters that change)
+  std::uint64_t constants = 0;     // counters and sites no command changes (left out of the model)
+  std::uint64_t jumps = 0;         // commands that end the run (a goto to the end label)
 };
 
 /// Tabulates `system`'s model and writes the Promela text and the map.
 Export export_promela(const checker::ProtocolSystem& system, const ExportDef& def);
+
+inline constexpr int kRulesFormatVersion = 1;     // morphcheck-promela-rules (the .pml header of --from rules)
+inline constexpr int kRulesMapFormatVersion = 1;  // morphcheck-promela-rules-map (its side map, JSON)
+
+/// The Promela model written from the Z3 engine's transition system at the
+/// instance's K (checker/symbolic_rules.hpp), not from a search: one
+/// d_step per rule, over one byte per site code and one counter per
+/// free-robot code (docs/promela.md, "From the rules"). SPIN's full search
+/// explores it on its own. Throws ExportError for the instances the
+/// encoding refuses (the reason in the message). `max_states` is unused.
+Export export_promela_rules(const checker::ProtocolSystem& system, const ExportDef& def);
 
 /// A SPIN counterexample read back: the model's path it stands for.
 struct ImportedTrail {
@@ -70,7 +85,10 @@ struct ImportedTrail {
 
 /// Reads the `MC <id>` lines that `spin -t` prints for each step of a trail
 /// and replays them on the model from its initial state, step by step
-/// (each id must match exactly one successor of the current state).
+/// (each id must match exactly one successor of the current state). Either
+/// map: a rules map (morphcheck-promela-rules-map) rebuilds the rules, and
+/// each id's command, applied to the current state, must give the counter
+/// view of one of the model's successors.
 /// Throws ExportError naming the step that does not fit.
 ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::string& map_json,
                            const std::string& spin_output, properties::PropertyMask properties);
