@@ -2,51 +2,83 @@
 # SPIN head-to-head (docs/performance.md, "SPIN head-to-head"): runs
 # `morphcheck check` and SPIN's full search on `morphcheck export --promela`
 # of the same instances and writes one Markdown table: states, transitions,
-# seconds, states/s, bytes/state for both, and the ratios.
+# seconds (wall and CPU), states/s, memory for both, and the ratios.
 #
-#   bench/spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S]
+#   bench/spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S] [rules|tables]
 #
-# MORPHCHECK should be the release build (build/release/cli/morphcheck).
-# SPIN runs with its best settings for a single-process safety search:
-# -DSAFETY -DNOCLAIM -DCOLLAPSE (state compression; exact, unlike -DHC4),
-# -DNCORE=2 (both cores), -O2, a 2^24-slot hash table, -m large enough for
-# the depth-first stack (10^6 steps: the deepest of these instances is a few hundred), partial-order reduction on (the default; the
-# export is one process, so it has nothing to reduce). Bytes per state for
-# SPIN: "total actual memory usage" over "states, stored" (the hash table
-# included, as morphcheck's visited-set figure includes its table).
-# A SPIN search that outlives SPIN_TIME_LIMIT_S (default 1800) is stopped
-# and its rate on the prefix is reported.
+# rules (the default): the export from the Z3 engine's transition system
+# (docs/promela.md, "From the rules"): SPIN explores it on its own, so the
+# instances are the ones the engines differ on (organism 1 and 2, both
+# strategies, K = 2 and 3, IR loss). tables: the earlier export tabulated
+# from our own search (small instances only: its pan grows with the state
+# graph).
+#
+# MORPHCHECK should be the release build (build/release/cli/morphcheck),
+# run at -j 2. SPIN runs with its best settings for a one-process safety
+# search: -DSAFETY -DNOCLAIM -DCOLLAPSE (state compression; exact, unlike
+# -DHC4), -O2, a hash table sized for the instance (-w), -m large enough
+# for the depth-first stack, -DMEMLIM, partial-order reduction on (the
+# default; the export is one process, so it has nothing to reduce).
+# SPIN_NCORE=2 adds -DNCORE=2 (multi-core pan). Everything runs at nice 10
+# (the machine is shared); CPU seconds and maximum RSS come from
+# /usr/bin/time, SPIN's rate from pan's own report. A SPIN search that
+# outlives SPIN_TIME_LIMIT_S (default 1800) is stopped and its rate on the
+# prefix is reported.
 set -euo pipefail
-MC=${1:?usage: spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S]}
-OUT=${2:?usage: spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S]}
+MC=${1:?usage: spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S] [rules|tables]}
+OUT=${2:?usage: spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S] [rules|tables]}
 LIMIT=${3:-1800}
+FROM=${4:-rules}
+NCORE=${SPIN_NCORE:-1}
+MEMLIM=${SPIN_MEMLIM:-6000}
 mkdir -p "$OUT"
-TABLE="$OUT/spin_head_to_head.md"
+TABLE="$OUT/spin_head_to_head_$FROM.md"
+NICE="nice -n 10"
 
-# name | shape and options (as for check and export)
-INSTANCES=(
-  "B0, multiple, K = 1|B0 --strategy multiple -k 1"
-  "organism 1, single, K = 1|organism1 --strategy single -k 1"
-  "organism 1, multiple, K = 1|organism1 --strategy multiple -k 1"
-  "BB00, multiple, K = 2|BB00 --strategy multiple -k 2"
-  "BLR000, single, K = 2|BLR000 --strategy single -k 2"
-)
-# Larger instances (organism 2 at K = 1: 7,305 commands; organism 2 at
-# K = 2: 7.75 M states) are beyond what the export is for: see docs/promela.md.
+# name | shape and options (as for check and export) | pan's -w
+if [ "$FROM" = rules ]; then
+  INSTANCES=(
+    "organism 1, single, K = 2, IR loss|organism1 --strategy single -k 2 --faults ir-loss|22"
+    "organism 1, multiple, K = 2, IR loss|organism1 --strategy multiple -k 2 --faults ir-loss|22"
+    "organism 1, single, K = 3, IR loss|organism1 --strategy single -k 3 --faults ir-loss|22"
+    "organism 1, multiple, K = 3, IR loss|organism1 --strategy multiple -k 3 --faults ir-loss|24"
+    "organism 2, single, K = 2, IR loss|organism2 --strategy single -k 2 --faults ir-loss|22"
+    "organism 2, multiple, K = 2, IR loss|organism2 --strategy multiple -k 2 --faults ir-loss|24"
+    "organism 2, single, K = 3, IR loss|organism2 --strategy single -k 3 --faults ir-loss|22"
+    "organism 2, multiple, K = 3, IR loss|organism2 --strategy multiple -k 3 --faults ir-loss|26"
+  )
+else
+  INSTANCES=(
+    "B0, multiple, K = 1|B0 --strategy multiple -k 1|20"
+    "organism 1, single, K = 1|organism1 --strategy single -k 1|20"
+    "organism 1, multiple, K = 1|organism1 --strategy multiple -k 1|20"
+    "BB00, multiple, K = 2|BB00 --strategy multiple -k 2|20"
+    "BLR000, single, K = 2|BLR000 --strategy single -k 2|20"
+  )
+fi
+if [ -n "${SPIN_ONLY:-}" ]; then  # a subset: SPIN_ONLY='organism 2, multiple, K = 3, IR loss'
+  keep=()
+  for row in "${INSTANCES[@]}"; do [[ "${row%%|*}" == $SPIN_ONLY ]] && keep+=("$row"); done
+  INSTANCES=("${keep[@]}")
+fi
 
 {
-  echo "| instance | tool | states | transitions | seconds | states/s | bytes/state | notes |"
-  echo "|---|---|---|---|---|---|---|---|"
+  echo "| instance | tool | states | transitions | wall s | CPU s | states/s | memory | notes |"
+  echo "|---|---|---|---|---|---|---|---|---|"
 } > "$TABLE"
 
+timed() {  # timed FILE CMD...: runs CMD at nice 10, appends "wall user sys maxrss_kB" to FILE
+  local f=$1; shift
+  /usr/bin/time -f "%e %U %S %M" -o "$f" $NICE "$@"
+}
+
 for row in "${INSTANCES[@]}"; do
-  name=${row%%|*}
-  args=${row#*|}
-  dir="$OUT/$(echo "$name" | tr -c 'A-Za-z0-9' '_')"
+  IFS='|' read -r name args w <<< "$row"
+  dir="$OUT/$FROM-$(echo "$name" | tr -c 'A-Za-z0-9' '_')"
   mkdir -p "$dir"
   # morphcheck: one search, two threads, no limit.
   # shellcheck disable=SC2086
-  "$MC" check $args -j 2 -q --json > "$dir/check.json" || true
+  timed "$dir/check.time" "$MC" check $args -j 2 -q --json > "$dir/check.json" || true
   read -r c_states c_trans c_secs c_bps < <(python3 - "$dir/check.json" <<'EOF'
 import json, sys
 d = json.load(open(sys.argv[1]))
@@ -54,24 +86,26 @@ s = d["stats"]
 print(s["states"], s["transitions"], s["seconds"], s["bytes_per_state"])
 EOF
 )
+  read -r c_wall c_user c_sys c_rss < <(tail -1 "$dir/check.time")
+  c_cpu=$(python3 -c "print(f'{$c_user+$c_sys:.2f}')")
   c_rate=$(python3 -c "print(f'{$c_states/max($c_secs,1e-9):.3g}')")
-  echo "| $name | morphcheck | $c_states | $c_trans | $c_secs | $c_rate | $c_bps | -j 2 |" >> "$TABLE"
+  echo "| $name | morphcheck | $c_states | $c_trans | $c_secs | $c_cpu | $c_rate | $((c_rss / 1024)) MB RSS, $c_bps B/state (visited set) | -j 2 |" >> "$TABLE"
 
   # SPIN: export (timed apart), generate, compile, search.
-  t0=$(date +%s.%N)
   # shellcheck disable=SC2086
-  if ! "$MC" export $args --promela "$dir/model.pml" --max-states 50000000 > "$dir/export.txt" 2>&1; then
-    echo "| $name | SPIN | | | | | | export refused: $(tail -1 "$dir/export.txt") |" >> "$TABLE"
+  if ! timed "$dir/export.time" "$MC" export $args --from "$FROM" --promela "$dir/model.pml" --max-states 50000000 > "$dir/export.txt" 2>&1; then
+    echo "| $name | SPIN | | | | | | | export refused: $(tail -1 "$dir/export.txt") |" >> "$TABLE"
     continue
   fi
-  t1=$(date +%s.%N)
-  (cd "$dir" && spin -a model.pml > spin_a.txt && cc -O2 -w -DSAFETY -DNOCLAIM -DCOLLAPSE -DNCORE=2 -DMEMLIM=16000 -o pan pan.c)
-  t2=$(date +%s.%N)
+  flags="-DSAFETY -DNOCLAIM -DCOLLAPSE -DMEMLIM=$MEMLIM"
+  [ "$NCORE" -gt 1 ] && flags="$flags -DNCORE=$NCORE"
+  (cd "$dir" && spin -a model.pml > spin_a.txt)
+  (cd "$dir" && timed cc.time cc -O2 -w $flags -o pan pan.c)
   set +e
-  (cd "$dir" && timeout "$LIMIT" ./pan -m1000000 -w24 -c0 -n > pan.txt 2>&1)
-  status=$?
+  (cd "$dir" && timed pan.time timeout "$LIMIT" ./pan -m10000000 -w"$w" -c0 -n > pan.txt 2>&1)
+  status=$(cd "$dir" && grep -c "Command exited with non-zero status 124" pan.time || true)
   set -e
-  read -r s_states s_trans s_secs s_mem < <(python3 - "$dir/pan.txt" <<'EOF'
+  read -r s_states s_trans s_secs s_rate s_mem < <(python3 - "$dir/pan.txt" <<'EOF'
 import re, sys
 t = open(sys.argv[1]).read()
 def grab(p, default="0"):
@@ -82,24 +116,31 @@ if stored == "0":  # stopped by the time limit: the last progress line ("Depth= 
     stored = grab(r"States=\s*([0-9.e+]+)")
     trans = grab(r"Transitions=\s*([0-9.e+]+)")
     secs = grab(r"Time=\s*([0-9.e+]+)")
+    rate = float(stored) / float(secs) if float(secs) > 0 else 0
 else:
     trans = grab(r"(\d+) transitions \(= stored\+matched\)")
     secs = grab(r"pan: elapsed time ([0-9.e+]+) seconds")
+    rate = float(grab(r"pan: rate\s+([0-9.e+]+) states/second"))
 mem = grab(r"([0-9.]+)\s+total actual memory usage")
-print(float(stored), float(trans), float(secs), float(mem))
+print(float(stored), float(trans), float(secs), rate, float(mem))
 EOF
 )
-  note="export $(python3 -c "print(f'{$t1-$t0:.1f}')") s, cc $(python3 -c "print(f'{$t2-$t1:.1f}')") s, $(grep -o '[0-9]* guarded commands' "$dir/export.txt")"
-  if [ "$status" = 124 ]; then note="$note; stopped after $LIMIT s (rate on the prefix)"; fi
-  # pan prints whole hundredths of a second: a 0 is below its resolution, no rate.
-  s_rate=$(python3 -c "print(f'{$s_states/$s_secs:.3g}' if $s_secs > 0 else '-')")
-  s_bps=$(python3 -c "print(f'{$s_mem*1048576/max($s_states,1):.1f}')")
-  echo "| $name | SPIN | $(printf '%.0f' "$s_states") | $(printf '%.0f' "$s_trans") | $s_secs | $s_rate | $s_bps | $note |" >> "$TABLE"
+  read -r _ p_user p_sys p_rss < <(tail -1 "$dir/pan.time")
+  read -r _ e_user e_sys _ < <(tail -1 "$dir/export.time")
+  read -r cc_wall cc_user cc_sys _ < <(tail -1 "$dir/cc.time")
+  s_cpu=$(python3 -c "print(f'{$p_user+$p_sys:.2f}')")
+  cmds=$(grep -o '[0-9]* guarded commands' "$dir/export.txt" || true)
+  note="export $(python3 -c "print(f'{$e_user+$e_sys:.1f}')") CPU s, cc -O2 $(python3 -c "print(f'{$cc_user+$cc_sys:.0f}')") CPU s, $cmds, -w$w"
+  [ "$NCORE" -gt 1 ] && note="$note, NCORE=$NCORE"
+  if [ "$status" != 0 ]; then note="$note; stopped after $LIMIT s (rate on the prefix)"; fi
+  if grep -q "error: max search depth too small" "$dir/pan.txt"; then note="$note; depth limit hit"; fi
+  echo "| $name | SPIN | $(printf '%.0f' "$s_states") | $(printf '%.0f' "$s_trans") | $s_secs | $s_cpu | $(printf '%.3g' "$s_rate") | $((p_rss / 1024)) MB RSS, pan: $s_mem MB | $note |" >> "$TABLE"
   ratio=$(python3 -c "
 c_rate = $c_states / max($c_secs, 1e-9)
-s_rate = $s_states / $s_secs if $s_secs > 0 else None
-speed = f'states/s morphcheck/SPIN {c_rate / s_rate:.2g}x' if s_rate else 'SPIN below its time resolution'
-print(f'{speed}, bytes/state SPIN/morphcheck {$s_bps / max($c_bps, 1e-9):.2g}x')")
-  echo "| $name | ratio | | | | | | $ratio |" >> "$TABLE"
+s_rate = $s_rate
+cpu = f'CPU s SPIN/morphcheck {$s_cpu / max($c_cpu, 1e-9):.3g}x' if $status == 0 else 'SPIN did not finish'
+speed = f'states/s morphcheck/SPIN {c_rate / s_rate:.3g}x' if s_rate else 'SPIN below its time resolution'
+print(f'{speed}, {cpu}, RSS SPIN/morphcheck {$p_rss / max($c_rss, 1):.3g}x')")
+  echo "| $name | ratio | | | | | | | $ratio |" >> "$TABLE"
 done
 cat "$TABLE"
