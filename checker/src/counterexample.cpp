@@ -18,11 +18,18 @@ std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& syst
   // order the search met them. With the partial-order reduction, each state
   // is expanded as the search expanded it: the proviso asks the states of
   // levels 0..k, as the search's store held them (reduction.hpp).
-  std::vector<std::uint32_t> level_of(store.total_slots(), detail::LevelVisited::kUnseen);
+  // Without it one bit a slot is enough: the replay runs after the search,
+  // outside the memory budget, so it must stay small next to the store.
+  std::vector<std::uint32_t> level_of(reduction ? store.total_slots() : 0, detail::LevelVisited::kUnseen);
+  std::vector<bool> seen(reduction ? 0 : store.total_slots(), false);
+  auto is_seen = [&](std::size_t slot) { return reduction ? level_of[slot] != detail::LevelVisited::kUnseen : bool(seen[slot]); };
+  auto mark = [&](std::size_t slot, std::uint32_t level) {
+    if (reduction) level_of[slot] = level; else seen[slot] = true;
+  };
   std::vector<std::vector<std::uint64_t>> levels(1);
   levels[0].resize(uw);
   system.initial_state(levels[0].data());
-  level_of[static_cast<std::size_t>(store.find(levels[0].data()))] = 0;
+  mark(static_cast<std::size_t>(store.find(levels[0].data())), 0);
   auto expander = system.make_expander();
   CollectSuccessors succ(w);
   auto expand = [&](const std::uint64_t* state, std::uint32_t level) {
@@ -41,8 +48,8 @@ std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& syst
       for (std::size_t j = 0; j < succ.states.size(); j += uw) {
         const std::int64_t slot = store.find(&succ.states[j]);
         if (slot < 0) throw std::logic_error("counterexample replay met a state the search never stored");
-        if (level_of[static_cast<std::size_t>(slot)] != detail::LevelVisited::kUnseen) continue;
-        level_of[static_cast<std::size_t>(slot)] = k + 1;
+        if (is_seen(static_cast<std::size_t>(slot))) continue;
+        mark(static_cast<std::size_t>(slot), k + 1);
         next.insert(next.end(), &succ.states[j], &succ.states[j] + uw);
       }
     }
