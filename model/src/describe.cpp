@@ -31,8 +31,9 @@ std::string face_word(const SiteState& st) {
 
 }  // namespace
 
-bool taken_by_free_robot(StepKind kind) {
-  return newcomer_event(kind).has_value() || kind == StepKind::Die || kind == StepKind::CopyLost;
+bool taken_by_free_robot(const Label& label) {
+  if (label.kind == StepKind::CopyLost) return label.message != Message::OrganismInfo;
+  return newcomer_event(label.kind).has_value() || label.kind == StepKind::Die;
 }
 
 std::string site_name(const AbstractModel& m, int s) {
@@ -60,7 +61,7 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
 
   if (label.kind == StepKind::CopyLost) {
     // A copy of a retransmitted message lost, or heard on the wrong face: nothing changes.
-    note.by_free_robot = !(label.message == Message::OrganismInfo);
+    note.by_free_robot = taken_by_free_robot(label);
     note.free_code_before = note.free_code_after = label.actor;
     if (note.by_free_robot) {
       note.before = note.after = describe_free_state(m.free_robot(label.actor));

@@ -84,7 +84,7 @@ TraceStep TraceStepWriter::write(int index, const model::Decoded& d, std::uint64
   step.index = index;
   std::string actor;
   std::size_t slot = 0;
-  if (model::taken_by_free_robot(label.kind)) {
+  if (model::taken_by_free_robot(label)) {
     slot = roster_.pick(label.actor);
     actor = roster_.name(slot);
   }
@@ -92,7 +92,7 @@ TraceStep TraceStepWriter::write(int index, const model::Decoded& d, std::uint64
   // What each robot's controller was fed, named as the trace names robots
   // (the roster before the step).
   for (const model::CoreInput& in : inputs) {
-    std::string who = in.free_robot ? (in.free_code == label.actor && model::taken_by_free_robot(label.kind)
+    std::string who = in.free_robot ? (in.free_code == label.actor && model::taken_by_free_robot(label)
                                            ? actor : roster_.name(roster_.pick(in.free_code)))
                                     : tree.display_name(in.node);
     step.inputs.push_back(trace_input(in, std::move(who)));

@@ -410,6 +410,10 @@ class Verifier {
       model::Decoded d;
       model_.decode(r.states.back().data(), d);
       std::string why;
+      // A step can violate the property and lead into a state that violates
+      // it too; the engine then names the step (it meets step violations one
+      // level earlier), another tool may name the state. Either is the truth.
+      std::string why_step;
       if (p == properties::PropertyId::NoDeadlock) {
         if (!end.successors.steps.empty()) {
           refusal.what = fmt::format("the last state does not violate no-deadlock: {} steps are possible there",
@@ -421,18 +425,23 @@ class Verifier {
           continue;
         }
         why = system_.evaluator().explain(p, d, model_.open_sites(d), nullptr);
-      } else if (end.expansion.state_violations & bit) {
-        why = system_.evaluator().explain(p, d, model_.open_sites(d), nullptr);
-      } else if (!r.labels.empty() && last_step_violates(r, bit)) {
-        model::Decoded src;
-        model_.decode(r.states[r.states.size() - 2].data(), src);
-        const model::Label label = model::Label::unpack(r.labels.back());
-        why = system_.evaluator().explain(p, src, model_.open_sites(src), &label);
       } else {
-        refusal.what = fmt::format("neither the last state nor the last step violates {}", name);
-        continue;
+        if (!r.labels.empty() && last_step_violates(r, bit)) {
+          model::Decoded src;
+          model_.decode(r.states[r.states.size() - 2].data(), src);
+          const model::Label label = model::Label::unpack(r.labels.back());
+          why_step = system_.evaluator().explain(p, src, model_.open_sites(src), &label);
+        }
+        if (end.expansion.state_violations & bit) {
+          why = system_.evaluator().explain(p, d, model_.open_sites(d), nullptr);
+        } else if (!why_step.empty()) {
+          why = why_step;
+        } else {
+          refusal.what = fmt::format("neither the last state nor the last step violates {}", name);
+          continue;
+        }
       }
-      if (why != t_.violation) {
+      if (why != t_.violation && (why_step.empty() || why_step != t_.violation)) {
         refusal = {"/violation", fmt::format("the reason: expected {}, found {}", quoted(why), quoted(t_.violation))};
         continue;
       }
@@ -532,7 +541,7 @@ class Verifier {
       model::Decoded d;
       model_.decode(r.states[en.where].data(), d);
       const model::Label label = model::Label::unpack(en.label);
-      const bool free = model::taken_by_free_robot(label.kind);
+      const bool free = model::taken_by_free_robot(label);
       const std::string who = free ? "a free robot" : model_.instance().target.display_name(label.actor);
       const model::StepNote note = model::describe_step(model_, d, label, who);
       return organisms::escape_text(fmt::format("{} ({})", who, note.event));

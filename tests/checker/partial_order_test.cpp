@@ -72,24 +72,12 @@ Comparison compare(RunSpec spec) {
   if (reduced.result.exhausted) {
     EXPECT_EQ(reduced.result.stats.reduced_expansions + reduced.result.stats.full_expansions, reduced.result.stats.states);
   }
-  // A reduced counterexample must verify wherever the full search's does.
-  // Two instance families have traces that fail to build or verify with the
-  // full search too (hardened bus-loss: "no free robot in the acting
-  // state"; a last step that violates no-overlap both as a step and in its
-  // state): a bug of the trace tools, not of the reduction, noted in
-  // docs/checker.md; there both must fail alike.
-  std::string full_error;
-  try {
-    expect_traces_verify(full, spec.shape);
-  } catch (const std::exception& e) {
-    full_error = e.what();
-  }
-  try {
-    expect_traces_verify(reduced, spec.shape);
-    EXPECT_EQ(full_error, "") << describe(spec);
-  } catch (const std::exception& e) {
-    EXPECT_NE(full_error, "") << describe(spec) << ": " << e.what();
-  }
+  // Every counterexample of either search verifies as a trace of the full
+  // model. (Two trace-tool bugs once failed both alike: hardened bus-loss's
+  // lost copy of MSG-OrganismInfo, and a last step that violates no-overlap
+  // both as a step and in its state; fixed, tests/reports/trace_verify_test.cpp.)
+  expect_traces_verify(full, spec.shape);
+  expect_traces_verify(reduced, spec.shape);
   return {full.result.stats.states, reduced.result.stats.states, reduced.result.stats.reduced_expansions};
 }
 

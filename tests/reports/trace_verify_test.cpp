@@ -56,6 +56,15 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
       {"organism2 single, id-off-by-one", {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::IdOffByOne}, 2},
       {"BL00 K=2 stall, stalled robots leave their cell",
        {.shape = "BL00", .free_robots = 2, .faults = "stall", .stalled_keep_cell = false}, 2},
+      // A lost copy of MSG-OrganismInfo is the newcomer's step (a node), not a
+      // free robot's: the verifier once looked its node up among the free robots.
+      // no-overlap's last step starts docking into a closed face and ends with
+      // a free robot in an organism robot's cell: the trace names the step.
+      {"organism2 single beacon-stays-on K=2 ir-loss",
+       {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2,
+        .faults = "ir-loss"}, 5},
+      {"RBRR0000 single hardened bus-loss",
+       {.shape = "RBRR0000", .strategy = kSingle, .variant = model::Variant::Hardened, .faults = "bus-loss"}, 2},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);

@@ -28,8 +28,11 @@ struct StepNote {
   std::vector<MessageNote> messages;
 };
 
-/// Whether a step of this kind is taken by a free robot (else by the organism).
-bool taken_by_free_robot(StepKind kind);
+/// Whether the step is taken by a free robot (its actor is a free-robot code),
+/// else by the organism (its actor is a node). A lost copy is a free robot's
+/// except a lost copy of MSG-OrganismInfo, which the newcomer, already a node
+/// of the organism, waits for.
+bool taken_by_free_robot(const Label& label);
 /// "robot 2's back face"-style name of a site.
 std::string site_name(const AbstractModel& m, int s);
 /// The organism-mode state of a robot, as Fig. 4 names it.
