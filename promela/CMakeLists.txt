@@ -3,6 +3,7 @@ morphcheck_add_library(promela
     src/tabulate.cpp
     src/emit.cpp
     src/trail.cpp
+    src/trail_walk.cpp
     src/rules_emit.cpp
     src/rules_trail.cpp
   PUBLIC morphcheck::reports

@@ -7,31 +7,17 @@
 
 #include <nlohmann/json.hpp>
 
-#include <regex>
-#include <sstream>
-
 #include "footprint.hpp"
 #include "morphcheck/promela/export.hpp"
 #include "rules_trail.hpp"
+#include "trail_walk.hpp"
 
 namespace morphcheck::promela {
-
-namespace {
-
-struct Collect final : model::SuccessorSink {
-  int words = 1;
-  std::vector<std::pair<std::vector<std::uint64_t>, model::Label>> out;
-  void operator()(const std::uint64_t* w, model::Label label) override { out.emplace_back(std::vector<std::uint64_t>(w, w + words), label); }
-};
-
-}  // namespace
 
 ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::string& map_json, const std::string& spin_output,
                            properties::PropertyMask properties) {
   using detail::Values;
   const model::AbstractModel& m = system.model();
-  const properties::Evaluator& eval = system.evaluator();
-  const properties::PropertyMask safety = properties & ~properties::bit(properties::PropertyId::NoDeadlock);
   nlohmann::json map;
   try {
     map = nlohmann::json::parse(map_json);
@@ -45,72 +31,24 @@ ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::str
   const nlohmann::json& entries = map.at("entries");
   const detail::Footprint fp(m);
 
-  ImportedTrail result;
-  std::vector<std::uint64_t> state(static_cast<std::size_t>(m.words()));
-  m.initial_state(state.data());
-  result.path.states.push_back(state);
-  model::Decoded d;
-  model::Decoded next;
-  Collect collect;
-  collect.words = m.words();
-  std::int64_t last_bits = 0;
-  properties::PropertyMask last_step_bits = 0;
-
-  static const std::regex kStep(R"(\bMC (\d+)\b)");
-  std::istringstream lines(spin_output);
-  std::string line;
-  int line_no = 0;
-  while (std::getline(lines, line)) {
-    ++line_no;
-    std::smatch match;
-    if (!std::regex_search(line, match, kStep)) continue;
-    const std::size_t id = std::stoul(match[1].str());
+  return detail::walk_trail(system, spin_output, properties,
+                            [&](int line_no, std::size_t id, const std::vector<std::uint64_t>&, const model::Decoded& d,
+                                const std::vector<detail::TrailCandidate>& successors) {
     if (id >= entries.size()) throw ExportError(fmt::format("line {}: step MC {} is not in the map ({} entries)", line_no, id, entries.size()));
     const nlohmann::json& entry = entries[id];
     const int s = entry.at("site").get<int>();
     const Values key = entry.at("key").get<Values>();
     const Values effect = entry.at("effect").get<Values>();
-    m.decode(state.data(), d);
     if (fp.key(d, s) != key) {
       throw ExportError(fmt::format("line {}: step MC {} does not apply here: the state's footprint at site {} is not its own",
                                     line_no, id, s));
     }
-    const std::uint64_t open = m.open_sites(d);
-    collect.out.clear();
-    m.successors(d, open, collect);
-    bool found = false;
-    for (const auto& [words, label] : collect.out) {
-      if (label.site != s) continue;
-      m.decode(words.data(), next);
-      const properties::PropertyMask step_bits = eval.step_violations(d, open, label) & safety;
-      const properties::PropertyMask state_bits = eval.state_violations(next, m.open_sites(next), safety) & safety;
-      if (fp.effect(d, next, s, step_bits, state_bits) != effect) continue;
-      result.path.labels.push_back(label.pack());
-      result.path.states.push_back(words);
-      state = words;
-      last_bits = static_cast<std::int64_t>(step_bits | state_bits);
-      last_step_bits = step_bits;
-      found = true;
-      break;
+    for (std::size_t k = 0; k < successors.size(); ++k) {
+      const detail::TrailCandidate& c = successors[k];
+      if (c.label.site == s && fp.effect(d, c.decoded, s, c.step_bits, c.state_bits) == effect) return k;
     }
-    if (!found) throw ExportError(fmt::format("line {}: the model has no step MC {} in this state", line_no, id));
-  }
-  if (last_bits != 0) {
-    const auto bits = static_cast<properties::PropertyMask>(last_bits);
-    result.property = properties::in_mask(bits).front();
-    // A step property (the step itself violates it), or the state it reached.
-    result.path.ends_with_violating_step = (last_step_bits & properties::bit(result.property)) != 0;
-    return result;
-  }
-  // No assertion at the end: SPIN's invalid end state, a state without steps that is not the run's end.
-  m.decode(state.data(), d);
-  collect.out.clear();
-  m.successors(d, m.open_sites(d), collect);
-  if (!collect.out.empty() || m.complete(d) || m.off_target(d)) {
-    throw ExportError("the trail ends in a state that violates none of the exported properties");
-  }
-  result.property = properties::PropertyId::NoDeadlock;
-  return result;
+    throw ExportError(fmt::format("line {}: the model has no step MC {} in this state", line_no, id));
+  });
 }
 
 }  // namespace morphcheck::promela
