@@ -132,11 +132,7 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
                           int& depth_reached) {
   z3::context& ctx = enc.ctx();
   z3::solver solver(ctx);
-  if (seconds > 0) {
-    z3::params params(ctx);
-    params.set("timeout", static_cast<unsigned>(seconds * 1000));
-    solver.set(params);
-  }
+  set_timeout(solver, seconds);
   std::vector<Frame> frames;
   frames.reserve(static_cast<std::size_t>(depth) + 1);  // references to frames stay valid
   frames.push_back(enc.make_frame("f0_"));
@@ -275,11 +271,7 @@ void experiment_params(z3::params& params) {
 bool excluded_by(SymbolicEncoding& enc, const DomainInvariant& dom, PropertyId p, double seconds) {
   z3::context& ctx = enc.ctx();
   z3::solver solver(ctx);
-  if (seconds > 0) {
-    z3::params params(ctx);
-    params.set("timeout", static_cast<unsigned>(seconds * 1000));
-    solver.set(params);
-  }
+  set_timeout(solver, seconds);
   solver.add(dom.over(enc, enc.x()));
   solver.add(is_step_property(p) ? enc.state_bad(p) || enc.step_bad(p) : enc.state_bad(p));
   try {

@@ -16,6 +16,14 @@
 
 namespace morphcheck::checker {
 
+/// Bounds every later check of `solver` to `seconds` (no bound when <= 0).
+inline void set_timeout(z3::solver& solver, double seconds) {
+  if (seconds <= 0) return;
+  z3::params params(solver.ctx());
+  params.set("timeout", static_cast<unsigned>(seconds * 1000) + 1);
+  solver.set(params);
+}
+
 /// The variables of one state: each site's code, one counter per free code
 /// (index code - 1), and K.
 struct Frame {

@@ -151,9 +151,7 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
       // One budget for every round.
       const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (left <= 0) return give_up();
-      z3::params params(ctx);
-      params.set("timeout", static_cast<unsigned>(left * 1000) + 1);
-      solver.set(params);
+      set_timeout(solver, left);
     }
     z3::check_result r = z3::unknown;
     try {

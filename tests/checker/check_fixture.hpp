@@ -3,6 +3,7 @@
 // does, and keeps the model alive for inspecting counterexamples.
 
 #include <memory>
+#include <set>
 #include <string>
 
 #include "morphcheck/checker/bfs.hpp"
@@ -66,6 +67,17 @@ inline CheckRun run_check(const RunSpec& spec) {
   def.reduction = spec.reduction;
   run.result = checker::breadth_first_search(*run.system, def);
   return run;
+}
+
+/// The names of the properties the run found violated.
+inline std::set<std::string> violated_names(const CheckRun& run) {
+  std::set<std::string> out;
+  for (const auto& o : run.result.outcomes) {
+    if (o.verdict == checker::Verdict::Violated) {
+      out.insert(std::string(properties::info(static_cast<properties::PropertyId>(o.property)).name));
+    }
+  }
+  return out;
 }
 
 inline constexpr model::Strategy kSingle = model::Strategy::SingleEntry;

@@ -29,14 +29,6 @@ struct RulesCase {
 
 void PrintTo(const RulesCase& c, std::ostream* os) { *os << c.name; }
 
-std::set<std::string> violations_of(const CheckRun& run) {
-  std::set<std::string> out;
-  for (const auto& o : run.result.outcomes) {
-    if (o.verdict == checker::Verdict::Violated) out.insert(std::string(properties::info(static_cast<PropertyId>(o.property)).name));
-  }
-  return out;
-}
-
 promela::Export rules_export(const CheckRun& run, checker::PropertyMask properties) {
   promela::ExportDef def;
   def.properties = properties;
@@ -53,12 +45,12 @@ TEST_P(RulesEquality, SpinFindsChecksStatesAndVerdicts) {
   ASSERT_TRUE(run.result.exhausted) << "the check did not run to the end";
   const promela::Export e = rules_export(run, c.spec.properties);
   const SpinResult spin = run_spin(e.promela);
-  EXPECT_EQ(spin.violated, violations_of(run)) << spin.report;
+  EXPECT_EQ(spin.violated, violated_names(run)) << spin.report;
   // One d_step per rule, no intermediate state, and the counter view is a
   // bijection of the model's states: the same number (pan -c0 goes past
   // every error, as check does until every property is decided).
   EXPECT_EQ(spin.stored, run.result.stats.states) << spin.report;
-  if (violations_of(run).empty()) {
+  if (violated_names(run).empty()) {
     EXPECT_EQ(spin.errors, 0) << spin.report;
   }
   std::filesystem::remove_all(spin.dir);

@@ -30,14 +30,6 @@ struct Case {
 
 void PrintTo(const Case& c, std::ostream* os) { *os << c.name; }
 
-std::set<std::string> check_violations(const CheckRun& run) {
-  std::set<std::string> out;
-  for (const auto& o : run.result.outcomes) {
-    if (o.verdict == checker::Verdict::Violated) out.insert(std::string(properties::info(static_cast<PropertyId>(o.property)).name));
-  }
-  return out;
-}
-
 promela::Export export_of(const CheckRun& run, checker::PropertyMask properties) {
   promela::ExportDef def;
   def.properties = properties;
@@ -58,7 +50,7 @@ TEST_P(SpinEquality, SameVerdictsAndStates) {
   const promela::Export e = export_of(run, c.spec.properties);
   EXPECT_EQ(e.states, run.result.stats.states) << "the tabulation explores what check explores";
   const SpinResult spin = run_spin(e.promela);
-  const std::set<std::string> expected = check_violations(run);
+  const std::set<std::string> expected = violated_names(run);
   EXPECT_EQ(spin.violated, expected) << spin.report;
   // One d_step per model step, no intermediate state: the same states
   // (pan -c0 goes on past every error, as check does until every property is decided).
