@@ -3,7 +3,10 @@
 // faults), in the permissive world (the first checker's instances, state
 // for state) and in the exclusive world with bodies (the default). Reported as
 // counters: distinct states per second, transitions per second, bytes per
-// stored state. Run a release build:
+// stored state. The second argument is the visited set (state_store.hpp):
+// store:0 is the default layout (automatic), store:2 the plain table of whole
+// states, so the compact set's price in time is measured, not guessed.
+// Run a release build:
 //   cmake --preset release && cmake --build --preset release
 //   build/release/bench/checker_bench --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 
@@ -30,6 +33,7 @@ void explore(benchmark::State& state, model::Strategy strategy, const char* shap
   const checker::ProtocolSystem system(model);
   checker::CheckDef def;
   def.threads = static_cast<int>(state.range(0));
+  def.store = static_cast<checker::StoreKind>(state.range(1));
   def.want_traces = false;
   checker::CheckResult result;
   for (auto _ : state) {
@@ -57,11 +61,18 @@ void Organism2MultipleK2(benchmark::State& s) { explore(s, kMultiple, "organism2
 void Organism2SingleK3IrLossBodies(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss", kExclusive); }
 void Organism2MultipleK2Bodies(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "none", kExclusive); }
 
-BENCHMARK(Organism2SingleK3IrLoss)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(Organism2MultipleK3IrLoss)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
-BENCHMARK(Organism2MultipleK2)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(Organism2SingleK3IrLossBodies)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime();
-BENCHMARK(Organism2MultipleK2Bodies)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+// Threads 1 and 2; the default visited set, and the plain one.
+void arguments(benchmark::internal::Benchmark* b) {
+  b->ArgNames({"threads", "store"});
+  b->ArgsProduct({{1, 2}, {static_cast<long>(checker::StoreKind::automatic), static_cast<long>(checker::StoreKind::plain)}});
+  b->Unit(benchmark::kSecond)->UseRealTime();
+}
+
+BENCHMARK(Organism2SingleK3IrLoss)->Apply(arguments);
+BENCHMARK(Organism2MultipleK3IrLoss)->Apply(arguments)->Iterations(1);
+BENCHMARK(Organism2MultipleK2)->Apply(arguments);
+BENCHMARK(Organism2SingleK3IrLossBodies)->Apply(arguments);
+BENCHMARK(Organism2MultipleK2Bodies)->Apply(arguments)->Iterations(1);
 
 }  // namespace
 
