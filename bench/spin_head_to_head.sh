@@ -19,7 +19,8 @@
 # -DHC4), -O2, a hash table sized for the instance (-w), -m large enough
 # for the depth-first stack, -DMEMLIM, partial-order reduction on (the
 # default; the export is one process, so it has nothing to reduce).
-# SPIN_NCORE=2 adds -DNCORE=2 (multi-core pan). Everything runs at nice 10
+# SPIN_NCORE=2 adds -DNCORE=2 (multi-core pan); SPIN_COMPRESSION=HC4 replaces
+# -DCOLLAPSE by -DHC4 (hash compaction: 4 words a state, not exact). Everything runs at nice 10
 # (the machine is shared); CPU seconds and maximum RSS come from
 # /usr/bin/time, SPIN's rate from pan's own report. A SPIN search that
 # outlives SPIN_TIME_LIMIT_S (default 1800) is stopped and its rate on the
@@ -30,9 +31,10 @@ OUT=${2:?usage: spin_head_to_head.sh MORPHCHECK OUTDIR [SPIN_TIME_LIMIT_S] [rule
 LIMIT=${3:-1800}
 FROM=${4:-rules}
 NCORE=${SPIN_NCORE:-1}
+COMPRESSION=${SPIN_COMPRESSION:-COLLAPSE}
 MEMLIM=${SPIN_MEMLIM:-6000}
 mkdir -p "$OUT"
-TABLE="$OUT/spin_head_to_head_$FROM.md"
+TABLE="$OUT/spin_head_to_head_$FROM${SPIN_NCORE:+_ncore$SPIN_NCORE}${SPIN_COMPRESSION:+_$SPIN_COMPRESSION}.md"
 NICE="nice -n 10"
 
 # name | shape and options (as for check and export) | pan's -w
@@ -97,7 +99,7 @@ EOF
     echo "| $name | SPIN | | | | | | | export refused: $(tail -1 "$dir/export.txt") |" >> "$TABLE"
     continue
   fi
-  flags="-DSAFETY -DNOCLAIM -DCOLLAPSE -DMEMLIM=$MEMLIM"
+  flags="-DSAFETY -DNOCLAIM -D$COMPRESSION -DMEMLIM=$MEMLIM"
   [ "$NCORE" -gt 1 ] && flags="$flags -DNCORE=$NCORE"
   (cd "$dir" && spin -a model.pml > spin_a.txt)
   (cd "$dir" && timed cc.time cc -O2 -w $flags -o pan pan.c)
@@ -118,7 +120,7 @@ if stored == "0":  # stopped by the time limit: the last progress line ("Depth= 
     secs = grab(r"Time=\s*([0-9.e+]+)")
     rate = float(stored) / float(secs) if float(secs) > 0 else 0
 else:
-    trans = grab(r"(\d+) transitions \(= stored\+matched\)")
+    trans = grab(r"([0-9.e+]+) transitions \(= stored\+matched\)")  # pan prints 1.9872255e+08 for large counts
     secs = grab(r"pan: elapsed time ([0-9.e+]+) seconds")
     rate = float(grab(r"pan: rate\s+([0-9.e+]+) states/second"))
 mem = grab(r"([0-9.]+)\s+total actual memory usage")
@@ -132,13 +134,18 @@ EOF
   cmds=$(grep -o '[0-9]* guarded commands' "$dir/export.txt" || true)
   note="export $(python3 -c "print(f'{$e_user+$e_sys:.1f}')") CPU s, cc -O2 $(python3 -c "print(f'{$cc_user+$cc_sys:.0f}')") CPU s, $cmds, -w$w"
   [ "$NCORE" -gt 1 ] && note="$note, NCORE=$NCORE"
+  [ "$COMPRESSION" != COLLAPSE ] && note="$note, -D$COMPRESSION"
   if [ "$status" != 0 ]; then note="$note; stopped after $LIMIT s (rate on the prefix)"; fi
+  # pan stops by itself at -DMEMLIM: "Warning: Search not completed" (the counts are the prefix's).
+  if [ "$status" = 0 ] && grep -q "Search not completed" "$dir/pan.txt"; then
+    status=memory; note="$note; stopped at -DMEMLIM=$MEMLIM MB, search not completed (rate on the prefix)"
+  fi
   if grep -q "error: max search depth too small" "$dir/pan.txt"; then note="$note; depth limit hit"; fi
   echo "| $name | SPIN | $(printf '%.0f' "$s_states") | $(printf '%.0f' "$s_trans") | $s_secs | $s_cpu | $(printf '%.3g' "$s_rate") | $((p_rss / 1024)) MB RSS, pan: $s_mem MB | $note |" >> "$TABLE"
   ratio=$(python3 -c "
 c_rate = $c_states / max($c_secs, 1e-9)
 s_rate = $s_rate
-cpu = f'CPU s SPIN/morphcheck {$s_cpu / max($c_cpu, 1e-9):.3g}x' if $status == 0 else 'SPIN did not finish'
+cpu = f'CPU s SPIN/morphcheck {$s_cpu / max($c_cpu, 1e-9):.3g}x' if '$status' == '0' else 'SPIN did not finish'
 speed = f'states/s morphcheck/SPIN {c_rate / s_rate:.3g}x' if s_rate else 'SPIN below its time resolution'
 print(f'{speed}, {cpu}, RSS SPIN/morphcheck {$p_rss / max($c_rss, 1):.3g}x')")
   echo "| $name | ratio | | | | | | | $ratio |" >> "$TABLE"
