@@ -121,8 +121,8 @@ if stored == "0":  # stopped by the time limit: the last progress line ("Depth= 
     rate = float(stored) / float(secs) if float(secs) > 0 else 0
 else:
     trans = grab(r"([0-9.e+]+) transitions \(= stored\+matched\)")  # pan prints 1.9872255e+08 for large counts
-    secs = grab(r"pan: elapsed time ([0-9.e+]+) seconds")
-    rate = float(grab(r"pan: rate\s+([0-9.e+]+) states/second"))
+    secs = grab(r"(?:pan|cpu0): elapsed time ([0-9.e+]+) seconds")  # cpu0: with -DNCORE
+    rate = float(grab(r"(?:pan|cpu0): rate\s+([0-9.e+]+) states/second"))
 mem = grab(r"([0-9.]+)\s+total actual memory usage")
 print(float(stored), float(trans), float(secs), rate, float(mem))
 EOF
