@@ -1,7 +1,8 @@
 #!/bin/sh
 # The sweep benchmarks of docs/performance.md ("Sweeps and liveness"). Not
 # run by ctest. Usage: bench/sweep_bench.sh [BUILD_DIR] [JOBS]
-# (default build/release, 2 jobs). Prints each sweep's summary table and its
+# (default build/release, 2 jobs; MORPHCHECK_BENCH_EXPLORE_ALL=1 adds row 2
+# with --explore-all, MORPHCHECK_BENCH_8=1 the whole of n = 8). Prints each sweep's summary table and its
 # wall time, peak memory and shapes per second.
 set -eu
 build=${1:-build/release}
@@ -23,6 +24,12 @@ run "7 robots, paper, K=1, no faults, safety" --max-robots 7 --strategy single,m
 # 2. Up to 7 robots, both strategies, K = 2, IR loss, safety + always-assemblable (target <= 5 min).
 run "7 robots, paper, K=2, ir-loss, safety + always-assemblable" --max-robots 7 --strategy single,multiple \
   --variant paper -k 2 --faults ir-loss --property all,always-assemblable
+# 2'. The same with --explore-all (no early decisions: every case explored
+# whole, edges kept to the end), for the before/after of docs/performance.md.
+if [ "${MORPHCHECK_BENCH_EXPLORE_ALL:-0}" = 1 ]; then
+  run "7 robots, as row 2, --explore-all" --max-robots 7 --strategy single,multiple \
+    --variant paper -k 2 --faults ir-loss --property all,always-assemblable --explore-all
+fi
 # 3. The stretch, estimated: every 200th shape of exactly 8 robots, as row 2
 # (multiply the states and CPU seconds by 200 for the whole of n = 8).
 sample=$(mktemp)

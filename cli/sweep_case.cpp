@@ -84,9 +84,18 @@ void run_sweep_case(const organisms::Tree& tree, const SweepCaseDef& sd, checker
   checker::CheckResult safety;
   std::optional<checker::LivenessResult> live;
   if (sd.liveness.any()) {
-    checker::SafetyAndLiveness both = checker::check_safety_and_liveness(system, def, liveness_def(sd.liveness, def, false));
+    checker::LivenessDef what = liveness_def(sd.liveness, def, false);
+    // A liveness trace is only ever written or replayed; without either,
+    // a dead end short of the goal decides always-assemblable, and the
+    // search may stop once everything is violated (docs/checker.md, "Sweeps").
+    const bool traces_used = !sd.traces_dir.empty() || sd.replays != nullptr;
+    what.want_traces = traces_used || sd.explore_all;
+    what.stop_when_decided = !traces_used && !sd.explore_all;
+    what.reuse_buffers = true;
+    checker::SafetyAndLiveness both = checker::check_safety_and_liveness(system, def, what);
     safety = std::move(both.safety);
     live = std::move(both.liveness);
+    c.stopped_when_decided = both.stopped_when_decided;
   } else {
     safety = checker::breadth_first_search(system, def);
   }

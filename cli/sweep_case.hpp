@@ -19,6 +19,7 @@ struct SweepCaseDef {
   LivenessSelection liveness;
   std::string traces_dir;         // empty: no trace files
   ReplayTally* replays = nullptr; // --replay: each counterexample replayed in Box2D
+  bool explore_all = false;       // --explore-all: no early decisions (docs/checker.md, "Sweeps")
 };
 
 /// Fills status, verdicts, property, reason, trace_file, states, seconds of

@@ -12,6 +12,7 @@
 #include <malloc.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <deque>
@@ -64,6 +65,7 @@ struct SweepOptions {
   double time_limit = 0;
   bool quiet = false;
   bool no_mirror = false;
+  bool explore_all = false;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -219,6 +221,7 @@ int run_sweep(const SweepOptions& o) {
   sd.def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
   sd.def.time_limit_seconds = o.time_limit;
   sd.traces_dir = o.traces_dir;
+  sd.explore_all = o.explore_all;
   ReplayTally replays;
   if (o.replay) sd.replays = &replays;
   if (!o.traces_dir.empty()) std::filesystem::create_directories(o.traces_dir);
@@ -279,6 +282,12 @@ int run_sweep(const SweepOptions& o) {
       shared.emplace_back(&c, from);
     }
   }
+  // Largest first, by the one estimate known before searching (the number
+  // of robots: the summed states grow about tenfold per robot), so that the
+  // last cases to finish are small ones and no job idles at the end. The
+  // reports do not depend on the order: each case has its own slot.
+  std::stable_sort(searched.begin(), searched.end(),
+                   [](const checker::SweepCase* a, const checker::SweepCase* b) { return a->robots > b->robots; });
   SweepProgress progress(mine.size(), !o.quiet);
   std::size_t shapes_done = 0;
   for (std::size_t s = 0; s < mine.size(); ++s) shapes_done += left[s] == 0 ? 1 : 0;
@@ -353,6 +362,9 @@ void register_sweep_command(CLI::App& app) {
   cmd->add_option("--time-limit", opts->time_limit, "Per case: stop (incomplete) after this many seconds")
       ->check(CLI::Range(0.0, 1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress bar");
+  cmd->add_flag("--explore-all", opts->explore_all,
+                "Explore every case's whole state space; by default, without --traces and --replay, a case with "
+                "always-assemblable stops once every property it asks is violated (docs/checker.md)");
   cmd->add_flag("--no-mirror", opts->no_mirror,
                 "Search every shape; by default, under multiple entries, the mirror image of a shape already "
                 "in the list takes its outcome (docs/checker.md)");

@@ -33,6 +33,7 @@ void take_mirror_outcome(const checker::SweepCase& representative, checker::Swee
   twin.states = representative.states;
   twin.seconds = 0;
   twin.mirror_of = mirror;
+  twin.stopped_when_decided = representative.stopped_when_decided;
 }
 
 }  // namespace morphcheck::cli

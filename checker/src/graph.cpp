@@ -140,9 +140,30 @@ std::size_t ExploredGraph::bytes() const {
   return edges + vector_bytes(states) + vector_bytes(parent) + vector_bytes(parent_label) + vector_bytes(goal);
 }
 
-ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def, EdgeForm form, SafetyWatch* safety) {
+void GraphBuffers::take_from(ExploredGraph& g) {
+  states = std::move(g.states);
+  parent = std::move(g.parent);
+  parent_label = std::move(g.parent_label);
+  row = std::move(g.row);
+  targets = std::move(g.targets);
+}
+
+ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def, EdgeForm form, SafetyWatch* safety,
+                            GraphBuffers* reuse) {
   const auto start = Clock::now();
   ExploredGraph g;
+  if (reuse != nullptr && def.max_memory_bytes == 0) {
+    g.states = std::move(reuse->states);
+    g.parent = std::move(reuse->parent);
+    g.parent_label = std::move(reuse->parent_label);
+    g.row = std::move(reuse->row);
+    g.targets = std::move(reuse->targets);
+    g.states.clear();
+    g.parent.clear();
+    g.parent_label.clear();
+    g.row.clear();
+    g.targets.clear();
+  }
   g.words = system.words();
   g.form = form;
   const bool full = form == EdgeForm::Full;
@@ -151,7 +172,7 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
   system.initial_state(init.data());
 
   IdTable table(g.states, g.words);
-  g.states = init;
+  g.states.assign(init.begin(), init.end());
   table.reserve(1);
   table.insert(init.data(), IdTable::tag_of(init.data(), g.words), 0);
   g.parent.push_back(kNoVertex);
@@ -199,7 +220,9 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
       } else {
         g.states.resize(g.states.size() - uw);
       }
-      if (full) {
+      if (g.edges_dropped) {
+        // always-assemblable is refuted: the search goes on for safety alone.
+      } else if (full) {
         edges.emplace_back(b.v, id);
         infos.push_back({b.succ.labels[j], system.fairness_class(b.succ.labels[j]),
                          static_cast<std::uint8_t>(system.round_weight(b.source.data(), b.succ.labels[j], s) ? 1 : 0)});
@@ -207,10 +230,29 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
         g.targets.push_back(id);
       }
     }
-    if (!full) g.row.push_back(static_cast<std::uint32_t>(g.targets.size()));
+    if (!full && !g.edges_dropped) g.row.push_back(static_cast<std::uint32_t>(g.targets.size()));
     return true;
   };
+  const bool watch_dead_ends = safety != nullptr && safety->refute_by_dead_end && !full;
+  const bool watch_levels = watch_dead_ends && safety->stop_when_decided;
+  auto decided = [&] {
+    return (safety->violated & safety->wanted) == safety->wanted && safety->dead_end.has_value();
+  };
+  std::size_t level_end = 1;  // watch_levels: the first id past the breadth-first level being expanded
   for (std::size_t v = 0;; ++v) {
+    if (watch_levels && v == level_end) {
+      // A level is expanded when its last state's successors are in.
+      if (ready->pending && !insert_batch(*ready)) break;
+      level_end = g.parent.size();
+      if (v < g.parent.size() && decided()) {
+        // Every state of the levels 0..d (d: where the last verdict came)
+        // is expanded and every state of level d + 1 stored: the count
+        // depends on the state space alone, not on the order within a
+        // level (so mirror twins count alike).
+        g.stopped_when_decided = true;
+        break;
+      }
+    }
     if (v >= g.parent.size() && ready->pending && !insert_batch(*ready)) break;
     if (v >= g.parent.size()) break;  // every state expanded
     if ((v & 1023) == 0 && v > 0) {
@@ -249,6 +291,14 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
         }
       }
     }
+    if (watch_dead_ends && n == 0 && !safety->dead_end && !system.is_goal(b.source.data())) {
+      // No way on and not the finished shape: AG EF goal fails here, so
+      // the edges (kept only for the backward search) are not needed.
+      safety->dead_end = b.v;
+      g.edges_dropped = true;
+      g.row.clear();
+      g.targets.clear();
+    }
     g.transitions += n;
     b.tags.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
@@ -261,11 +311,18 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
     if (def.max_states && g.parent.size() > def.max_states) { stopped = "state limit reached"; break; }
   }
   g.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (g.stopped_when_decided) return g;
   if (!stopped.empty()) {
     g.incomplete_reason = stopped;
     g.complete = false;
     g.row.clear();
     g.targets.clear();
+    return g;
+  }
+  g.complete = true;
+  if (g.edges_dropped) {
+    // Nothing left to decide on the graph: no goal marks, no edges.
+    g.seconds = std::chrono::duration<double>(Clock::now() - start).count();
     return g;
   }
   g.goal.resize(g.parent.size());

@@ -93,6 +93,14 @@ struct SafetyWatch {
   };
   std::array<std::optional<Hit>, 32> first;     // by property bit
   PropertyMask violated = 0;
+
+  // Early decisions (docs/checker.md, "Sweeps"), only for a lean graph
+  // whose always-assemblable needs no trace. A reachable state with no
+  // successor that is not a goal refutes AG EF goal by itself.
+  bool refute_by_dead_end = false;  // look for such a state; once found, keep no more edges
+  bool stop_when_decided = false;   // ... and stop at the end of the breadth-first level in
+                                    // which the last property asked got its verdict
+  std::optional<std::uint32_t> dead_end;  // VertexId of the first such state
 };
 
 struct ExploredGraph {
@@ -107,6 +115,9 @@ struct ExploredGraph {
   std::vector<std::uint32_t> row;          // EdgeForm::Lean: out-edges of v are targets[row[v] .. row[v + 1])
   std::vector<VertexId> targets;
   bool complete = false;                   // every reachable state was expanded
+  bool edges_dropped = false;              // SafetyWatch::refute_by_dead_end: no edges kept (always-assemblable refuted)
+  bool stopped_when_decided = false;       // SafetyWatch::stop_when_decided stopped it: complete stays false,
+                                           // every property asked is violated
   std::string incomplete_reason;
   double seconds = 0;
 
@@ -127,13 +138,30 @@ struct ExploredGraph {
   }
 };
 
+/// The per-state and per-edge arrays of an exploration, handed from one
+/// search to the next (check_safety_and_liveness keeps one set per thread):
+/// a sweep runs thousands of searches, and growing these arrays afresh each
+/// time cost a copy on every doubling and a page fault on every new page
+/// (docs/performance.md, "Sweeps and liveness"). Only their capacity is
+/// reused, never their contents.
+struct GraphBuffers {
+  std::vector<std::uint64_t> states;
+  std::vector<VertexId> parent;
+  std::vector<std::uint64_t> parent_label;
+  std::vector<std::uint32_t> row;
+  std::vector<VertexId> targets;
+  void take_from(ExploredGraph& g);
+};
+
 /// Breadth-first exploration of everything reachable, single-threaded,
 /// within def's state, memory and time limits (a limit leaves complete false
 /// and no edges; the states and the tree found so far stay, for the traces
 /// of safety violations met before the stop). With `safety`, decides the
 /// safety properties on the way.
+/// `reuse`: arrays to fill (emptied first; ignored under a memory limit,
+/// which counts capacity).
 ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def, EdgeForm form = EdgeForm::Full,
-                            SafetyWatch* safety = nullptr);
+                            SafetyWatch* safety = nullptr, GraphBuffers* reuse = nullptr);
 
 /// A counterexample along `path` (vertex ids, consecutive ones joined by the
 /// labels in `labels`).

@@ -44,8 +44,24 @@ LivenessOutcome always_assemblable(const detail::ExploredGraph& g, const std::ve
   return o;
 }
 
+/// always-assemblable refuted on the way by a dead end that is not a goal
+/// (SafetyWatch::refute_by_dead_end): its trace is the path to that state,
+/// a counterexample but not always the shortest one.
+LivenessOutcome refuted_by_dead_end(const detail::ExploredGraph& g, detail::VertexId dead_end, bool want_trace) {
+  LivenessOutcome o{std::string(kAlwaysAssemblable), Verdict::Violated, std::nullopt,
+                    "from the last state of the trace the finished shape can no longer be reached"};
+  if (want_trace) {
+    std::vector<detail::VertexId> path;
+    std::vector<std::uint64_t> labels;
+    detail::tree_path(g, dead_end, path, labels);
+    o.trace = detail::make_counterexample(g, path, labels);
+  }
+  return o;
+}
+
 /// The liveness verdicts on an explored graph.
-LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what) {
+LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what,
+                      std::optional<detail::VertexId> dead_end = std::nullopt) {
   LivenessResult r;
   r.fairness = what.fairness;
   r.stats.states = g.parent.size();
@@ -54,6 +70,13 @@ LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what) {
   r.stats.seconds = g.seconds;
   r.exhausted = g.complete;
   auto add_unknown = [&](std::string_view name) { r.outcomes.push_back({std::string(name), Verdict::Incomplete, std::nullopt, {}}); };
+  if ((g.edges_dropped && g.complete) || g.stopped_when_decided) {
+    // Only always-assemblable is asked (a lean graph), and a dead end
+    // refuted it: nothing on the graph is left to decide.
+    r.exhausted = g.complete;
+    r.outcomes.push_back(refuted_by_dead_end(g, *dead_end, what.want_traces));
+    return r;
+  }
   if (!g.complete) {
     // A partial graph decides nothing: a state not yet expanded might lead
     // anywhere.
@@ -137,10 +160,20 @@ SafetyAndLiveness check_safety_and_liveness(const TransitionSystem& system, cons
   detail::SafetyWatch watch;
   watch.wanted = def.properties & system.properties();
   watch.deadlock = system.deadlock_property() & watch.wanted;
-  const detail::ExploredGraph g = detail::explore_graph(system, def, form_for(what), &watch);
+  // always-assemblable's own trace is the nearest state without a way to
+  // completion, which needs the backward search; without a trace any dead
+  // end short of the goal decides it.
+  watch.refute_by_dead_end = what.always_assemblable && form_for(what) == detail::EdgeForm::Lean && !what.want_traces;
+  watch.stop_when_decided = watch.refute_by_dead_end && what.stop_when_decided;
+  // One set of arrays per thread (a sweep's job), reused by its next case.
+  thread_local detail::GraphBuffers buffers;
+  detail::ExploredGraph g =
+      detail::explore_graph(system, def, form_for(what), &watch, what.reuse_buffers ? &buffers : nullptr);
   SafetyAndLiveness out;
   out.safety = safety_result(system, def, g, watch);
-  out.liveness = decide(g, what);
+  out.liveness = decide(g, what, watch.dead_end);
+  out.stopped_when_decided = g.stopped_when_decided;
+  if (what.reuse_buffers) buffers.take_from(g);
   return out;
 }
 

@@ -51,6 +51,18 @@ std::string mirror_note(std::size_t shared) {
                      shared, shared == 1 ? "" : "s");
 }
 
+std::size_t cases_stopped_when_decided(const SweepReport& r) {
+  std::size_t n = 0;
+  for (const SweepCase& c : r.cases) n += c.stopped_when_decided ? 1 : 0;
+  return n;
+}
+
+std::string stopped_note(std::size_t stopped) {
+  return fmt::format("{} case{} stopped once every property was violated: states counted up to that breadth-first "
+                     "level (--explore-all explores everything)",
+                     stopped, stopped == 1 ? "" : "s");
+}
+
 std::string text_of(const json& j, const char* key) {
   return j.contains(key) && !j.at(key).is_null() ? j.at(key).get<std::string>() : std::string{};
 }
@@ -105,7 +117,8 @@ std::string sweep_to_json(const SweepReport& r) {
                      {"trace_file", text_or_null(c.trace_file)},
                      {"states", c.states},
                      {"seconds", c.seconds},
-                     {"mirror_of", text_or_null(c.mirror_of)}});
+                     {"mirror_of", text_or_null(c.mirror_of)},
+                     {"stopped_when_decided", c.stopped_when_decided}});
   }
   json summary = json::array();
   for (const SummaryRow& s : summarize(r)) {
@@ -175,6 +188,8 @@ SweepReport sweep_from_json(const std::string& text, const std::string& where) {
       c.states = j.at("states").get<std::uint64_t>();
       c.seconds = j.at("seconds").get<double>();
       if (version >= 2) c.mirror_of = text_of(j, "mirror_of");
+      // New in version 2 and optional: older reports explored every case.
+      c.stopped_when_decided = j.value("stopped_when_decided", false);
       r.cases.push_back(std::move(c));
     }
     return r;
@@ -235,6 +250,7 @@ std::string sweep_to_text(const SweepReport& r) {
   if (!condemned.empty()) out += "condemned by the geometry (no search):\n" + condemned;
   if (!failures.empty()) out += "failures:\n" + failures;
   if (const std::size_t shared = mirrored_cases(r)) out += mirror_note(shared) + "\n";
+  if (const std::size_t stopped = cases_stopped_when_decided(r)) out += stopped_note(stopped) + "\n";
   out += fmt::format("{:.2f} s wall, {} job{}\n", r.wall_seconds, r.jobs, r.jobs == 1 ? "" : "s");
   return out;
 }
@@ -263,6 +279,7 @@ std::string sweep_to_markdown(const SweepReport& r) {
   }
   if (!failures.empty()) out += "\n### Failures\n\n" + failures;
   if (const std::size_t shared = mirrored_cases(r)) out += "\n" + mirror_note(shared) + "\n";
+  if (const std::size_t stopped = cases_stopped_when_decided(r)) out += "\n" + stopped_note(stopped) + "\n";
   if (!condemned.empty()) {
     out += "\n<details><summary>Condemned by the geometry (reported, not searched)</summary>\n\n" + condemned +
            "\n</details>\n";

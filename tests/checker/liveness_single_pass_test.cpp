@@ -106,5 +106,89 @@ TEST(LivenessSinglePass, ALimitLeavesEverythingUndecidedButWhatIsAlreadyViolated
   EXPECT_EQ(one.liveness.outcomes[0].verdict, Verdict::Incomplete);
 }
 
+// Without a liveness trace a dead end short of the goal decides
+// always-assemblable: the search keeps no more edges, and with
+// stop_when_decided it stops at the end of the level where the last
+// property fell. The verdicts never change; a property that holds still
+// needs every state, so no such case stops.
+TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
+  using S = model::Strategy;
+  using V = model::Variant;
+  using properties::PropertyId;
+  const PropertyMask deadlock_only = PropertyMask{1} << static_cast<int>(PropertyId::NoDeadlock);
+  struct Early {
+    Case c;
+    PropertyMask properties;
+    bool stops;
+  };
+  const Early cases[] = {
+      {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready"}, deadlock_only, true},
+      {{"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss"}, deadlock_only, true},
+      {{"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss"}, properties::kAllSafety, false},  // some hold
+      {{"BL00", S::MultipleEntries, V::Hardened, 2, "ir-loss"}, deadlock_only, false},     // everything holds
+      {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready"}, 0, true},         // always-assemblable alone
+  };
+  int stopped = 0;
+  for (const Early& e : cases) {
+    const Case& c = e.c;
+    SCOPED_TRACE(std::string(c.shape) + " " + std::string(model::to_string(c.strategy)) + " " + c.faults +
+                 " properties " + std::to_string(e.properties));
+    testing::RunSpec spec;
+    spec.shape = c.shape;
+    spec.strategy = c.strategy;
+    spec.variant = c.variant;
+    spec.free_robots = c.k;
+    spec.faults = c.faults;
+    const testing::CheckRun bfs = testing::run_check(spec);
+    CheckDef def;
+    def.properties = e.properties;
+    LivenessDef what;
+    what.eventually_assembled = false;
+    what.metrics = false;
+    const SafetyAndLiveness full = check_safety_and_liveness(*bfs.system, def, what);
+    what.want_traces = false;
+    const SafetyAndLiveness lean = check_safety_and_liveness(*bfs.system, def, what);
+    what.stop_when_decided = true;
+    const SafetyAndLiveness early = check_safety_and_liveness(*bfs.system, def, what);
+
+    ASSERT_TRUE(full.safety.exhausted);
+    EXPECT_FALSE(full.stopped_when_decided);
+    EXPECT_FALSE(lean.stopped_when_decided);
+    // Edges dropped or not, the same states, transitions and verdicts.
+    EXPECT_TRUE(lean.safety.exhausted);
+    EXPECT_EQ(lean.safety.stats.states, full.safety.stats.states);
+    EXPECT_EQ(lean.safety.stats.transitions, full.safety.stats.transitions);
+    EXPECT_EQ(early.stopped_when_decided, e.stops);
+    stopped += early.stopped_when_decided ? 1 : 0;
+    if (e.stops) {
+      EXPECT_FALSE(early.safety.exhausted);
+      EXPECT_LT(early.safety.stats.states, full.safety.stats.states);
+    } else {
+      EXPECT_TRUE(early.safety.exhausted);
+      EXPECT_EQ(early.safety.stats.states, full.safety.stats.states);
+    }
+    for (const SafetyAndLiveness* r : {&lean, &early}) {
+      ASSERT_EQ(r->safety.outcomes.size(), full.safety.outcomes.size());
+      for (std::size_t i = 0; i < full.safety.outcomes.size(); ++i) {
+        const PropertyOutcome& a = r->safety.outcomes[i];
+        const PropertyOutcome& b = full.safety.outcomes[i];
+        EXPECT_EQ(a.verdict, b.verdict);
+        EXPECT_EQ(a.depth, b.depth);
+        if (a.verdict != Verdict::Violated) continue;
+        // The first violation in breadth-first order is met before any stop.
+        ASSERT_TRUE(a.trace && b.trace);
+        EXPECT_EQ(a.trace->states, b.trace->states);
+        EXPECT_EQ(a.trace->labels, b.trace->labels);
+      }
+      ASSERT_EQ(r->liveness.outcomes.size(), 1u);
+      EXPECT_EQ(r->liveness.outcomes[0].verdict, full.liveness.outcomes[0].verdict);
+      EXPECT_EQ(r->liveness.outcomes[0].reason, full.liveness.outcomes[0].reason);
+      EXPECT_FALSE(r->liveness.outcomes[0].trace) << "no liveness trace was asked";
+    }
+    if (e.stops) EXPECT_EQ(full.liveness.outcomes[0].verdict, Verdict::Violated);
+  }
+  EXPECT_EQ(stopped, 3);
+}
+
 }  // namespace
 }  // namespace morphcheck::checker

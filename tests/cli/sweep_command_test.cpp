@@ -206,6 +206,64 @@ TEST(Sweep, AMirrorTwinHasTheOutcomeItsSearchWouldGive) {
             std::string::npos);
 }
 
+// Without --traces a case whose every property is violated stops at the
+// end of that breadth-first level (docs/checker.md, "Sweeps"): the same
+// verdict table as --explore-all, fewer states only where it stopped, and
+// mirror twins still count alike (the count is a whole number of levels).
+TEST(Sweep, StoppingWhenDecidedKeepsEveryVerdict) {
+  const std::vector<std::string> base{"sweep", "--max-robots", "4", "--strategy", "single,multiple", "-k", "2",
+                                      "--faults", "ir-loss", "--property", "no-deadlock,always-assemblable", "--json",
+                                      "-q", "--jobs", "2"};
+  const CommandResult early = run_morphcheck(base);
+  auto all_args = base;
+  all_args.push_back("--explore-all");
+  const CommandResult all = run_morphcheck(all_args);
+  auto twins_args = base;
+  twins_args.push_back("--no-mirror");
+  const CommandResult searched = run_morphcheck(twins_args);
+  ASSERT_EQ(early.exit_code, 1) << early.err;
+  ASSERT_EQ(all.exit_code, 1) << all.err;
+  const json a = json::parse(early.out);
+  const json b = json::parse(all.out);
+  const json t = json::parse(searched.out);
+  ASSERT_EQ(a.at("cases").size(), b.at("cases").size());
+  ASSERT_EQ(a.at("cases").size(), t.at("cases").size());
+  int stopped = 0;
+  for (std::size_t i = 0; i < a.at("cases").size(); ++i) {
+    const json& x = a.at("cases")[i];
+    const json& y = b.at("cases")[i];
+    SCOPED_TRACE(x.at("sequence").get<std::string>() + " " + x.at("configuration").at("strategy").get<std::string>());
+    for (const char* key : {"status", "verdicts", "property", "reason", "mirror_of"}) EXPECT_EQ(x.at(key), y.at(key)) << key;
+    EXPECT_EQ(y.at("stopped_when_decided"), false);
+    for (const char* key : {"status", "verdicts", "property", "states", "stopped_when_decided"}) {
+      EXPECT_EQ(x.at(key), t.at("cases")[i].at(key)) << key << ": a twin counts as its own search";
+    }
+    if (x.at("stopped_when_decided").get<bool>()) {
+      ++stopped;
+      EXPECT_EQ(x.at("status"), "violated");
+      EXPECT_LT(x.at("states").get<std::uint64_t>(), y.at("states").get<std::uint64_t>());
+    } else {
+      EXPECT_EQ(x.at("states"), y.at("states"));
+    }
+  }
+  EXPECT_GT(stopped, 10);
+  EXPECT_EQ(untimed_summary(a).size(), untimed_summary(b).size());
+  for (std::size_t n = 0; n < untimed_summary(a).size(); ++n) {
+    json ra = untimed_summary(a)[n], rb = untimed_summary(b)[n];
+    ra.erase("states");
+    rb.erase("states");
+    EXPECT_EQ(ra, rb) << "the verdict table";
+  }
+  // The text report says how many stopped; --traces explores everything.
+  auto text = base;
+  text.erase(std::find(text.begin(), text.end(), "--json"));
+  EXPECT_NE(run_morphcheck(text).out.find(std::to_string(stopped) + " cases stopped once every property was violated"),
+            std::string::npos);
+  auto traced = base;
+  traced.insert(traced.end(), {"--traces", temp_dir("sweep_early_traces").string()});
+  for (const json& c : json::parse(run_morphcheck(traced).out).at("cases")) EXPECT_EQ(c.at("stopped_when_decided"), false);
+}
+
 TEST(Sweep, BadOptionsAreBadInput) {
   EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--shard", "4/3"}).exit_code, 2);
   EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--variant", "nonsense"}).exit_code, 2);

@@ -33,6 +33,14 @@ struct LivenessDef {
   Fairness fairness = Fairness::Weak;
   bool metrics = true;           // docking rounds and expected steps to completion
   bool want_traces = true;
+  /// check_safety_and_liveness, always-assemblable alone, no metrics, no
+  /// traces: stop once every property asked is violated, at the end of
+  /// that breadth-first level (docs/checker.md, "Sweeps").
+  bool stop_when_decided = false;
+  /// check_safety_and_liveness: keep the exploration's arrays (their
+  /// capacity) for this thread's next search, as a sweep's job runs one
+  /// search after the other. Ignored under a memory limit.
+  bool reuse_buffers = false;
 };
 
 struct LivenessOutcome {
@@ -80,6 +88,9 @@ LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& de
 struct SafetyAndLiveness {
   CheckResult safety;       // def.properties, as breadth_first_search decides them
   LivenessResult liveness;
+  /// LivenessDef::stop_when_decided stopped the search: every property is
+  /// violated, the state count is that of the levels explored.
+  bool stopped_when_decided = false;
 };
 
 /// One exploration for both (a sweep's case): the safety properties in
@@ -88,7 +99,10 @@ struct SafetyAndLiveness {
 /// violation in breadth-first order, so of the same length as
 /// breadth_first_search's, not always the same path), and the liveness
 /// properties on the graph it keeps. When neither eventually-assembled nor
-/// the metrics are asked, the graph keeps only its edges' targets.
+/// the metrics are asked, the graph keeps only its edges' targets; if
+/// moreover no liveness trace is wanted, a dead end that is not a goal
+/// refutes always-assemblable and the search keeps no more edges (same
+/// verdicts and counts; see LivenessDef::stop_when_decided for stopping).
 SafetyAndLiveness check_safety_and_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what);
 
 }  // namespace morphcheck::checker

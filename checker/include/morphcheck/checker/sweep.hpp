@@ -61,6 +61,9 @@ struct SweepCase {
   /// under the same configuration (multiple entries; cli/sweep_mirror.hpp).
   /// Empty when the case was checked itself.
   std::string mirror_of;
+  /// The search stopped once every property was violated (docs/checker.md,
+  /// "Sweeps"): `states` counts the breadth-first levels explored up to then.
+  bool stopped_when_decided = false;
 };
 
 /// A sweep's cases compare equal when everything but the timing agrees.
