@@ -17,7 +17,7 @@
 # Z3's own --time-limit is per property (per query for BMC), so the outer
 # limit bounds the whole question. BMC runs at K = 2; a depth is skipped
 # when a smaller one was not reached in LIMIT (BMC to D passes through
-# every smaller depth), and the line says so. Run at nice -n 10.
+# every smaller depth), and the line says so. Runs at nice -n 10 (NICE=19 for 19).
 set -uo pipefail
 bin=$1
 shape=$2
@@ -35,7 +35,7 @@ measure() {
   shift 2
   local start end code
   start=$(date +%s.%N)
-  /usr/bin/time -f "%U %S" -o "$tmp.time" timeout -k 20 "$limit" nice -n 10 "$bin" "$@" > "$tmp" 2>&1
+  /usr/bin/time -f "%U %S" -o "$tmp.time" timeout -k 20 "$limit" nice -n "${NICE:-10}" "$bin" "$@" > "$tmp" 2>&1
   code=$?
   end=$(date +%s.%N)
   local cpu wall summary

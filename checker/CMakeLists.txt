@@ -15,6 +15,7 @@ morphcheck_add_library(checker
     src/symbolic_rules.cpp
     src/symbolic_check.cpp
     src/symbolic_invariant.cpp
+    src/symbolic_seeds.cpp
     src/any_k.cpp
   PUBLIC morphcheck::model morphcheck::properties
   PRIVATE PkgConfig::XXHASH PkgConfig::Z3 Threads::Threads Boost::graph fmt::fmt)

@@ -45,6 +45,11 @@ std::string z3_stats_line(const Z3Run& run) {
                         z.invariant_facts, z.invariant_candidates, z.invariant_rounds, z.invariant_seconds,
                         z.excluded_site_codes, z.excluded_free_codes, z.proved_by_invariant,
                         z.proved_by_invariant == 1 ? "y" : "ies");
+    if (z.invariant_seeds > 0) {
+      line += fmt::format(" ({} candidates first dropped on {} explicit states at K = 1..{}, {:.2f} s; {} Z3 queries)",
+                          z.invariant_seeded_out, z.invariant_seeds, z.seed_k, z.seed_seconds, z.invariant_queries);
+    }
+    line += fmt::format(", {} by induction relative to it", z.proved_by_induction);
   } else if (run.all_k) {
     line += fmt::format("; no invariant (Houdini stopped in round {} of {} candidates, {:.2f} s)", z.invariant_rounds,
                         z.invariant_candidates, z.invariant_seconds);
@@ -77,7 +82,12 @@ std::string with_z3_json(const std::string& doc, const Z3Run& run) {
                                                          {"facts", z.invariant_facts},
                                                          {"excluded_site_codes", z.excluded_site_codes},
                                                          {"excluded_free_codes", z.excluded_free_codes},
-                                                         {"proved", z.proved_by_invariant}}
+                                                         {"proved", z.proved_by_invariant},
+                                                         {"seeds", z.invariant_seeds},
+                                                         {"seeded_out", z.invariant_seeded_out},
+                                                         {"seed_seconds", z.seed_seconds},
+                                                         {"queries", z.invariant_queries},
+                                                         {"proved_by_induction", z.proved_by_induction}}
                                         : nlohmann::json(nullptr)},
                 {"spacer", run.all_k ? nlohmann::json{{"proved", z.spacer_proved},
                                                       {"refuted", z.spacer_refuted},

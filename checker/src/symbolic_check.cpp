@@ -38,6 +38,19 @@ const DomainInvariant& SymbolicModel::invariant() const {
   if (!invariant_) invariant_ = std::make_shared<DomainInvariant>(find_domain_invariant(*enc_, 0));
   return *invariant_;
 }
+InvariantSummary SymbolicModel::invariant_with_seeds(int seed_k, std::size_t max_states) const {
+  const std::vector<SymbolicState> seeds =
+      seed_k > 0 ? explicit_seeds(enc_->model(), seed_k, max_states) : std::vector<SymbolicState>{};
+  const DomainInvariant d = find_domain_invariant(*enc_, 0, seeds);
+  InvariantSummary out;
+  out.inductive = d.inductive;
+  for (const auto& f : d.facts) out.facts.push_back({static_cast<int>(f.kind), f.a, f.b, f.c});
+  out.seeds = d.seeds;
+  out.seeded_out = d.seeded_out;
+  out.queries = d.queries;
+  out.rounds = d.rounds;
+  return out;
+}
 bool SymbolicModel::in_domain_invariant(const SymbolicState& s) const { return invariant().holds(s); }
 int SymbolicModel::invariant_facts() const {
   return invariant().inductive ? static_cast<int>(invariant().facts.size()) : -1;
@@ -281,6 +294,38 @@ bool excluded_by(SymbolicEncoding& enc, const DomainInvariant& dom, PropertyId p
   }
 }
 
+/// Induction relative to the invariant (1-induction strengthened by it): no
+/// initial state violates p, and no step of any command from a state of the
+/// invariant that does not violate p leads to one that does (nor, for a step
+/// property, violates p itself). Then p holds in every reachable state, for
+/// every K. One query per command, like Houdini's.
+bool inductive_relative_to(SymbolicEncoding& enc, const DomainInvariant& dom, PropertyId p, double seconds) {
+  z3::context& ctx = enc.ctx();
+  z3::solver init(ctx);
+  set_timeout(init, seconds);
+  init.add(enc.initial());
+  init.add(enc.state_bad(p));
+  z3::solver step(ctx);
+  set_timeout(step, seconds);
+  step.add(dom.over(enc, enc.x()));
+  step.add(!enc.state_bad(p));
+  const z3::expr bad_next = enc.rename(enc.state_bad(p), enc.x(), enc.y());
+  step.add(is_step_property(p) ? bad_next || enc.step_bad(p) : bad_next);
+  try {
+    if (init.check() != z3::unsat) return false;
+    for (const Rule& r : enc.rules()) {
+      step.push();
+      step.add(r.guard && r.effect);
+      const z3::check_result answer = step.check();
+      step.pop();
+      if (answer != z3::unsat) return false;
+    }
+  } catch (const z3::exception&) {
+    return false;
+  }
+  return true;
+}
+
 /// Spacer: is a state violating p (or a violating step) reachable for some K >= 1?
 /// With an inductive domain invariant the unused counters are replaced by 0
 /// (and left out of the invariant relation) and each step is taken only from
@@ -395,9 +440,17 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
   } else {
     out.all_k = true;
     PropertyMask refuted = 0;
+    const auto seeding = std::chrono::steady_clock::now();
+    const std::vector<SymbolicState> seeds =
+        def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states) : std::vector<SymbolicState>{};
+    zs.seed_seconds = since(seeding);
+    zs.seed_k = def.seed_states > 0 ? def.seed_k : 0;
     const auto houdini = std::chrono::steady_clock::now();
-    const DomainInvariant dom = find_domain_invariant(enc, def.time_limit_seconds);
+    const DomainInvariant dom = find_domain_invariant(enc, def.time_limit_seconds, seeds);
     zs.invariant_seconds = since(houdini);
+    zs.invariant_seeds = dom.seeds;
+    zs.invariant_seeded_out = dom.seeded_out;
+    zs.invariant_queries = dom.queries;
     zs.invariant_rounds = dom.rounds;
     zs.invariant_inductive = dom.inductive;
     zs.invariant_candidates = dom.candidates;
@@ -414,6 +467,12 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         // The invariant alone excludes every violation: proved, no Spacer needed.
         verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
         ++zs.proved_by_invariant;
+        continue;
+      }
+      if (dom.inductive && inductive_relative_to(enc, dom, static_cast<PropertyId>(p), def.time_limit_seconds)) {
+        // Not excluded by the invariant alone, but inductive relative to it: proved, no Spacer needed.
+        verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
+        ++zs.proved_by_induction;
         continue;
       }
       const auto t = std::chrono::steady_clock::now();

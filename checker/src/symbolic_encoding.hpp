@@ -83,6 +83,10 @@ class SymbolicEncoding {
   z3::expr informed(organisms::NodeId node) const;
   z3::expr in_organism(organisms::NodeId node) const;
   z3::expr open(int s) const { return open_[static_cast<std::size_t>(s)]; }
+  /// A code whose site does not exist (the seed alone has no site, yet its
+  /// codebook has records for site 0): it never occurs, and has no tallies,
+  /// rules or cells.
+  bool off_map(const model::FreeRobot& f) const { return f.site >= site_count_; }
 
   void build_facts();
   void build_free_rules();
@@ -140,7 +144,10 @@ struct DomainInvariant {
   int candidates = 0;
   int site_codes = 0;
   bool inductive = false;
-  int rounds = 0;
+  int rounds = 0;   // Houdini rounds: queries that dropped candidates
+  int seeds = 0;    // explicit reachable states the candidates were first checked on
+  int seeded_out = 0;  // candidates those states broke (dropped without a query)
+  int queries = 0;  // Z3 queries (one guarded command each)
   /// Over frame f: the domain and every fact.
   z3::expr over(SymbolicEncoding& enc, const Frame& f) const;
   bool holds(const SymbolicState& s) const;
@@ -148,7 +155,13 @@ struct DomainInvariant {
   bool code_unused(int code) const;
 };
 /// Houdini over those candidates, all rounds within `seconds` (0: no
-/// limit). Not inductive when Z3 gave up.
-DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds);
+/// limit). Not inductive when Z3 gave up. Candidates false in one of
+/// `seeds` (reachable states) are dropped before the first query; each
+/// query is about one guarded command.
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const std::vector<SymbolicState>& seeds = {});
+
+/// Reachable states of the explicit model at K = 1 .. max_k, breadth first,
+/// at most `max_states` expanded in all (symbolic_seeds.cpp).
+std::vector<SymbolicState> explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states);
 
 }  // namespace morphcheck::checker

@@ -7,11 +7,15 @@
 //   - at most one robot has free code c (c not Flocking);
 //   - while a robot has code c, the site of c never has code k;
 //   - no two robots at one site have codes c and d at once.
-// Every candidate true in the initial state is kept; a query asks for a
-// step from a state satisfying the domain and every kept candidate to one
-// breaking some; those broken are dropped, until no step breaks any. What
-// is left is inductive: it holds in every reachable state, for every K (the
-// relation does not depend on K).
+// Every candidate true in the initial state is kept, except those false in
+// a state the explicit model reaches at small K (the seeds: such a fact is
+// no invariant, and dropping it first spares Z3 the rounds that would find
+// that out). A query asks for a step of one guarded command from a state
+// satisfying the domain and every kept candidate to one breaking some; those
+// broken are dropped, until no command has such a step. What is left is
+// inductive: it holds in every reachable state, for every K (the relation
+// does not depend on K). Houdini's answer is the largest inductive subset of
+// the candidates, so the seeds change how fast it is found, not what it is.
 
 #include <fmt/format.h>
 
@@ -85,7 +89,7 @@ bool DomainInvariant::code_unused(int c) const {
   return false;
 }
 
-DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const std::vector<SymbolicState>& seeds) {
   z3::context& ctx = enc.ctx();
   const model::AbstractModel& m = enc.model();
   const Frame& x = enc.x();
@@ -117,57 +121,106 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds) {
     }
   }
 
+  // The seeds: a candidate false in a reachable state is no invariant.
+  std::vector<bool> kept(cands.size(), true);
+  inv.seeds = static_cast<int>(seeds.size());
+  for (const SymbolicState& s : seeds) {
+    for (std::size_t i = 0; i < cands.size(); ++i) {
+      if (kept[i] && !cands[i].holds(s)) {
+        kept[i] = false;
+        ++inv.seeded_out;
+      }
+    }
+  }
+
   const auto start = std::chrono::steady_clock::now();
   z3::solver solver(ctx);
   solver.add(enc.domain());
-  solver.add(enc.transition());
-  std::vector<z3::expr> lits, next;
+  std::vector<z3::expr> lits, next;  // by candidate index; a seeded-out one is never asked about
   for (std::size_t i = 0; i < cands.size(); ++i) {
     lits.push_back(ctx.bool_const(fmt::format("keep{}", i).c_str()));
+    if (!kept[i]) {
+      next.push_back(ctx.bool_val(true));
+      continue;
+    }
     solver.add(z3::implies(lits.back(), candidate_over(enc, cands[i], x)));
     next.push_back(candidate_over(enc, cands[i], y));
   }
+  // One literal per guarded command: a query is about one command's steps
+  // (the relation is their disjunction), a conjunction Z3 decides quickly
+  // where the whole disjunction over hundreds of commands did not.
+  const std::vector<Rule>& rules = enc.rules();
+  std::vector<z3::expr> command;
+  for (std::size_t r = 0; r < rules.size(); ++r) {
+    command.push_back(ctx.bool_const(fmt::format("command{}", r).c_str()));
+    solver.add(z3::implies(command.back(), rules[r].guard && rules[r].effect));
+  }
   const z3::expr next_in_domain = enc.rename(enc.domain(), x, y);
-  std::vector<bool> kept(cands.size(), true);
   auto give_up = [&] {  // nothing assumed; the report still says how far Houdini got
     DomainInvariant none;
     none.rounds = inv.rounds;
+    none.queries = inv.queries;
+    none.seeds = inv.seeds;
+    none.seeded_out = inv.seeded_out;
     none.candidates = static_cast<int>(cands.size());
     return none;
   };
-  for (int round = 1;; ++round) {
-    inv.rounds = round;
-    z3::expr_vector assumptions(ctx), broken(ctx);
+  // "Some kept candidate breaks", renewed after every drop.
+  z3::expr ask = ctx.bool_val(true);
+  auto renew_ask = [&] {
+    z3::expr_vector broken(ctx);
     broken.push_back(!next_in_domain);
     for (std::size_t i = 0; i < cands.size(); ++i) {
-      if (!kept[i]) continue;
-      assumptions.push_back(lits[i]);
-      broken.push_back(!next[i]);
+      if (kept[i]) broken.push_back(!next[i]);
     }
-    const z3::expr ask = ctx.bool_const(fmt::format("houdini_round{}", round).c_str());
+    ask = ctx.bool_const(fmt::format("houdini_round{}", inv.rounds).c_str());
     solver.add(z3::implies(ask, z3::mk_or(broken)));
-    assumptions.push_back(ask);
-    if (seconds > 0) {
-      // One budget for every round.
-      const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (left <= 0) return give_up();
-      set_timeout(solver, left);
+  };
+  renew_ask();
+  // Passes over the commands until none has a step leaving the kept
+  // candidates: then no step does, i.e. they are inductive. A command
+  // found clean stays clean until the next drop (clean_at: the round).
+  std::vector<int> clean_at(rules.size(), -1);
+  for (bool all_clean = false; !all_clean;) {
+    all_clean = true;
+    for (std::size_t r = 0; r < rules.size(); ++r) {
+      while (clean_at[r] != inv.rounds) {
+        all_clean = false;
+        z3::expr_vector assumptions(ctx);
+        for (std::size_t i = 0; i < cands.size(); ++i) {
+          if (kept[i]) assumptions.push_back(lits[i]);
+        }
+        assumptions.push_back(command[r]);
+        assumptions.push_back(ask);
+        if (seconds > 0) {
+          // One budget for every query.
+          const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          if (left <= 0) return give_up();
+          set_timeout(solver, left);
+        }
+        ++inv.queries;
+        z3::check_result answer = z3::unknown;
+        try {
+          answer = solver.check(assumptions);
+        } catch (const z3::exception&) {
+        }
+        if (answer == z3::unsat) {  // this command's steps keep every kept candidate
+          clean_at[r] = inv.rounds;
+          break;
+        }
+        if (answer == z3::unknown) return give_up();  // not known inductive: assume nothing
+        const z3::model mdl = solver.get_model();
+        int dropped = 0;
+        for (std::size_t i = 0; i < cands.size(); ++i) {
+          if (!kept[i] || mdl.eval(next[i], true).is_true()) continue;
+          kept[i] = false;
+          ++dropped;
+        }
+        if (dropped == 0) return give_up();  // the domain itself is left: assume nothing
+        ++inv.rounds;
+        renew_ask();
+      }
     }
-    z3::check_result r = z3::unknown;
-    try {
-      r = solver.check(assumptions);
-    } catch (const z3::exception&) {
-    }
-    if (r == z3::unsat) break;  // no step leaves the kept candidates: inductive
-    if (r == z3::unknown) return give_up();  // not known inductive: assume nothing
-    const z3::model mdl = solver.get_model();
-    int dropped = 0;
-    for (std::size_t i = 0; i < cands.size(); ++i) {
-      if (!kept[i] || mdl.eval(next[i], true).is_true()) continue;
-      kept[i] = false;
-      ++dropped;
-    }
-    if (dropped == 0) return give_up();  // the domain itself is left: assume nothing
   }
   for (std::size_t i = 0; i < cands.size(); ++i) {
     if (kept[i]) inv.facts.push_back(cands[i]);

@@ -105,6 +105,29 @@ TEST(SymbolicInvariantGuard, AStateBreakingAFactIsOutside) {
   EXPECT_GT(outside, 0);
 }
 
+TEST(SymbolicInvariantSeeds, SameInvariantWithFewerQueries) {
+  // Seeding Houdini with the explicit model's reachable states drops
+  // candidates before Z3 is asked, and changes nothing else: Houdini's
+  // answer is the largest inductive subset of the candidates, and a
+  // candidate false in a reachable state is in none. A seed that dropped
+  // an invariant fact would show here as a different fact list.
+  for (const Config& c : {Config{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, "none"},
+                          Config{"BB00", model::Strategy::MultipleEntries, model::Variant::Hardened, model::WorldKind::Exclusive, "ir-loss"}}) {
+    const model::AbstractModel m(instance(c, 1));
+    const SymbolicModel z(m);
+    const InvariantSummary plain = z.invariant_with_seeds(0, 0);
+    const InvariantSummary seeded = z.invariant_with_seeds(3, 100000);
+    ASSERT_TRUE(plain.inductive) << c.shape;
+    ASSERT_TRUE(seeded.inductive) << c.shape;
+    EXPECT_EQ(plain.seeds, 0);
+    EXPECT_EQ(plain.seeded_out, 0);
+    EXPECT_GT(seeded.seeds, 1) << c.shape;
+    EXPECT_GT(seeded.seeded_out, 0) << c.shape;
+    EXPECT_EQ(seeded.facts, plain.facts) << c.shape;
+    EXPECT_LT(seeded.rounds, plain.rounds) << c.shape;  // the seeds did drops Z3 would have had to find
+  }
+}
+
 using model::Strategy;
 using model::Variant;
 using model::WorldKind;

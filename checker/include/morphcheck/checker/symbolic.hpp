@@ -5,6 +5,7 @@
 // K >= 1 with Z3's Horn-clause engine (Spacer). Violations are replayed on
 // the explicit model, so their traces are the explicit engine's.
 
+#include <array>
 #include <atomic>
 #include <memory>
 #include <stdexcept>
@@ -34,6 +35,14 @@ SymbolicState symbolic_state(const model::AbstractModel& m, const std::uint64_t*
 class SymbolicEncoding;
 struct DomainInvariant;
 
+/// Houdini's invariant as a test sees it: the kept facts (kind, a, b, c;
+/// symbolic_encoding.hpp, DomainInvariant), and what it took.
+struct InvariantSummary {
+  bool inductive = false;
+  std::vector<std::array<int, 4>> facts;
+  int seeds = 0, seeded_out = 0, queries = 0, rounds = 0;
+};
+
 /// The symbolic relation of one model, for tests (the drift guard): the
 /// successors Z3 finds for a state, by enumerating the relation's models.
 class SymbolicModel {
@@ -50,6 +59,9 @@ class SymbolicModel {
   bool in_domain_invariant(const SymbolicState& s) const;
   /// How many facts it kept; -1 when it was not found inductive.
   int invariant_facts() const;
+  /// Houdini again, its candidates first checked on the explicit model's
+  /// reachable states at K = 1 .. seed_k (none when 0), at most max_states.
+  InvariantSummary invariant_with_seeds(int seed_k, std::size_t max_states) const;
 
  private:
   const DomainInvariant& invariant() const;
@@ -66,6 +78,11 @@ struct SymbolicDef {
   /// D > 0: BMC to depth D at the instance's K only.
   int depth = 0;
   int search_depth = 60;
+  /// Houdini's seeds (symbolic_seeds.cpp): the explicit model's reachable
+  /// states at K = 1 .. seed_k, at most seed_states expanded (0: no seeds).
+  /// A speed-up only: the invariant is checked inductive by Z3 either way.
+  int seed_k = 3;
+  std::size_t seed_states = 500000;
   double time_limit_seconds = 0;  // per property; 0: none
   /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
   const std::atomic<bool>* stop = nullptr;
@@ -88,6 +105,13 @@ struct SymbolicStats {
   int invariant_candidates = 0, invariant_facts = 0;
   int excluded_site_codes = 0, excluded_free_codes = 0;
   int proved_by_invariant = 0;
+  // Seeds: distinct explicit states (as the encoding sees them) and the
+  // candidates they broke; Z3 queries (one guarded command each).
+  int invariant_seeds = 0, invariant_seeded_out = 0, invariant_queries = 0;
+  int seed_k = 0;  // the seeds' K = 1 .. seed_k
+  double seed_seconds = 0;
+  // Properties proved by induction relative to the invariant (no Spacer).
+  int proved_by_induction = 0;
   double invariant_seconds = 0;
   double spacer_seconds = 0;
   int bmc_depth = 0;           // steps BMC unrolled (0: BMC not run)
