@@ -146,6 +146,7 @@ void SymbolicEncoding::build_facts() {
       obstructing(site_count_), latched(site_count_), pose(site_count_);
   for (int c = 1; c < codes_; ++c) {
     const FreeRobot& f = m_.free_robot(static_cast<std::uint16_t>(c));
+    if (off_map(f)) continue;  // its site does not exist: the code never occurs
     if (f.dead) dead_codes_.push_back(c);
     const std::uint64_t obs = w.obstructs(f.site, f.spot, f.dead);
     for (int s = 0; s < site_count_; ++s) {
@@ -320,6 +321,7 @@ void SymbolicEncoding::build_free_rules() {
 
   for (int c = 1; c < codes_; ++c) {
     const FreeRobot& f = m_.free_robot(static_cast<std::uint16_t>(c));
+    if (off_map(f)) continue;  // its site does not exist: the code never occurs
     if (f.dead) continue;
     const int s = f.site;
     const auto si = static_cast<std::size_t>(s);
@@ -570,6 +572,7 @@ void SymbolicEncoding::build_face_rules() {
           blocked.push_back(ctx_.bool_val(true));
           for (int c = 1; c < codes_; ++c) {
             const FreeRobot& f = m_.free_robot(static_cast<std::uint16_t>(c));
+            if (off_map(f)) continue;  // its site does not exist: the code never occurs
             if (!world.in_docking_cell(f.site, f.spot, s)) continue;
             const z3::expr moved = c == target ? n(c) - 1 : n(c);
             int out_code = 0;
@@ -740,6 +743,7 @@ void SymbolicEncoding::build_properties() {
       std::vector<int> docking, unlocked;
       for (int c = 1; c < codes_; ++c) {
         const FreeRobot& f = m_.free_robot(static_cast<std::uint16_t>(c));
+        if (off_map(f)) continue;  // its site does not exist: the code never occurs
         if (f.robot.state != SwarmState::Docking || f.site != s) continue;
         docking.push_back(c);
         if (!f.locked) unlocked.push_back(c);
@@ -756,6 +760,7 @@ void SymbolicEncoding::build_properties() {
     if (w.has_bodies()) {
       for (int c = 1; c < codes_; ++c) {
         const FreeRobot& f = m_.free_robot(static_cast<std::uint16_t>(c));
+        if (off_map(f)) continue;  // its site does not exist: the code never occurs
         const auto cell = !f.locked ? w.cell(f.site, f.spot) : std::nullopt;
         if (!cell) continue;
         const z3::expr has = n(c) >= 1;
@@ -765,6 +770,7 @@ void SymbolicEncoding::build_properties() {
         }
         for (int d = c; d < codes_; ++d) {
           const FreeRobot& g = m_.free_robot(static_cast<std::uint16_t>(d));
+          if (off_map(g)) continue;
           if (g.locked || !w.same_cell(f.site, f.spot, g.site, g.spot)) continue;
           if (f.site == g.site && f.spot == Spot::Approach && g.spot == Spot::Approach) continue;
           bad.push_back(d == c ? n(c) >= 2 : has && n(d) >= 1);

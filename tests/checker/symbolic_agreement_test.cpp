@@ -154,6 +154,21 @@ TEST(SymbolicAgreement, SampleOfTheMatrix) {
   EXPECT_EQ(compared, static_cast<int>(chosen.size()));
 }
 
+TEST(SymbolicAgreement, TheSeedAloneAgrees) {
+  // The matrix's 1-robot shape (the empty sequence: the seed alone, no
+  // site) crashed the encoding, which indexed a per-site tally by the site
+  // of codebook records for a site that does not exist. Both engines now
+  // agree on it, all-K included.
+  for (auto v : {model::Variant::Paper, model::Variant::Hardened}) {
+    const Config c{"", model::Strategy::MultipleEntries, v, model::WorldKind::Exclusive, true};
+    EXPECT_EQ(compare(c), "");
+    const auto m = make_model(c, 1);
+    const SymbolicResult z = symbolic_check(*m, SymbolicDef{});
+    ASSERT_EQ(z.result.outcomes.size(), 6u);
+    for (const auto& o : z.result.outcomes) EXPECT_EQ(o.verdict, Verdict::Holds) << o.property;
+  }
+}
+
 TEST(SymbolicAgreement, AllKProofMeetsNoViolationAtSmallK) {
   // B0, single entry, hardened, permissive: Spacer proves every property for all K.
   const Config c{"B0", model::Strategy::SingleEntry, model::Variant::Hardened, model::WorldKind::Permissive, false};
