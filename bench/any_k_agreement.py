@@ -51,7 +51,7 @@ def main():
         listing = subprocess.run([binary, "shapes", "-n", str(max_robots), "--list", "-q"], capture_output=True,
                                  text=True, check=True).stdout
         shapes = [l.split("\t")[0] for l in listing.splitlines() if l.count("\t") == 4 and set(l.split("\t")[0]) <= set("BLR0")]
-    counts = {"configurations": 0, "contradictions": 0, "compared": 0}
+    counts = {"configurations": 0, "contradictions": 0}
     with open(out, "a") as f:
         for shape, strategy, variant, world, faults in itertools.product(
                 shapes, ["single", "multiple"], ["paper", "hardened"], ["exclusive", "permissive"], ["none", "ir-loss"]):
