@@ -16,5 +16,6 @@ morphcheck_add_library(checker
     src/symbolic_check.cpp
     src/symbolic_invariant.cpp
     src/any_k.cpp
+    src/symmetry.cpp
   PUBLIC morphcheck::model morphcheck::properties
   PRIVATE PkgConfig::XXHASH PkgConfig::Z3 Threads::Threads Boost::graph fmt::fmt)

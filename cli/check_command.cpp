@@ -27,6 +27,7 @@
 #include "morphcheck/checker/bfs.hpp"
 #include "check_z3.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/symmetry.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/assembly_order.hpp"
 #include "morphcheck/organisms/resolve.hpp"
@@ -70,7 +71,7 @@ struct CheckOptions {
   bool replay = false;   // replay each counterexample in Box2D (replay_option.hpp)
   std::string engine = "explicit";  // or z3 (check_z3.hpp)
   int depth = 0;                     // --engine z3: BMC to this depth; 0: prove for all K
-  std::string reduction = "none";    // or por: partial-order reduction (docs/checker.md)
+  std::string reduction = "none";    // or por: partial-order reduction; or symmetry: the mirror quotient (docs/checker.md)
 };
 
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
@@ -149,6 +150,15 @@ int run_check(const CheckOptions& o) {
     if (o.engine != "explicit") throw InputError("--reduction por is the explicit engine's: it cannot be used with --engine z3");
     def.reduction = true;
   }
+  if (o.reduction == "symmetry") {
+    // The quotient is searched by the breadth-first engine, safety properties only (docs/checker.md).
+    if (liveness.any()) {
+      throw InputError("--reduction symmetry decides the safety properties only: the liveness engine does not search the "
+                       "quotient yet; use --reduction none for always-assemblable or eventually-assembled");
+    }
+    if (any_k) throw InputError("--reduction symmetry is for a concrete K, not --free-robots any");
+    if (o.engine != "explicit") throw InputError("--reduction symmetry is the explicit engine's: it cannot be used with --engine z3");
+  }
   if (any_k && o.replay) throw InputError("--replay replays concrete counterexamples: it cannot be used with --free-robots any");
   if (any_k) {
     if (liveness.any()) throw InputError("--free-robots any decides the safety properties only, not always-assemblable or eventually-assembled");
@@ -186,7 +196,12 @@ int run_check(const CheckOptions& o) {
     std::optional<Z3Run> z3_run;
     if (o.engine == "z3") z3_run = run_z3(*model, def.properties, o.depth, o.time_limit, liveness.any(), def.stop);
     const checker::ProtocolSystem system(z3_run && z3_run->trace_model ? *z3_run->trace_model : *model);
+    // --reduction symmetry: the mirror automorphism where the instance has one, else a full search and the reason.
+    std::string symmetry_off;
+    const auto symmetry = o.reduction == "symmetry" ? checker::mirror_symmetry(*model, symmetry_off) : nullptr;
+    def.symmetry = symmetry.get();
     const checker::CheckResult result = z3_run ? z3_run->result : checker::breadth_first_search(system, def);
+    def.symmetry = nullptr;
     // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).
     const std::optional<checker::LivenessResult> live = z3_run ? std::nullopt : run_liveness(system, def, liveness);
     if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
@@ -195,9 +210,23 @@ int run_check(const CheckOptions& o) {
       json_docs.push_back(reports::check_to_json(system, result, ctx));
       if (live) json_docs.back() = reports::with_liveness_json(json_docs.back(), *live);
       if (z3_run) json_docs.back() = with_z3_json(json_docs.back(), *z3_run);
+      if (o.reduction == "symmetry") {
+        nlohmann::ordered_json j = nlohmann::ordered_json::parse(json_docs.back());
+        j["symmetry"] = {{"reduction", symmetry ? "mirror" : "none"},
+                         {"off_reason", symmetry ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(symmetry_off)}};
+        json_docs.back() = j.dump(2) + "\n";
+      }
     } else {
       std::cout << reports::check_to_text(system, result, ctx);
       if (z3_run) std::cout << z3_run->note;
+      if (o.reduction == "symmetry") {
+        if (symmetry) {
+          fmt::print("  symmetry reduction: mirror: states are counted up to the mirror image (one per orbit); "
+                     "counterexamples are replayed as runs of the full model\n");
+        } else {
+          fmt::print("  symmetry reduction: off: {}\n", symmetry_off);
+        }
+      }
       if (!o.order_file.empty()) {
         std::string names;
         for (organisms::NodeId id : model->instance().order) names += " " + shape.tree.display_name(id);
@@ -317,7 +346,9 @@ void register_check_command(CLI::App& app) {
                   "bounded model checking at K")->check(CLI::IsMember({"explicit", "z3"}))->capture_default_str();
   cmd->add_option("--reduction", opts->reduction,
                   "none, or por: partial-order reduction of independent sites (safety properties only; counterexamples "
-                  "may be longer than the shortest)")->check(CLI::IsMember({"none", "por"}))->capture_default_str();
+                  "may be longer than the shortest); symmetry: search up to the mirror image of a self-mirror shape "
+                  "(multiple entries; safety properties only)")
+      ->check(CLI::IsMember({"none", "por", "symmetry"}))->capture_default_str();
   cmd->add_option("--depth", opts->depth, "--engine z3: bounded model checking to this many steps")
       ->check(CLI::Range(1, 100000));
   // ",,," is no list of faults or properties: refused, not read as "none".

@@ -21,4 +21,5 @@ morphcheck_add_library(model
     src/organism_steps.cpp
     src/describe.cpp
     src/partial_order.cpp
+    src/mirror_map.cpp
   PUBLIC morphcheck::organisms fmt::fmt)

@@ -14,6 +14,7 @@
 #include "worker_pool.hpp"
 #include "morphcheck/checker/state_store.hpp"
 #include "reduction.hpp"
+#include "symmetry_search.hpp"
 
 namespace morphcheck::checker {
 
@@ -129,6 +130,8 @@ class ChunkVisitor final : public SuccessorVisitor {
 }  // namespace
 
 CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef& def) {
+  // Symmetry reduction: the same search over the quotient (symmetry.cpp).
+  if (def.symmetry != nullptr) return detail::search_quotient(system, def);
   const int words = system.words();
   const auto w = static_cast<std::size_t>(words);
   const int threads = std::min(kMaxThreads, def.threads > 0 ? def.threads

@@ -43,3 +43,9 @@ morphcheck_add_test(partial_order_test
   SOURCES partial_order_test.cpp
   LIBS morphcheck::checker morphcheck::reports morphcheck::organisms
   LABELS checker)
+
+# The mirror symmetry reduction against the full search (docs/checker.md, "Mirror symmetry reduction").
+morphcheck_add_test(symmetry_reduction_test
+  SOURCES symmetry_reduction_test.cpp
+  LIBS morphcheck::checker morphcheck::reports morphcheck::organisms
+  LABELS checker)

@@ -23,6 +23,8 @@ struct Progress {
   std::size_t memory_bytes = 0;
 };
 
+class StateSymmetry;  // symmetry.hpp
+
 struct CheckDef {
   PropertyMask properties = ~PropertyMask{0};  // which properties to decide
   std::uint64_t max_states = 0;                // 0: no limit; reaching it gives incomplete
@@ -36,6 +38,7 @@ struct CheckDef {
   bool want_traces = true;                     // reconstruct counterexamples
   StoreKind store = StoreKind::automatic;      // the visited set's layout (state_store.hpp)
   bool reduction = false;                      // partial-order reduction (Expander::expand_reduced): safety only
+  const StateSymmetry* symmetry = nullptr;     // symmetry reduction (symmetry.hpp): search the quotient; safety only
   std::function<void(const Progress&)> on_progress;  // called about once a second, if set
   double progress_interval_seconds = 1.0;
 };

@@ -168,6 +168,7 @@ class AbstractModel {
 
  private:
   friend class SuccessorBuilder;
+  friend class MirrorMap;  // mirror_map.hpp: writes a state's site fields in mirrored order
   // The step generators, one file each (model/src/).
   void free_robot_steps(StepContext& c) const;
   void face_steps(StepContext& c) const;
