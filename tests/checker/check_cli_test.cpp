@@ -57,6 +57,22 @@ TEST(CheckCli, ReductionRefusesLivenessAndSaysSoInJson) {
   EXPECT_NE(text.out.find("a counterexample is a run of the full model, not always the shortest"), std::string::npos) << text.out;
 }
 
+TEST(CheckCli, SymmetryReductionSaysWhereItAppliesAndRefusesLiveness) {
+  // Mirror symmetry reduction (docs/checker.md): organism 2 is its own mirror image.
+  const auto r = run_morphcheck({"check", "organism2", "--reduction", "symmetry", "--json", "-q"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j["symmetry"]["reduction"], "mirror");
+  EXPECT_EQ(j["stats"]["states"], 5256);  // (10,336 + 176) / 2
+  const auto off = run_morphcheck({"check", "organism1", "--reduction", "symmetry", "-q"});
+  EXPECT_EQ(off.exit_code, 0) << off.err;
+  EXPECT_NE(off.out.find("symmetry reduction: off: the shape BBBB00RBBLB00RB0000000 is not its own mirror image"),
+            std::string::npos) << off.out;
+  const auto live = run_morphcheck({"check", "organism2", "--reduction", "symmetry", "--property", "always-assemblable", "-q"});
+  EXPECT_EQ(live.exit_code, 2);
+  EXPECT_NE(live.err.find("--reduction symmetry decides the safety properties only"), std::string::npos) << live.err;
+}
+
 TEST(CheckCli, BadInputExitsTwoWithTheReason) {
   auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss,gremlins"});
   EXPECT_EQ(r.exit_code, 2);

@@ -153,6 +153,7 @@ struct Counts {
   std::uint64_t full = 0;
   std::uint64_t fixed = 0;
   std::uint64_t reduced = 0;
+  int lifted_off_quotient = 0;  // counterexamples whose run leaves the canonical states (the lift mirrored a step)
 };
 
 /// Full and reduced searches of one instance, compared; with `commutation`,
@@ -196,6 +197,25 @@ Counts compare(const Spec& spec, bool commutation, std::uint64_t sample = 1) {
     }
   }
   expect_traces_verify(system, reduced, spec.shape);
+  // The quotient's own paths (its states canonical): the lifted run has the
+  // same length and each of its states has the path's state as canonical form.
+  checker::CheckDef plain;
+  const auto quotient = checker::quotient_system(system, *g);
+  const checker::CheckResult q = checker::breadth_first_search(*quotient, plain);
+  for (std::size_t i = 0; i < q.outcomes.size() && i < reduced.outcomes.size(); ++i) {
+    if (!q.outcomes[i].trace || !reduced.outcomes[i].trace) continue;
+    const auto& path = *q.outcomes[i].trace;
+    const auto& run = *reduced.outcomes[i].trace;
+    EXPECT_EQ(path.length(), run.length());
+    bool off = false;
+    for (std::size_t k = 0; k < path.states.size() && k < run.states.size(); ++k) {
+      State canon(run.states[k].size());
+      checker::canonicalise(*g, system.words(), run.states[k].data(), canon.data());
+      EXPECT_EQ(canon, path.states[k]);
+      off = off || run.states[k] != path.states[k];
+    }
+    c.lifted_off_quotient += off;
+  }
   return c;
 }
 
@@ -235,17 +255,19 @@ TEST(SymmetryReduction, MirrorIsAnAutomorphismAndBurnsideCountsTheOrbits) {
       {model::Variant::Hardened, model::WorldKind::Permissive, 1, "stall,death", 5},
   };
   ASSERT_GE(self_mirror_shapes(4).size(), 2u);
-  int with_fixed_points = 0, proper = 0;
+  int with_fixed_points = 0, proper = 0, lifted_off = 0;
   for (const Config& c : configs) {
     for (const std::string& shape : self_mirror_shapes(c.max_robots)) {
       const Counts n = compare({shape, model::Strategy::MultipleEntries, c.variant, model::Mutation::None, c.k, c.faults, c.world}, true, 4);
       with_fixed_points += n.fixed > 0;
+      lifted_off += n.lifted_off_quotient;
       proper += n.fixed < n.full;
     }
   }
   // The test means something: states fixed by the mirror and states not.
   EXPECT_GT(with_fixed_points, 0);
   EXPECT_GT(proper, 0);
+  EXPECT_GT(lifted_off, 0);  // some lifted counterexample really mirrors a step
 }
 
 TEST(SymmetryReduction, BurnsideGoldenCountsOfOrganism2) {
