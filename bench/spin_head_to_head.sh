@@ -113,7 +113,7 @@ t = open(sys.argv[1]).read()
 def grab(p, default="0"):
     m = re.findall(p, t)
     return m[-1] if m else default
-stored = grab(r"(\d+) states, stored")
+stored = grab(r"([0-9.e+]+) states, stored")
 if stored == "0":  # stopped by the time limit: the last progress line ("Depth= ... States= 1e+06 ...")
     stored = grab(r"States=\s*([0-9.e+]+)")
     trans = grab(r"Transitions=\s*([0-9.e+]+)")
