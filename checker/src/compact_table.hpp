@@ -67,23 +67,32 @@ class BitMixer {
 /// remainder v % R and its displacement from home: about
 /// rest_bits - log2(C) + 6 bits, packed back to back.
 ///
-/// Linear probing, kept in Robin Hood order (slots sorted by home), so that
-/// the displacement stays small (at most kMaxDisplacement; a slot stores
-/// displacement + 1, and 0 is an empty slot) and a probe for an absent value
-/// stops as soon as it passes the values of its home. A value that cannot
-/// be placed within that displacement (values chosen to collide; at a load
-/// of at most 0.85 with mixed values, practically never) goes to a side
-/// stash, so no input makes the table grow without bound, and the table
-/// grows only when full() said it would.
+/// Linear probing, kept in Robin Hood order and, within a home, in order of
+/// remainder: the slots are sorted by value. So the displacement stays
+/// small (at most kMaxDisplacement; a slot stores displacement + 1, and 0 is
+/// an empty slot), a probe stops as soon as it passes where the value would
+/// be, and a growth is one sequential merge (each value, in order, goes to
+/// its new home or just after the value before it: no probing, no shifting).
+/// A value that cannot be placed within that displacement (values chosen to
+/// collide; at a load of at most 0.85 with mixed values, practically never)
+/// goes to a side stash, so no input makes the table grow without bound,
+/// and the table grows only when full() said it would.
 ///
-/// The table grows by 1/8 when 85% full: the load stays between 0.75 and
-/// 0.85 (growing rehashes everything, sequentially, and is cheap next to
-/// the random probes).
+/// The table grows when 85% full, to the largest capacity that keeps it
+/// within 7.5 bytes a value (next_capacity), and at least by 1/8: a slot of
+/// 43 bits (a table of half a million homes of a 61-bit state) grows by
+/// about 1/5 (load 0.72-0.85, each value moved about 6 times in all), one
+/// of 48 bits by 1/8 (load 0.75-0.85, moved about 9 times), so the 8 bytes
+/// a state hold either way; the merge makes a move cheap (sequential, a
+/// few ns).
 class CompactTable {
  public:
   static constexpr int kDisplacementBits = 6;
   static constexpr std::size_t kMaxDisplacement = (std::size_t{1} << kDisplacementBits) - 2;
   static constexpr std::size_t kInitialCapacity = 64;
+  /// Bytes a value a growth may leave the table at (issue 12 asks at most 8
+  /// a state; the rest is room for the spare slots and rounding).
+  static constexpr double kTargetBytes = 7.5;
 
   explicit CompactTable(int rest_bits, std::size_t capacity = kInitialCapacity) : rest_bits_(rest_bits) {
     if (rest_bits < 1 || rest_bits > 64) throw std::logic_error("CompactTable: width out of range");
@@ -98,6 +107,7 @@ class CompactTable {
     return words_for(capacity, width_for(rest_bits, capacity)) * sizeof(std::uint64_t);
   }
   std::size_t size() const { return count_ + stash_.size(); }
+  std::size_t stashed() const { return stash_.size(); }
   /// Positions find's answers range over (slots, then the stash).
   std::size_t positions() const { return slots_ + stash_.size(); }
   std::size_t bytes() const {
@@ -105,25 +115,35 @@ class CompactTable {
   }
   /// The next insert grows the table first (to grown_bytes()).
   bool full() const { return (count_ + 1) * 20 > capacity_ * 17; }
-  std::size_t grown_bytes() const { return bytes_for(rest_bits_, grown(capacity_)); }
+  std::size_t grown_bytes() const { return bytes_for(rest_bits_, next_capacity()); }
+  /// What the next growth makes of the capacity: as large as keeps the
+  /// table within kTargetBytes a value (so it is moved fewer times), with
+  /// the current slot width (a larger table's is the same or a bit less),
+  /// and never less than grown(capacity), at most twice the capacity.
+  std::size_t next_capacity() const {
+    const std::size_t at_least = grown(capacity_);
+    const double values = static_cast<double>(size() + 1);
+    const double bits = (kTargetBytes * values - 3 * sizeof(std::uint64_t)) * 8.0;
+    const double slots = bits / static_cast<double>(width_) - static_cast<double>(kMaxDisplacement + 2);
+    if (!(slots > static_cast<double>(at_least))) return at_least;
+    return std::min(static_cast<std::size_t>(slots), 2 * capacity_);
+  }
   int slot_bits() const { return width_; }
 
+  /// The home slot's line, and the line three slots on if that is another
+  /// one: a probe reads a few slots, and a new value's scan to the end of
+  /// its run often crosses into the next line.
   void prefetch(std::uint64_t value) const {
     const std::size_t bit = split(value).home * static_cast<std::size_t>(width_);
-    __builtin_prefetch(reinterpret_cast<const unsigned char*>(data_.data()) + (bit >> 3));
+    const unsigned char* at = reinterpret_cast<const unsigned char*>(data_.data()) + (bit >> 3);
+    __builtin_prefetch(at);
+    __builtin_prefetch(at + ((3 * static_cast<std::size_t>(width_)) >> 3) + 8);
   }
 
   /// True if the value was new.
   bool insert(std::uint64_t value) {
     if (full()) grow();
-    switch (place(value)) {
-      case Placed::added: return true;
-      case Placed::present: return false;
-      case Placed::overflow: break;
-    }
-    if (find_in_stash(value) >= 0) return false;
-    stash_.emplace(value, stash_.size());
-    return true;
+    return add(value);
   }
 
   /// Position of the value in [0, positions()), or -1.
@@ -134,8 +154,12 @@ class CompactTable {
       const std::uint64_t s = get(pos);
       if (s == 0) break;
       const std::uint64_t sd = (s & kDispMask) - 1;
-      if (sd < d) break;
-      if (sd == d && (s >> kDisplacementBits) == rem) return static_cast<std::int64_t>(pos);
+      if (sd < d) break;  // past this home's values
+      if (sd == d) {
+        const std::uint64_t sr = s >> kDisplacementBits;
+        if (sr == rem) return static_cast<std::int64_t>(pos);
+        if (sr > rem) break;  // past where it would be
+      }
     }
     const std::int64_t in_stash = find_in_stash(value);
     return in_stash < 0 ? -1 : static_cast<std::int64_t>(slots_) + in_stash;
@@ -200,8 +224,8 @@ class CompactTable {
     }
     return {q, r};
   }
-  std::uint64_t get(std::size_t pos) const {
-    const std::size_t bit = pos * static_cast<std::size_t>(width_);
+  std::uint64_t get(std::size_t pos) const { return get_bit(pos * static_cast<std::size_t>(width_)); }
+  std::uint64_t get_bit(std::size_t bit) const {
     if (width_ <= 57) {  // the slot lies within 8 bytes from its first byte
       std::uint64_t v;
       std::memcpy(&v, reinterpret_cast<const unsigned char*>(data_.data()) + (bit >> 3), sizeof v);
@@ -243,7 +267,11 @@ class CompactTable {
       }
       const std::uint64_t sd = (s & kDispMask) - 1;
       if (sd < d) break;  // past the values of this home: absent
-      if (sd == d && (s >> kDisplacementBits) == rem) return Placed::present;
+      if (sd == d) {
+        const std::uint64_t sr = s >> kDisplacementBits;
+        if (sr == rem) return Placed::present;
+        if (sr > rem) break;  // its place in the home's sorted run
+      }
     }
     // Make room at pos: shift the run up to the next empty slot by one,
     // each shifted value one further from its home.
@@ -300,9 +328,59 @@ class CompactTable {
     return it == stash_.end() ? -1 : static_cast<std::int64_t>(it->second);
   }
 
+  bool add(std::uint64_t value) {
+    switch (place(value)) {
+      case Placed::added: return true;
+      case Placed::present: return false;
+      case Placed::overflow: break;
+    }
+    if (find_in_stash(value) >= 0) return false;
+    stash_.emplace(value, stash_.size());
+    return true;
+  }
+
+  /// Sets an empty slot of a fresh table (its bits are zero): an or into
+  /// aligned words, so consecutive slots do not stall on store forwarding.
+  void put_fresh(std::size_t pos, std::uint64_t s) {
+    const std::size_t bit = pos * static_cast<std::size_t>(width_);
+    const unsigned o = bit % 64;
+    std::uint64_t* d = data_.data() + bit / 64;
+    d[0] |= s << o;
+    if (o + static_cast<unsigned>(width_) > 64) d[1] |= s >> (64 - o);
+  }
+
+  /// The merge: the slots hold the values in increasing order, and so do
+  /// the new homes (v / R' with R' < R), so each value goes to its new home
+  /// or, if that is taken, to the slot after the previous value's. What
+  /// would land beyond the displacement's reach, and the stash, are added
+  /// afterwards the ordinary way (in their order, so the result is
+  /// deterministic).
   void grow() {
-    CompactTable bigger(rest_bits_, grown(capacity_));
-    for_each([&](std::uint64_t v) { bigger.insert(v); });
+    CompactTable bigger(rest_bits_, next_capacity());
+    std::vector<std::uint64_t> later;
+    std::size_t next = 0;
+    const auto w = static_cast<std::size_t>(width_);
+    for (std::size_t pos = 0, bit = 0; pos < slots_; ++pos, bit += w) {
+      const std::uint64_t s = get_bit(bit);
+      if (s == 0) continue;
+      const std::uint64_t value = (pos - ((s & kDispMask) - 1)) * divisor_ + (s >> kDisplacementBits);
+      const auto [home, rem] = bigger.split(value);
+      const std::size_t at = std::max<std::size_t>(next, home);
+      if (at - home > kMaxDisplacement) {
+        later.push_back(value);
+        continue;
+      }
+      bigger.put_fresh(at, (rem << kDisplacementBits) | (at - home + 1));
+      next = at + 1;
+    }
+    bigger.count_ = count_ - later.size();
+    if (!stash_.empty()) {
+      std::vector<std::pair<std::size_t, std::uint64_t>> by_order;
+      for (const auto& [value, order] : stash_) by_order.emplace_back(order, value);
+      std::sort(by_order.begin(), by_order.end());
+      for (const auto& [order, value] : by_order) later.push_back(value);
+    }
+    for (std::uint64_t value : later) bigger.add(value);
     *this = std::move(bigger);
   }
 

@@ -56,6 +56,28 @@ int right_words(int words) { return words - words / 2; }
 
 }  // namespace
 
+namespace {
+
+// One-word compact states: the mix of the state's key_bits bits, at the top
+// of the word (so shard_of reads its top bits), and what remains below the
+// shard bits: the value the shard's table keeps.
+std::uint64_t one_word_mix(const BitMixer& mixer, std::uint64_t state) {
+  if (state > mixer.mask()) throw std::logic_error("a state has bits set beyond the width its system declared");
+  return mixer.mix(state) << (64 - mixer.bits());
+}
+
+const BitMixer& mixer_for(int bits) {
+  // One mixer per width, built once (the widths are few: 8..63).
+  static const std::vector<BitMixer> mixers = [] {
+    std::vector<BitMixer> m;
+    for (int b = 8; b <= 64; ++b) m.emplace_back(b);
+    return m;
+  }();
+  return mixers[static_cast<std::size_t>(bits - 8)];
+}
+
+}  // namespace
+
 StateStore::StateStore(int words, StoreKind kind, int state_bits)
     : words_(words),
       kind_(kind != StoreKind::automatic ? kind : words == 1 ? StoreKind::compact : StoreKind::plain),
@@ -63,6 +85,7 @@ StateStore::StateStore(int words, StoreKind kind, int state_bits)
       shards_(kShards) {
   if (words < 1) throw std::logic_error("StateStore: a state has at least one word");
   if (kind_ == StoreKind::compact && words_ == 1 && state_bits > 0) key_bits_ = std::clamp(state_bits, 8, 63);
+  if (kind_ == StoreKind::compact && words_ == 1) mixer_ = &mixer_for(key_bits_);
   for (Shard& s : shards_) {
     if (kind_ == StoreKind::plain) {
       s.capacity = kInitialCapacity;
@@ -86,30 +109,9 @@ std::uint64_t StateStore::hash(const std::uint64_t* state, int words) {
   return XXH3_64bits(state, sizeof(std::uint64_t) * static_cast<std::size_t>(words));
 }
 
-namespace {
-
-// One-word compact states: the mix of the state's key_bits bits, at the top
-// of the word (so shard_of reads its top bits), and what remains below the
-// shard bits: the value the shard's table keeps.
-std::uint64_t one_word_mix(const BitMixer& mixer, std::uint64_t state) {
-  if (state > mixer.mask()) throw std::logic_error("a state has bits set beyond the width its system declared");
-  return mixer.mix(state) << (64 - mixer.bits());
-}
-
-const BitMixer& mixer_for(int bits) {
-  // One mixer per width, built once (the widths are few: 8..63).
-  static const std::vector<BitMixer> mixers = [] {
-    std::vector<BitMixer> m;
-    for (int b = 8; b <= 64; ++b) m.emplace_back(b);
-    return m;
-  }();
-  return mixers[static_cast<std::size_t>(bits - 8)];
-}
-
-}  // namespace
 
 std::uint64_t StateStore::key_hash(const std::uint64_t* state) const {
-  if (kind_ == StoreKind::compact && words_ == 1) return one_word_mix(mixer_for(key_bits_), *state);
+  if (mixer_ != nullptr) return one_word_mix(*mixer_, *state);
   return hash(state, words_);
 }
 

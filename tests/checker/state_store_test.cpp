@@ -68,6 +68,10 @@ void check_table(int rest_bits, const std::vector<std::uint64_t>& values) {
   EXPECT_EQ(positions.size(), oracle.size()) << "two values share a position";
   std::vector<std::uint64_t> listed;
   t.for_each([&](std::uint64_t v) { listed.push_back(v); });
+  // The slots hold their values in increasing order (what makes a growth
+  // one merge), the stash's come after them.
+  EXPECT_TRUE(std::is_sorted(listed.begin(), listed.end() - static_cast<std::ptrdiff_t>(t.stashed())))
+      << "the slots are not in order of value";
   std::sort(listed.begin(), listed.end());
   std::vector<std::uint64_t> expected(oracle.begin(), oracle.end());
   std::sort(expected.begin(), expected.end());
@@ -84,6 +88,32 @@ TEST(CompactTable, RandomValuesAcrossGrowthsAtManyWidths) {
     SCOPED_TRACE(bits);
     check_table(bits, values);
   }
+}
+
+TEST(CompactTable, GrowsAsFarAsTheTargetBytesAllowAndNoFurther) {
+  // Mixed 44-bit values (slots of about 30 bits at these sizes): each growth
+  // takes the table to just within kTargetBytes a value, so after it the
+  // table never holds more than that (the 8 bytes with room to
+  // spare), and it grows by more than the minimal 1/8 (about 1/5 here).
+  const BitMixer mix(44);
+  CompactTable t(44);
+  std::size_t growths = 0;
+  std::size_t last_capacity = t.capacity();
+  for (std::uint64_t i = 0; i < 100000; ++i) {
+    const std::size_t expected = t.full() ? t.next_capacity() : t.capacity();
+    ASSERT_TRUE(t.insert(mix.mix(i)));
+    ASSERT_EQ(t.capacity(), expected);
+    if (t.capacity() != last_capacity) {
+      ++growths;
+      if (t.size() > 1000) {
+        EXPECT_LE(static_cast<double>(t.bytes()), CompactTable::kTargetBytes * static_cast<double>(t.size())) << i;
+        EXPECT_GT(t.capacity(), CompactTable::grown(last_capacity)) << i;
+      }
+      last_capacity = t.capacity();
+    }
+    ASSERT_LE(static_cast<double>(t.bytes()), 8.0 * static_cast<double>(t.size()) + 1024) << i;
+  }
+  EXPECT_LT(growths, 45u);  // by 1/8 each time, 64 homes would take about 65 growths to this size
 }
 
 TEST(CompactTable, ValuesOfOneHomeOverflowIntoTheStashAndStayExact) {

@@ -17,6 +17,10 @@
 
 namespace morphcheck::checker {
 
+namespace detail {
+class BitMixer;
+}
+
 /// automatic: compact for one-word states, plain for longer ones (where the
 /// compact layout's tree compression is 2.3 times slower: docs/performance.md).
 enum class StoreKind { automatic, compact, plain };
@@ -68,6 +72,7 @@ class StateStore {
   int words_;
   StoreKind kind_;
   int key_bits_;  // one-word compact: the width of the mixed state
+  const detail::BitMixer* mixer_ = nullptr;  // one-word compact: the mix of that width
   std::vector<Shard> shards_;
 };
 
