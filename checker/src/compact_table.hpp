@@ -130,14 +130,9 @@ class CompactTable {
   }
   int slot_bits() const { return width_; }
 
-  /// The home slot's line, and the line three slots on if that is another
-  /// one: a probe reads a few slots, and a new value's scan to the end of
-  /// its run often crosses into the next line.
   void prefetch(std::uint64_t value) const {
     const std::size_t bit = split(value).home * static_cast<std::size_t>(width_);
-    const unsigned char* at = reinterpret_cast<const unsigned char*>(data_.data()) + (bit >> 3);
-    __builtin_prefetch(at);
-    __builtin_prefetch(at + ((3 * static_cast<std::size_t>(width_)) >> 3) + 8);
+    __builtin_prefetch(reinterpret_cast<const unsigned char*>(data_.data()) + (bit >> 3));
   }
 
   /// True if the value was new.
