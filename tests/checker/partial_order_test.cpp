@@ -13,9 +13,7 @@
 
 #include "check_fixture.hpp"
 #include "morphcheck/model/label.hpp"
-#include "morphcheck/reports/trace.hpp"
-#include "morphcheck/reports/trace_builder.hpp"
-#include "morphcheck/reports/trace_verify.hpp"
+#include "trace_check.hpp"
 
 namespace morphcheck::testing {
 namespace {
@@ -33,16 +31,7 @@ std::string describe(const RunSpec& s) {
 /// Every counterexample of a reduced run is a run of the full model that
 /// ends in its violation, as `morphcheck trace` checks it.
 void expect_traces_verify(const CheckRun& run, const std::string& shape) {
-  for (const auto& o : run.result.outcomes) {
-    if (o.verdict != Verdict::Violated) continue;
-    ASSERT_TRUE(o.trace);
-    const auto p = static_cast<PropertyId>(o.property);
-    SCOPED_TRACE(std::string(properties::info(p).name));
-    const reports::Trace built = reports::build_trace(*run.system, *o.trace, p, shape);
-    const reports::Trace t = reports::trace_from_json(reports::trace_to_json(built), "t.json");
-    const reports::TraceVerification v = reports::verify_trace(t, "t.json");
-    EXPECT_TRUE(v.summary.starts_with("verified: ")) << v.summary;
-  }
+  testing::expect_traces_verify(*run.system, run.result, shape);
 }
 
 struct Comparison {

@@ -35,9 +35,7 @@
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/organisms/shape_analysis.hpp"
 #include "morphcheck/properties/property.hpp"
-#include "morphcheck/reports/trace.hpp"
-#include "morphcheck/reports/trace_builder.hpp"
-#include "morphcheck/reports/trace_verify.hpp"
+#include "trace_check.hpp"
 
 namespace morphcheck::testing {
 namespace {
@@ -134,19 +132,6 @@ std::set<State> explore_and_check_commutation(const checker::ProtocolSystem& sys
     }
   }
   return seen;
-}
-
-void expect_traces_verify(const checker::ProtocolSystem& system, const checker::CheckResult& r, const std::string& shape) {
-  for (const auto& o : r.outcomes) {
-    if (o.verdict != Verdict::Violated) continue;
-    ASSERT_TRUE(o.trace);
-    const auto p = static_cast<PropertyId>(o.property);
-    SCOPED_TRACE(std::string(properties::info(p).name));
-    const reports::Trace built = reports::build_trace(system, *o.trace, p, shape);
-    const reports::Trace t = reports::trace_from_json(reports::trace_to_json(built), "t.json");
-    const reports::TraceVerification v = reports::verify_trace(t, "t.json");
-    EXPECT_TRUE(v.summary.starts_with("verified: ")) << v.summary;
-  }
 }
 
 struct Counts {
