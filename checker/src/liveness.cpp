@@ -45,23 +45,16 @@ LivenessOutcome always_assemblable(const detail::ExploredGraph& g, const std::ve
 }
 
 /// always-assemblable refuted on the way by a dead end that is not a goal
-/// (SafetyWatch::refute_by_dead_end): its trace is the path to that state,
-/// a counterexample but not always the shortest one.
-LivenessOutcome refuted_by_dead_end(const detail::ExploredGraph& g, detail::VertexId dead_end, bool want_trace) {
-  LivenessOutcome o{std::string(kAlwaysAssemblable), Verdict::Violated, std::nullopt,
-                    "from the last state of the trace the finished shape can no longer be reached"};
-  if (want_trace) {
-    std::vector<detail::VertexId> path;
-    std::vector<std::uint64_t> labels;
-    detail::tree_path(g, dead_end, path, labels);
-    o.trace = detail::make_counterexample(g, path, labels);
-  }
-  return o;
+/// (SafetyWatch::refute_by_dead_end). That happens only when no trace is
+/// wanted (its own trace is the nearest state without a way to completion,
+/// which needs the backward search), so the outcome carries none.
+LivenessOutcome refuted_by_dead_end() {
+  return {std::string(kAlwaysAssemblable), Verdict::Violated, std::nullopt,
+          "from the last state of the trace the finished shape can no longer be reached"};
 }
 
 /// The liveness verdicts on an explored graph.
-LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what,
-                      std::optional<detail::VertexId> dead_end = std::nullopt) {
+LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what) {
   LivenessResult r;
   r.fairness = what.fairness;
   r.stats.states = g.parent.size();
@@ -73,8 +66,7 @@ LivenessResult decide(const detail::ExploredGraph& g, const LivenessDef& what,
   if ((g.edges_dropped && g.complete) || g.stopped_when_decided) {
     // Only always-assemblable is asked (a lean graph), and a dead end
     // refuted it: nothing on the graph is left to decide.
-    r.exhausted = g.complete;
-    r.outcomes.push_back(refuted_by_dead_end(g, *dead_end, what.want_traces));
+    r.outcomes.push_back(refuted_by_dead_end());
     return r;
   }
   if (!g.complete) {
@@ -171,7 +163,7 @@ SafetyAndLiveness check_safety_and_liveness(const TransitionSystem& system, cons
       detail::explore_graph(system, def, form_for(what), &watch, what.reuse_buffers ? &buffers : nullptr);
   SafetyAndLiveness out;
   out.safety = safety_result(system, def, g, watch);
-  out.liveness = decide(g, what, watch.dead_end);
+  out.liveness = decide(g, what);
   out.stopped_when_decided = g.stopped_when_decided;
   if (what.reuse_buffers) buffers.take_from(g);
   return out;
