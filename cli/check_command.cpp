@@ -323,7 +323,8 @@ void register_check_command(CLI::App& app) {
       ->check(size_value("--max-memory"));
   cmd->add_option("--store", opts->store,
                   "Visited set: compact (quotiented; longer states tree-compressed), plain (whole states), "
-                  "auto (compact for one-word states, else plain)")
+                  "auto (one-word states plain until the tables reach 1 GiB or a quarter of --max-memory, "
+                  "then compact shard by shard; longer states plain)")
       ->check(CLI::IsMember({"auto", "compact", "plain"}))->capture_default_str();
   cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit")
       ->check(seconds(1.0e7));

@@ -148,7 +148,14 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   result.stats.reduction = def.reduction;
 
   detail::MemoryBudget budget(def.max_memory_bytes);
-  StateStore store(words, def.store, system.state_bits());
+  // The automatic layout changes to compact at 1 GiB of plain tables, or at a
+  // quarter of a memory limit, so that the limit is met densely rather than
+  // reached early.
+  const std::size_t plain_bytes = def.plain_store_bytes != 0 ? def.plain_store_bytes
+                                  : def.max_memory_bytes == 0
+                                      ? StateStore::kDefaultPlainBytes
+                                      : std::min(StateStore::kDefaultPlainBytes, def.max_memory_bytes / 4);
+  StateStore store(words, def.store, system.state_bits(), plain_bytes);
   budget.add(store.bytes());
   std::vector<std::uint64_t> frontier(w);
   system.initial_state(frontier.data());

@@ -17,8 +17,11 @@ using detail::LeafTable;
 
 namespace {
 constexpr std::size_t kInitialCapacity = 64;
-// Plain layout: grow by half once three quarters are used, so the load
-// stays between 1/2 and 3/4, which keeps probes short and slots well used.
+// Plain layout: grow once three quarters are used, by half (load 1/2 to
+// 3/4: probes short, slots well used) or, in the automatic layout, by
+// doubling: its plain tables are the small ones (a shard changes to compact
+// before its share is passed), where moving each state fewer times is worth
+// more than the memory (load 3/8 to 3/4).
 constexpr double kMaxLoad = 0.75;
 // Tree compression: ids start this wide, and widen by kWiden bits at a time
 // (each widening rebuilds the shard's pair table; two bits at a time keeps
@@ -30,7 +33,7 @@ constexpr int kMaxIdBits = 32;
 bool plain_full(std::size_t count, std::size_t capacity) {
   return static_cast<double>(count + 1) > kMaxLoad * static_cast<double>(capacity);
 }
-std::size_t plain_grown(std::size_t capacity) { return capacity + capacity / 2; }
+std::size_t plain_grown(std::size_t capacity, bool doubling) { return doubling ? 2 * capacity : capacity + capacity / 2; }
 }  // namespace
 
 struct StateStore::Shard {
@@ -78,16 +81,20 @@ const BitMixer& mixer_for(int bits) {
 
 }  // namespace
 
-StateStore::StateStore(int words, StoreKind kind, int state_bits)
+StateStore::StateStore(int words, StoreKind kind, int state_bits, std::size_t plain_bytes_limit)
     : words_(words),
-      kind_(kind != StoreKind::automatic ? kind : words == 1 ? StoreKind::compact : StoreKind::plain),
+      kind_(kind != StoreKind::automatic ? kind : words == 1 ? StoreKind::automatic : StoreKind::plain),
       key_bits_(63),
+      plain_shard_limit_(plain_bytes_limit / kShards),
       shards_(kShards) {
   if (words < 1) throw std::logic_error("StateStore: a state has at least one word");
-  if (kind_ == StoreKind::compact && words_ == 1 && state_bits > 0) key_bits_ = std::clamp(state_bits, 8, 63);
-  if (kind_ == StoreKind::compact && words_ == 1) mixer_ = &mixer_for(key_bits_);
+  // One-word states are keyed by the bijective mix in both layouts, so that
+  // a shard can change layout without moving to another shard.
+  const bool one_word_keyed = words_ == 1 && kind_ != StoreKind::plain;
+  if (one_word_keyed && state_bits > 0) key_bits_ = std::clamp(state_bits, 8, 63);
+  if (one_word_keyed) mixer_ = &mixer_for(key_bits_);
   for (Shard& s : shards_) {
-    if (kind_ == StoreKind::plain) {
+    if (kind_ != StoreKind::compact) {
       s.capacity = kInitialCapacity;
       s.slots.assign(s.capacity * static_cast<std::size_t>(words_), 0);
     } else if (words_ == 1) {
@@ -210,10 +217,12 @@ bool plain_equal(const std::uint64_t* slot, const std::uint64_t* state, std::siz
   return slot[w - 1] == (state[w - 1] | kMarker);
 }
 
-template <class S>
-void plain_grow(S& s, int words) {
+// `key(plain_state)` is the hash the slot is chosen by: XXH3, or for
+// one-word states the mix (StateStore::key_hash).
+template <class S, class Key>
+void plain_grow(S& s, int words, std::size_t capacity, Key key) {
   S bigger;
-  bigger.capacity = plain_grown(s.capacity);
+  bigger.capacity = capacity;
   const auto w = static_cast<std::size_t>(words);
   bigger.slots.assign(bigger.capacity * w, 0);
   std::vector<std::uint64_t> plain(w);
@@ -222,7 +231,7 @@ void plain_grow(S& s, int words) {
     if ((slot[w - 1] & kMarker) == 0) continue;
     std::copy(slot, slot + w, plain.begin());
     plain[w - 1] &= ~kMarker;
-    std::size_t j = plain_slot(bigger, StateStore::hash(plain.data(), words));
+    std::size_t j = plain_slot(bigger, key(plain.data()));
     while ((bigger.slots[j * w + w - 1] & kMarker) != 0) {
       if (++j == bigger.capacity) j = 0;
     }
@@ -232,13 +241,43 @@ void plain_grow(S& s, int words) {
   s.capacity = bigger.capacity;
 }
 
+// The capacity a one-word shard's compact table gets when the shard leaves
+// the plain layout with `count` states: load 3/4, room to grow before the
+// table's 85%.
+std::size_t switched_capacity(std::size_t count) { return std::max(CompactTable::kInitialCapacity, (count + 1) * 4 / 3); }
+
 }  // namespace
+
+// ---- automatic: plain, then compact -----------------------------------------
+
+bool StateStore::switches_at_growth(const Shard& s) const {
+  return kind_ == StoreKind::automatic && words_ == 1 &&
+         plain_grown(s.capacity, true) * sizeof(std::uint64_t) > plain_shard_limit_;
+}
+
+void StateStore::switch_to_compact(Shard& s) const {
+  // The values in order, so that each insert lands at the end of its home's
+  // run (nothing to shift).
+  std::vector<std::uint64_t> rests;
+  rests.reserve(s.count);
+  for (std::size_t i = 0; i < s.capacity; ++i) {
+    const std::uint64_t v = s.slots[i];
+    if ((v & kMarker) != 0) rests.push_back(one_word_rest(one_word_mix(*mixer_, v & ~kMarker), key_bits_));
+  }
+  std::sort(rests.begin(), rests.end());
+  CompactTable table(key_bits_ - kShardBits, switched_capacity(s.count));
+  for (std::uint64_t v : rests) table.insert(v);
+  s.table.emplace(std::move(table));
+  std::vector<std::uint64_t>().swap(s.slots);
+  s.capacity = 0;
+  s.count = 0;
+}
 
 // ---- the interface ----------------------------------------------------------
 
 bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* state) {
   Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (kind_ == StoreKind::compact) {
+  if (s.table) {
     if (words_ == 1) return s.table->insert(one_word_rest(hash, key_bits_));
     if (tree_needs_growth(s)) tree_grow(s);
     const int lw = left_words(words_);
@@ -246,7 +285,14 @@ bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* stat
     const std::uint32_t r = s.right->intern(state + lw, LeafTable::hash(state + lw, static_cast<std::size_t>(words_ - lw)));
     return s.table->insert(s.pair_mix->mix(pair_key(l, r, s.left_bits)));
   }
-  if (plain_full(s.count, s.capacity)) plain_grow(s, words_);
+  if (plain_full(s.count, s.capacity)) {
+    if (switches_at_growth(s)) {
+      switch_to_compact(s);
+      return s.table->insert(one_word_rest(hash, key_bits_));
+    }
+    plain_grow(s, words_, plain_grown(s.capacity, kind_ == StoreKind::automatic),
+               [this](const std::uint64_t* p) { return key_hash(p); });
+  }
   const auto w = static_cast<std::size_t>(words_);
   std::size_t i = plain_slot(s, hash);
   for (;;) {
@@ -264,7 +310,7 @@ bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* stat
 
 void StateStore::prefetch(int shard, std::uint64_t hash, const std::uint64_t* state) const {
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (kind_ == StoreKind::plain) {
+  if (!s.table) {
     __builtin_prefetch(&s.slots[plain_slot(s, hash) * static_cast<std::size_t>(words_)]);
   } else if (words_ == 1) {
     s.table->prefetch(one_word_rest(hash, key_bits_));
@@ -276,16 +322,18 @@ void StateStore::prefetch(int shard, std::uint64_t hash, const std::uint64_t* st
   }
 }
 
+namespace {
+template <class S>
+std::size_t positions_of(const S& s) { return s.table ? s.table->positions() : s.capacity; }
+}  // namespace
+
 std::int64_t StateStore::find(const std::uint64_t* state) const {
   const std::uint64_t h = key_hash(state);
   const int shard = shard_of(h);
   std::size_t base = 0;
-  for (int k = 0; k < shard; ++k) {
-    const Shard& o = shards_[static_cast<std::size_t>(k)];
-    base += kind_ == StoreKind::plain ? o.capacity : o.table->positions();
-  }
+  for (int k = 0; k < shard; ++k) base += positions_of(shards_[static_cast<std::size_t>(k)]);
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (kind_ == StoreKind::compact) {
+  if (s.table) {
     std::int64_t at = -1;
     if (words_ == 1) {
       at = s.table->find(one_word_rest(h, key_bits_));
@@ -310,13 +358,19 @@ std::int64_t StateStore::find(const std::uint64_t* state) const {
 
 std::size_t StateStore::total_slots() const {
   std::size_t n = 0;
-  for (const Shard& s : shards_) n += kind_ == StoreKind::plain ? s.capacity : s.table->positions();
+  for (const Shard& s : shards_) n += positions_of(s);
   return n;
 }
 
 std::size_t StateStore::size() const {
   std::size_t n = 0;
-  for (const Shard& s : shards_) n += kind_ == StoreKind::plain ? s.count : s.table->size();
+  for (const Shard& s : shards_) n += s.table ? s.table->size() : s.count;
+  return n;
+}
+
+int StateStore::compact_shards() const {
+  int n = 0;
+  for (const Shard& s : shards_) n += s.table ? 1 : 0;
   return n;
 }
 
@@ -328,16 +382,17 @@ std::size_t StateStore::bytes() const {
 
 std::size_t StateStore::shard_bytes(int shard) const {
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (kind_ == StoreKind::plain) return s.slots.capacity() * sizeof(std::uint64_t);
+  if (!s.table) return s.slots.capacity() * sizeof(std::uint64_t);
   if (words_ == 1) return s.table->bytes();
   return s.table->bytes() + s.left->bytes() + s.right->bytes();
 }
 
 std::size_t StateStore::growth_bytes(int shard) const {
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
-  if (kind_ == StoreKind::plain) {
+  if (!s.table) {
     if (!plain_full(s.count, s.capacity)) return 0;
-    return plain_grown(s.capacity) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t);
+    if (switches_at_growth(s)) return CompactTable::bytes_for(key_bits_ - kShardBits, switched_capacity(s.count));
+    return plain_grown(s.capacity, kind_ == StoreKind::automatic) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t);
   }
   if (words_ == 1) return s.table->full() ? s.table->grown_bytes() : 0;
   return tree_needs_growth(s) ? tree_grown_bytes(s) : 0;

@@ -28,6 +28,7 @@ struct RunSpec {
   model::WorldKind world = model::WorldKind::Exclusive;
   bool stalled_keep_cell = true;
   checker::StoreKind store = checker::StoreKind::automatic;
+  std::size_t plain_store_bytes = 0;  // CheckDef::plain_store_bytes
   bool reduction = false;  // partial-order reduction (CheckDef::reduction)
 };
 
@@ -64,6 +65,7 @@ inline CheckRun run_check(const RunSpec& spec) {
   def.threads = spec.threads;
   def.max_states = spec.max_states;
   def.store = spec.store;
+  def.plain_store_bytes = spec.plain_store_bytes;
   def.reduction = spec.reduction;
   run.result = checker::breadth_first_search(*run.system, def);
   return run;

@@ -148,9 +148,10 @@ TEST(CompactTable, SameRemaindersInDifferentHomesAreDifferentValues) {
 // `stash_slack`: bytes the compact stash (values colliding past the
 // displacement's reach, which a growth may place again) can move a shard's
 // size from what growth_bytes predicted; 0 for inputs that do not collide.
-void check_store(StoreKind kind, int words, int state_bits, const std::vector<std::vector<std::uint64_t>>& states,
-                 std::size_t stash_slack = 0) {
-  StateStore store(words, kind, state_bits);
+// Returns how many shards ended in the compact layout.
+int check_store(StoreKind kind, int words, int state_bits, const std::vector<std::vector<std::uint64_t>>& states,
+                std::size_t stash_slack = 0, std::size_t plain_bytes = StateStore::kDefaultPlainBytes) {
+  StateStore store(words, kind, state_bits, plain_bytes);
   Oracle oracle;
   std::vector<int> per_shard(StateStore::kShards, 0);
   for (const auto& s : states) {
@@ -160,22 +161,24 @@ void check_store(StoreKind kind, int words, int state_bits, const std::vector<st
     store.prefetch(shard, h, s.data());
     const std::size_t growth = store.growth_bytes(shard);
     const std::size_t before = store.shard_bytes(shard);
-    ASSERT_EQ(store.insert(shard, h, s.data()), oracle.insert(s).second);
+    const bool fresh = store.insert(shard, h, s.data());
+    EXPECT_EQ(fresh, oracle.insert(s).second);
+    if (store.size() != oracle.size()) return -1;  // (reported above)
     if (growth != 0) {
-      ASSERT_LE(store.shard_bytes(shard), growth + stash_slack) << "growth_bytes mispredicted the grown shard";
-      ASSERT_GE(store.shard_bytes(shard) + stash_slack, growth) << "growth_bytes mispredicted the grown shard";
+      EXPECT_LE(store.shard_bytes(shard), growth + stash_slack) << "growth_bytes mispredicted the grown shard";
+      EXPECT_GE(store.shard_bytes(shard) + stash_slack, growth) << "growth_bytes mispredicted the grown shard";
     } else {
       // (only the compact stash of values that collide past the reach of
       // the displacement grows unannounced, by one small entry)
-      ASSERT_LE(store.shard_bytes(shard), before + (stash_slack ? 32 : 0)) << "a shard grew unannounced";
+      EXPECT_LE(store.shard_bytes(shard), before + (stash_slack ? 32 : 0)) << "a shard grew unannounced";
     }
   }
-  ASSERT_EQ(store.size(), oracle.size());
+  EXPECT_EQ(store.size(), oracle.size());
   std::set<std::int64_t> indices;
   for (const auto& s : oracle) {
     const std::int64_t i = store.find(s.data());
-    ASSERT_GE(i, 0);
-    ASSERT_LT(static_cast<std::size_t>(i), store.total_slots());
+    EXPECT_GE(i, 0);
+    EXPECT_LT(i, static_cast<std::int64_t>(store.total_slots()));
     indices.insert(i);
   }
   EXPECT_EQ(indices.size(), oracle.size()) << "two states share an index";
@@ -192,6 +195,7 @@ void check_store(StoreKind kind, int words, int state_bits, const std::vector<st
       EXPECT_EQ(store.find(s.data()), -1);
     }
   }
+  return store.compact_shards();
 }
 
 std::vector<std::vector<std::uint64_t>> random_states(int words, std::uint64_t mask, int n, int distinct_halves,
@@ -352,11 +356,65 @@ TEST(StateStore, ProtocolInstanceSameWithEitherLayout) {
 
 namespace morphcheck::testing {
 namespace {
-TEST(StateStore, AutomaticIsCompactForOneWordAndPlainForLonger) {
-  EXPECT_EQ(StateStore(1).kind(), StoreKind::compact);
+TEST(StateStore, AutomaticIsPlainThenCompactForOneWordAndPlainForLonger) {
+  EXPECT_EQ(StateStore(1).kind(), StoreKind::automatic);
   EXPECT_EQ(StateStore(2).kind(), StoreKind::plain);
   EXPECT_EQ(StateStore(2, StoreKind::compact).kind(), StoreKind::compact);
   EXPECT_EQ(StateStore(1, StoreKind::plain).kind(), StoreKind::plain);
+  EXPECT_EQ(StateStore(1).compact_shards(), 0);
+  EXPECT_EQ(StateStore(1, StoreKind::compact).compact_shards(), StateStore::kShards);
+}
+
+TEST(StateStore, AutomaticOneWordChangesEachShardToCompactAtItsShareAndMatchesTheOracle) {
+  // 8 KiB a shard: a plain shard of one-word states doubles up to 1024
+  // slots and changes at its 769th state, so 60,000 states change every shard, each with its states
+  // still found, new ones still new, and the change announced by
+  // growth_bytes like any growth.
+  const std::uint64_t mask = (std::uint64_t{1} << 40) - 1;
+  const auto states = random_states(1, mask, 60000, 0, 77);
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, 40, states, 0, StateStore::kShards * 8192), StateStore::kShards);
+  // Under the default share the same states stay plain.
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, 40, states), 0);
+  // At about 766 states a shard, some shards have changed and others not yet.
+  const std::vector<std::vector<std::uint64_t>> first(states.begin(), states.begin() + 49000);
+  const int changed = check_store(StoreKind::automatic, 1, 40, first, 0, StateStore::kShards * 8192);
+  EXPECT_GT(changed, 0);
+  EXPECT_LT(changed, StateStore::kShards);
+}
+
+TEST(StateStore, AutomaticOneWordStatesChosenToCollideAcrossTheChange) {
+  const int bits = 50;
+  const BitMixer mix(bits);
+  std::vector<std::vector<std::uint64_t>> states;
+  for (std::uint64_t shard = 0; shard < 64; ++shard) {
+    const std::uint64_t top = shard << (bits - 6);
+    for (std::uint64_t i = 0; i < 100; ++i) states.push_back({mix.unmix(top | ((std::uint64_t{7} << 30) + i))});
+    for (std::uint64_t home = 0; home < 100; ++home) states.push_back({mix.unmix(top | (home << 37) | 11)});
+  }
+  const auto first = states;
+  states.insert(states.end(), first.begin(), first.end());
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, bits, states, 200 * 32, StateStore::kShards * 1024), StateStore::kShards);
+}
+
+TEST(StateStore, SearchWhoseStoreChangesLayoutMidwayCountsAsEitherLayout) {
+  RunSpec spec{.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss"};
+  spec.store = StoreKind::plain;
+  const CheckRun plain = run_check(spec);
+  for (int threads : {1, 2}) {
+    spec.threads = threads;
+    spec.store = StoreKind::automatic;
+    // a share that the organism's tens of thousands of states pass
+    spec.plain_store_bytes = StateStore::kShards * 4096;
+    const CheckRun mixed = run_check(spec);
+    EXPECT_EQ(mixed.result.stats.states, plain.result.stats.states);
+    EXPECT_EQ(mixed.result.stats.transitions, plain.result.stats.transitions);
+    ASSERT_EQ(mixed.result.outcomes.size(), plain.result.outcomes.size());
+    for (std::size_t i = 0; i < mixed.result.outcomes.size(); ++i) {
+      EXPECT_EQ(mixed.result.outcomes[i].verdict, plain.result.outcomes[i].verdict);
+      EXPECT_EQ(mixed.result.outcomes[i].depth, plain.result.outcomes[i].depth);
+    }
+    EXPECT_LT(mixed.result.stats.bytes_per_state, plain.result.stats.bytes_per_state);
+  }
 }
 }  // namespace
 }  // namespace morphcheck::testing

@@ -37,6 +37,8 @@ struct CheckDef {
   int threads = 1;                             // 0: one per hardware thread
   bool want_traces = true;                     // reconstruct counterexamples
   StoreKind store = StoreKind::automatic;      // the visited set's layout (state_store.hpp)
+  std::size_t plain_store_bytes = 0;           // automatic: plain tables' bytes before the change to
+                                               // compact; 0: 1 GiB, or a quarter of max_memory_bytes
   bool reduction = false;                      // partial-order reduction (Expander::expand_reduced): safety only
   const StateSymmetry* symmetry = nullptr;     // symmetry reduction (symmetry.hpp): search the quotient; safety only
   std::function<void(const Progress&)> on_progress;  // called about once a second, if set

@@ -2,8 +2,9 @@
 // The visited set: exact (lossless) states, split into shards by hash so
 // that each shard can be filled by one thread with no locks.
 //
-// Two layouts (docs/checker.md, "Visited set"):
-// - compact (the default for one-word states): a one-word state is mixed by a bijection; the
+// Two layouts (docs/checker.md, "Visited set"), and the default that uses
+// both:
+// - compact: a one-word state is mixed by a bijection; the
 //   top bits of the mix choose the shard and the home slot, and only the
 //   rest is kept, bit-packed (quotienting). A longer state is split in two
 //   halves, each interned per shard as a dense id, and the pair of ids is
@@ -21,8 +22,11 @@ namespace detail {
 class BitMixer;
 }
 
-/// automatic: compact for one-word states, plain for longer ones (where the
-/// compact layout's tree compression is 2.3 times slower: docs/performance.md).
+/// automatic: one-word states start plain (the faster layout) and a shard
+/// changes to compact when its plain table would grow past its share of
+/// `plain_bytes_limit` (memory matters only once the set is large); longer
+/// states are plain (the compact layout's tree compression is 2.3 times
+/// slower: docs/performance.md).
 enum class StoreKind { automatic, compact, plain };
 
 class StateStore {
@@ -30,15 +34,24 @@ class StateStore {
   static constexpr int kShardBits = 6;
   static constexpr int kShards = 1 << kShardBits;
 
+  /// What the automatic layout lets the plain tables take, all shards
+  /// together, before their shards change to compact.
+  static constexpr std::size_t kDefaultPlainBytes = std::size_t{1} << 30;
+
   /// `state_bits`: how many low bits of a one-word state can be set (0: 63);
   /// the compact layout stores fewer bits when there are fewer.
-  explicit StateStore(int words, StoreKind kind = StoreKind::automatic, int state_bits = 0);
+  /// `plain_bytes_limit`: see StoreKind::automatic.
+  explicit StateStore(int words, StoreKind kind = StoreKind::automatic, int state_bits = 0,
+                      std::size_t plain_bytes_limit = kDefaultPlainBytes);
   ~StateStore();
   StateStore(const StateStore&) = delete;
   StateStore& operator=(const StateStore&) = delete;
 
   int words() const { return words_; }
+  /// The layout asked for, resolved: automatic only for one-word states.
   StoreKind kind() const { return kind_; }
+  /// How many shards are in the compact layout now.
+  int compact_shards() const;
   /// A general-purpose hash of a state (XXH3).
   static std::uint64_t hash(const std::uint64_t* state, int words);
   /// The hash insert and prefetch take: its top bits are the shard.
@@ -68,11 +81,16 @@ class StateStore {
 
  private:
   struct Shard;
+  /// automatic: the shard's next plain growth would pass its share.
+  bool switches_at_growth(const Shard& s) const;
+  /// automatic: moves a plain one-word shard's states into a compact table.
+  void switch_to_compact(Shard& s) const;
 
   int words_;
   StoreKind kind_;
-  int key_bits_;  // one-word compact: the width of the mixed state
-  const detail::BitMixer* mixer_ = nullptr;  // one-word compact: the mix of that width
+  int key_bits_;  // one-word, compact or automatic: the width of the mixed state
+  std::size_t plain_shard_limit_;  // automatic: bytes a plain shard may grow to
+  const detail::BitMixer* mixer_ = nullptr;  // one-word, compact or automatic: the mix of that width
   std::vector<Shard> shards_;
 };
 
