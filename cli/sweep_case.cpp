@@ -11,6 +11,7 @@
 #include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/liveness.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/symmetry.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/shape_analysis.hpp"
 #include "morphcheck/properties/property.hpp"
@@ -81,6 +82,12 @@ void run_sweep_case(const organisms::Tree& tree, const SweepCaseDef& sd, checker
   def.on_progress = nullptr;
   // With a liveness property, one exploration decides safety and liveness
   // (the liveness engine's graph); without, the breadth-first engine alone.
+  // A self-mirror shape under multiple entries is searched up to its
+  // mirror image (docs/checker.md, "Sweeps"): the model says where it has
+  // the automorphism; eventually-assembled (fairness) rules it out.
+  std::string no_symmetry;
+  const auto symmetry = sd.symmetry && !sd.liveness.eventually_assembled ? checker::mirror_symmetry(*model, no_symmetry)
+                                                                          : nullptr;
   checker::CheckResult safety;
   std::optional<checker::LivenessResult> live;
   if (sd.liveness.any()) {
@@ -92,13 +99,16 @@ void run_sweep_case(const organisms::Tree& tree, const SweepCaseDef& sd, checker
     what.want_traces = traces_used || sd.explore_all;
     what.stop_when_decided = !traces_used && !sd.explore_all;
     what.reuse_buffers = true;
+    what.symmetry = symmetry.get();
     checker::SafetyAndLiveness both = checker::check_safety_and_liveness(system, def, what);
     safety = std::move(both.safety);
     live = std::move(both.liveness);
     c.stopped_when_decided = both.stopped_when_decided;
   } else {
+    def.symmetry = symmetry.get();
     safety = checker::breadth_first_search(system, def);
   }
+  c.states_up_to_mirror = symmetry != nullptr;
 
   c.states = safety.stats.states;
   std::string incomplete_reason = safety.incomplete_reason;

@@ -20,6 +20,7 @@ struct SweepCaseDef {
   std::string traces_dir;         // empty: no trace files
   ReplayTally* replays = nullptr; // --replay: each counterexample replayed in Box2D
   bool explore_all = false;       // --explore-all: no early decisions (docs/checker.md, "Sweeps")
+  bool symmetry = true;           // search self-mirror shapes up to the mirror image; --no-symmetry: every state
 };
 
 /// Fills status, verdicts, property, reason, trace_file, states, seconds of

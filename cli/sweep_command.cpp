@@ -66,6 +66,7 @@ struct SweepOptions {
   bool quiet = false;
   bool no_mirror = false;
   bool explore_all = false;
+  bool no_symmetry = false;
 };
 
 std::vector<std::string> split(const std::string& list) {
@@ -222,6 +223,7 @@ int run_sweep(const SweepOptions& o) {
   sd.def.time_limit_seconds = o.time_limit;
   sd.traces_dir = o.traces_dir;
   sd.explore_all = o.explore_all;
+  sd.symmetry = !o.no_symmetry;
   ReplayTally replays;
   if (o.replay) sd.replays = &replays;
   if (!o.traces_dir.empty()) std::filesystem::create_directories(o.traces_dir);
@@ -368,6 +370,9 @@ void register_sweep_command(CLI::App& app) {
   cmd->add_flag("--no-mirror", opts->no_mirror,
                 "Search every shape; by default, under multiple entries, the mirror image of a shape already "
                 "in the list takes its outcome (docs/checker.md)");
+  cmd->add_flag("--no-symmetry", opts->no_symmetry,
+                "Count every state; by default a self-mirror shape under multiple entries is searched up to its "
+                "mirror image, one state per orbit, with the same verdicts (docs/checker.md)");
   cmd->callback([opts] { set_exit_code(run_sweep(*opts)); });
 }
 

@@ -34,6 +34,7 @@ void take_mirror_outcome(const checker::SweepCase& representative, checker::Swee
   twin.seconds = 0;
   twin.mirror_of = mirror;
   twin.stopped_when_decided = representative.stopped_when_decided;
+  twin.states_up_to_mirror = representative.states_up_to_mirror;
 }
 
 }  // namespace morphcheck::cli

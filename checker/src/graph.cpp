@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <utility>
 
-#include "morphcheck/checker/state_store.hpp"
 
 namespace morphcheck::checker::detail {
 
@@ -25,11 +24,28 @@ using Clock = std::chrono::steady_clock;
 /// (prefetch). The table grows without hashing the states again: the tag's
 /// top bits are the home slot. Exact, like the visited set.
 class IdTable {
+  /// A bijective 64-bit finaliser (two multiply-xorshift rounds): every bit
+  /// of the input moves the top bits, which pick the slot.
+  static std::uint64_t mix(std::uint64_t x) {
+    x ^= x >> 32;
+    x *= 0xd6e8feb86659fd93ULL;
+    x ^= x >> 32;
+    x *= 0xd6e8feb86659fd93ULL;
+    x ^= x >> 32;
+    return x;
+  }
+
  public:
   IdTable(const std::vector<std::uint64_t>& states, int words) : states_(states), words_(words) { resize(10); }
 
+  /// The top 32 bits of a 64-bit hash of the state. The table's own hash,
+  /// inlined: a call into the hashing library per successor cost more than
+  /// the mixing (docs/performance.md, "Sweeps and liveness"). Ids do not
+  /// depend on it (they are breadth-first order), only the slots do.
   static std::uint32_t tag_of(const std::uint64_t* state, int words) {
-    return static_cast<std::uint32_t>(StateStore::hash(state, words) >> 32);
+    std::uint64_t h = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(words);
+    for (int w = 0; w < words; ++w) h = mix(h ^ state[w]);
+    return static_cast<std::uint32_t>(h >> 32);
   }
   void prefetch(std::uint32_t tag) const { __builtin_prefetch(&slots_[home(tag)]); }
   /// Room for `n` more states without growing (so that prefetched slots stay put).
@@ -92,19 +108,41 @@ class IdTable {
   std::size_t count_ = 0;
 };
 
+/// Appends a state's few words: push_back's inlined fast path, where a
+/// range insert is an out-of-line call and a memmove per state (measured:
+/// a tenth of a sweep's instructions, docs/performance.md).
+inline void append_words(std::vector<std::uint64_t>& to, const std::uint64_t* s, std::size_t words) {
+  for (std::size_t w = 0; w < words; ++w) to.push_back(s[w]);
+}
+
 /// A state's successors, their labels and what each step violates.
+/// The arrays only grow (a state has a few dozen successors at most), so
+/// adding one is three stores, not three push_backs.
 struct Successors final : SuccessorVisitor {
-  int words;
-  std::vector<std::uint64_t> states;
-  std::vector<std::uint64_t> labels;
+  std::size_t words;
+  std::size_t count = 0;
+  std::vector<std::uint64_t> states;       // count * words used
+  std::vector<std::uint64_t> labels;       // count used
   std::vector<PropertyMask> step_violations;
-  explicit Successors(int w) : words(w) {}
+  explicit Successors(int w) : words(static_cast<std::size_t>(w)) { grow(); }
   void operator()(const std::uint64_t* s, std::uint64_t label, PropertyMask violations) override {
-    states.insert(states.end(), s, s + words);
-    labels.push_back(label);
-    step_violations.push_back(violations);
+    if (count == labels.size()) grow();
+    std::uint64_t* to = states.data() + count * words;
+    for (std::size_t w = 0; w < words; ++w) to[w] = s[w];
+    labels[count] = label;
+    step_violations[count] = violations;
+    ++count;
   }
-  void clear() { states.clear(); labels.clear(); step_violations.clear(); }
+  std::size_t size() const { return count; }
+  void clear() { count = 0; }
+
+ private:
+  [[gnu::noinline]] void grow() {  // rare: kept out of the hot path's registers
+    const std::size_t capacity = std::max<std::size_t>(64, 2 * labels.size());
+    states.resize(capacity * words);
+    labels.resize(capacity);
+    step_violations.resize(capacity);
+  }
 };
 
 /// Records the first hit of each property in `mask` (the earliest in id
@@ -203,22 +241,23 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
   Batch* next = &second_batch;  // the one being expanded
   auto insert_batch = [&](Batch& b) {
     b.pending = false;
-    const std::size_t n = b.succ.labels.size();
+    const std::size_t n = b.succ.size();
     table.reserve(n);
+    // Checked once a batch (it may stop up to n states early), not once a successor.
+    if (g.parent.size() + n >= kNoVertex - 1 || edges.size() + g.targets.size() + n >= std::numeric_limits<std::uint32_t>::max() - 1) {
+      stopped = "the graph passed 2^32 states or edges";
+      return false;
+    }
     for (std::size_t j = 0; j < n; ++j) {
       const std::uint64_t* s = &b.succ.states[j * uw];
       const auto fresh_id = static_cast<VertexId>(g.parent.size());
-      if (g.parent.size() >= kNoVertex - 1 || edges.size() + g.targets.size() >= std::numeric_limits<std::uint32_t>::max() - 1) {
-        stopped = "the graph passed 2^32 states or edges";
-        return false;
-      }
-      g.states.insert(g.states.end(), s, s + uw);  // tentatively: the table compares against it
+      // The table reads the stored words of known states only, so a new
+      // state is stored once it is known to be new.
       const auto [id, fresh] = table.insert(s, b.tags[j], fresh_id);
       if (fresh) {
+        append_words(g.states, s, uw);
         g.parent.push_back(b.v);
         g.parent_label.push_back(b.succ.labels[j]);
-      } else {
-        g.states.resize(g.states.size() - uw);
       }
       if (g.edges_dropped) {
         // always-assemblable is refuted: the search goes on for safety alone.
@@ -280,7 +319,7 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
       stopped = ex.what();
       break;
     }
-    const std::size_t n = b.succ.labels.size();
+    const std::size_t n = b.succ.size();
     if (safety && undecided) {
       PropertyMask bad = e.state_violations;
       if (n == 0 && !e.final) bad |= safety->deadlock;

@@ -1,4 +1,7 @@
 #include "morphcheck/checker/liveness.hpp"
+#include "morphcheck/checker/symmetry.hpp"
+
+#include <stdexcept>
 
 #include "graph.hpp"
 #include "liveness_fair.hpp"
@@ -149,6 +152,30 @@ LivenessResult check_liveness(const TransitionSystem& system, const CheckDef& de
 }
 
 SafetyAndLiveness check_safety_and_liveness(const TransitionSystem& system, const CheckDef& def, const LivenessDef& what) {
+  if (what.symmetry != nullptr) {
+    // The quotient by a mirror automorphism g is bisimilar to the system
+    // for every mirror-invariant proposition, so it keeps the safety
+    // verdicts and AG EF goal (docs/checker.md, "Sweeps"); not fairness,
+    // whose classes g moves, nor the metrics, which count paths.
+    if (form_for(what) != detail::EdgeForm::Lean) {
+      throw std::invalid_argument("the symmetry reduction decides always-assemblable but not eventually-assembled or the metrics");
+    }
+    if (def.reduction || def.symmetry != nullptr) {
+      throw std::invalid_argument("the sweep's symmetry reduction combines with no other reduction");
+    }
+    const auto quotient = quotient_system(system, *what.symmetry);
+    LivenessDef inner = what;
+    inner.symmetry = nullptr;
+    SafetyAndLiveness out = check_safety_and_liveness(*quotient, def, inner);
+    for (PropertyOutcome& o : out.safety.outcomes) {
+      if (o.trace) o.trace = lift_counterexample(system, *what.symmetry, *o.trace, PropertyMask{1} << o.property);
+    }
+    for (LivenessOutcome& o : out.liveness.outcomes) {
+      if (o.trace) o.trace = lift_counterexample(system, *what.symmetry, *o.trace, 0);
+    }
+    out.up_to_symmetry = true;
+    return out;
+  }
   detail::SafetyWatch watch;
   watch.wanted = def.properties & system.properties();
   watch.deadlock = system.deadlock_property() & watch.wanted;

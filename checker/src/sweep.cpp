@@ -36,7 +36,7 @@ bool same_outcome(const SweepCase& a, const SweepCase& b) {
   return a.shape_index == b.shape_index && a.sequence == b.sequence && a.robots == b.robots && a.config == b.config &&
          a.status == b.status && a.verdicts == b.verdicts && a.property == b.property && a.reason == b.reason &&
          a.trace_file == b.trace_file && a.states == b.states && a.mirror_of == b.mirror_of &&
-         a.stopped_when_decided == b.stopped_when_decided;
+         a.stopped_when_decided == b.stopped_when_decided && a.states_up_to_mirror == b.states_up_to_mirror;
 }
 
 std::vector<std::size_t> shard_of(std::size_t count, std::size_t index, std::size_t shards) {

@@ -149,6 +149,11 @@ bool canonicalise(const StateSymmetry& g, int words, const std::uint64_t* state,
   return mirrored;
 }
 
+Counterexample lift_counterexample(const TransitionSystem& system, const StateSymmetry& g, const Counterexample& quotient,
+                                   PropertyMask property) {
+  return lift(system, g, quotient, property);
+}
+
 std::unique_ptr<TransitionSystem> quotient_system(const TransitionSystem& system, const StateSymmetry& g) {
   return std::make_unique<QuotientSystem>(system, g);
 }

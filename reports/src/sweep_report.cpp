@@ -63,6 +63,18 @@ std::string stopped_note(std::size_t stopped) {
                      stopped, stopped == 1 ? "" : "s");
 }
 
+std::size_t cases_up_to_mirror(const SweepReport& r) {
+  std::size_t n = 0;
+  for (const SweepCase& c : r.cases) n += c.states_up_to_mirror ? 1 : 0;
+  return n;
+}
+
+std::string up_to_mirror_note(std::size_t searched) {
+  return fmt::format("{} case{} of self-mirror shapes searched up to the mirror image: states counted one per mirror "
+                     "orbit (--no-symmetry counts every state)",
+                     searched, searched == 1 ? "" : "s");
+}
+
 std::string text_of(const json& j, const char* key) {
   return j.contains(key) && !j.at(key).is_null() ? j.at(key).get<std::string>() : std::string{};
 }
@@ -118,7 +130,8 @@ std::string sweep_to_json(const SweepReport& r) {
                      {"states", c.states},
                      {"seconds", c.seconds},
                      {"mirror_of", text_or_null(c.mirror_of)},
-                     {"stopped_when_decided", c.stopped_when_decided}});
+                     {"stopped_when_decided", c.stopped_when_decided},
+                     {"states_up_to_mirror", c.states_up_to_mirror}});
   }
   json summary = json::array();
   for (const SummaryRow& s : summarize(r)) {
@@ -190,6 +203,8 @@ SweepReport sweep_from_json(const std::string& text, const std::string& where) {
       if (version >= 2) c.mirror_of = text_of(j, "mirror_of");
       // New in version 2 and optional: older reports explored every case.
       c.stopped_when_decided = j.value("stopped_when_decided", false);
+      // Optional too: older reports counted every state.
+      c.states_up_to_mirror = j.value("states_up_to_mirror", false);
       r.cases.push_back(std::move(c));
     }
     return r;
@@ -251,6 +266,7 @@ std::string sweep_to_text(const SweepReport& r) {
   if (!failures.empty()) out += "failures:\n" + failures;
   if (const std::size_t shared = mirrored_cases(r)) out += mirror_note(shared) + "\n";
   if (const std::size_t stopped = cases_stopped_when_decided(r)) out += stopped_note(stopped) + "\n";
+  if (const std::size_t reduced = cases_up_to_mirror(r)) out += up_to_mirror_note(reduced) + "\n";
   out += fmt::format("{:.2f} s wall, {} job{}\n", r.wall_seconds, r.jobs, r.jobs == 1 ? "" : "s");
   return out;
 }
@@ -280,6 +296,7 @@ std::string sweep_to_markdown(const SweepReport& r) {
   if (!failures.empty()) out += "\n### Failures\n\n" + failures;
   if (const std::size_t shared = mirrored_cases(r)) out += "\n" + mirror_note(shared) + "\n";
   if (const std::size_t stopped = cases_stopped_when_decided(r)) out += "\n" + stopped_note(stopped) + "\n";
+  if (const std::size_t reduced = cases_up_to_mirror(r)) out += "\n" + up_to_mirror_note(reduced) + "\n";
   if (!condemned.empty()) {
     out += "\n<details><summary>Condemned by the geometry (reported, not searched)</summary>\n\n" + condemned +
            "\n</details>\n";

@@ -9,6 +9,7 @@
 #include "check_fixture.hpp"
 #include "model_steps.hpp"
 #include "morphcheck/checker/liveness.hpp"
+#include "morphcheck/checker/symmetry.hpp"
 
 namespace morphcheck::checker {
 namespace {
@@ -188,6 +189,72 @@ TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
     if (e.stops) EXPECT_EQ(full.liveness.outcomes[0].verdict, Verdict::Violated);
   }
   EXPECT_EQ(stopped, 3);
+}
+
+// A sweep searches a self-mirror shape under multiple entries up to its
+// mirror image (LivenessDef::symmetry, docs/checker.md "Sweeps"): the
+// quotient has the full search's verdicts, depths and shortest lengths,
+// the orbit count Burnside's lemma gives (the breadth-first engine's
+// quotient count, symmetry_reduction_test), and every lifted trace is a run
+// of the full model.
+TEST(LivenessSinglePass, TheMirrorQuotientKeepsEveryVerdict) {
+  testing::RunSpec spec;
+  spec.shape = "organism2";
+  spec.free_robots = 1;
+  spec.faults = "ir-loss";
+  const testing::CheckRun bfs = testing::run_check(spec);
+  std::string why;
+  const auto g = mirror_symmetry(*bfs.model, why);
+  ASSERT_TRUE(g) << why;
+  CheckDef def;
+  def.properties = spec.properties;
+  LivenessDef what;
+  what.eventually_assembled = false;
+  what.metrics = false;
+  const SafetyAndLiveness full = check_safety_and_liveness(*bfs.system, def, what);
+  what.symmetry = g.get();
+  const SafetyAndLiveness reduced = check_safety_and_liveness(*bfs.system, def, what);
+  what.want_traces = false;
+  what.stop_when_decided = true;
+  const SafetyAndLiveness early = check_safety_and_liveness(*bfs.system, def, what);
+
+  EXPECT_FALSE(full.up_to_symmetry);
+  EXPECT_TRUE(reduced.up_to_symmetry);
+  EXPECT_TRUE(early.up_to_symmetry);
+  ASSERT_TRUE(full.safety.exhausted);
+  ASSERT_TRUE(reduced.safety.exhausted);
+  EXPECT_EQ(full.safety.stats.states, 13921u);
+  EXPECT_EQ(reduced.safety.stats.states, 7071u);  // (13,921 + 221 fixed) / 2
+  EXPECT_EQ(full.safety.stats.depth, reduced.safety.stats.depth);
+  int violated = 0;
+  for (const SafetyAndLiveness* r : {&reduced, &early}) {
+    ASSERT_EQ(r->safety.outcomes.size(), full.safety.outcomes.size());
+    for (std::size_t i = 0; i < full.safety.outcomes.size(); ++i) {
+      const PropertyOutcome& a = r->safety.outcomes[i];
+      const PropertyOutcome& b = full.safety.outcomes[i];
+      SCOPED_TRACE(properties::info(static_cast<properties::PropertyId>(a.property)).name);
+      EXPECT_EQ(a.verdict, b.verdict);
+      if (a.verdict != Verdict::Violated) continue;
+      EXPECT_EQ(a.depth, b.depth);
+      if (r != &reduced) continue;
+      ++violated;
+      ASSERT_TRUE(a.trace && b.trace);
+      EXPECT_EQ(a.trace->length(), b.trace->length()) << "both are shortest";
+      EXPECT_EQ(a.trace->ends_with_violating_step, b.trace->ends_with_violating_step);
+      test::expect_transitions(*bfs.system, *a.trace);
+      EXPECT_EQ(a.trace->states.front(), b.trace->states.front()) << "a lifted trace starts at the initial state";
+    }
+    ASSERT_EQ(r->liveness.outcomes.size(), 1u);
+    EXPECT_EQ(r->liveness.outcomes[0].verdict, full.liveness.outcomes[0].verdict);
+  }
+  EXPECT_GT(violated, 0);
+  EXPECT_EQ(full.liveness.outcomes[0].verdict, Verdict::Violated);
+  ASSERT_TRUE(reduced.liveness.outcomes[0].trace && full.liveness.outcomes[0].trace);
+  EXPECT_EQ(reduced.liveness.outcomes[0].trace->length(), full.liveness.outcomes[0].trace->length());
+  test::expect_transitions(*bfs.system, *reduced.liveness.outcomes[0].trace);
+  // Fairness classes are not mirror-invariant, and the metrics count paths.
+  what.eventually_assembled = true;
+  EXPECT_THROW(check_safety_and_liveness(*bfs.system, def, what), std::invalid_argument);
 }
 
 }  // namespace

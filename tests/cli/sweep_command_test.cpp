@@ -264,6 +264,78 @@ TEST(Sweep, StoppingWhenDecidedKeepsEveryVerdict) {
   for (const json& c : json::parse(run_morphcheck(traced).out).at("cases")) EXPECT_EQ(c.at("stopped_when_decided"), false);
 }
 
+// A self-mirror shape under multiple entries is searched up to its mirror
+// image (docs/checker.md, "Sweeps"): on a pinned slice (self-mirror shapes,
+// one whose map is the identity, one that is not its own image; both
+// strategies) the reduced sweep has the full one's verdict table, counts
+// one state per orbit exactly where the map applies (at least half the
+// states, fewer than all), says so, and writes traces that verify.
+TEST(Sweep, TheMirrorQuotientKeepsEveryVerdict) {
+  const fs::path dir = temp_dir("sweep_quotient");
+  const fs::path list = dir / "shapes.txt";
+  std::ofstream(list) << "L0R0\nBL0R00\nB0L0R0\nLB00RB00\nBB00  # identity\nLB00R0  # not its own image\n";
+  const std::vector<std::string> base{"sweep", "--shapes", list.string(), "--strategy", "single,multiple", "-k", "2",
+                                      "--faults", "ir-loss", "--property", "all,always-assemblable", "--json", "-q",
+                                      "--jobs", "2"};
+  const CommandResult reduced = run_morphcheck(base);
+  auto full_args = base;
+  full_args.push_back("--no-symmetry");
+  const CommandResult full = run_morphcheck(full_args);
+  ASSERT_EQ(reduced.exit_code, 1) << reduced.err;
+  ASSERT_EQ(full.exit_code, 1) << full.err;
+  const json a = json::parse(reduced.out);
+  const json b = json::parse(full.out);
+  ASSERT_EQ(a.at("cases").size(), 12u);
+  ASSERT_EQ(b.at("cases").size(), 12u);
+  const std::vector<std::string> self_mirror{"L0R0", "BL0R00", "B0L0R0", "LB00RB00"};
+  int up_to_mirror = 0;
+  for (std::size_t i = 0; i < a.at("cases").size(); ++i) {
+    const json& x = a.at("cases")[i];
+    const json& y = b.at("cases")[i];
+    const std::string seq = x.at("sequence");
+    const bool multiple = x.at("configuration").at("strategy") == "multiple";
+    SCOPED_TRACE(seq + (multiple ? " multiple" : " single"));
+    for (const char* key : {"status", "verdicts", "property"}) EXPECT_EQ(x.at(key), y.at(key)) << key;
+    EXPECT_EQ(y.at("states_up_to_mirror"), false);
+    const bool expected = multiple && std::find(self_mirror.begin(), self_mirror.end(), seq) != self_mirror.end();
+    EXPECT_EQ(x.at("states_up_to_mirror").get<bool>(), expected);
+    const auto rs = x.at("states").get<std::uint64_t>();
+    const auto fs_ = y.at("states").get<std::uint64_t>();
+    if (expected) {
+      ++up_to_mirror;
+      EXPECT_LT(rs, fs_);
+      EXPECT_GE(2 * rs, fs_) << "an orbit has at most two states";
+    } else {
+      EXPECT_EQ(rs, fs_);
+    }
+  }
+  EXPECT_EQ(up_to_mirror, 4);
+  EXPECT_EQ(a.at("cases")[1].at("sequence"), "L0R0");
+  EXPECT_EQ(b.at("cases")[1].at("states"), 4155u);
+  EXPECT_EQ(a.at("cases")[1].at("states"), 2097u);  // (4,155 + 39 fixed) / 2
+  // The text report says how the states were counted.
+  auto text = base;
+  text.erase(std::find(text.begin(), text.end(), "--json"));
+  EXPECT_NE(run_morphcheck(text).out.find("4 cases of self-mirror shapes searched up to the mirror image: states "
+                                          "counted one per mirror orbit"),
+            std::string::npos);
+  // Every counterexample lifted from the quotient is a run of the model.
+  auto traced = base;
+  const fs::path traces = dir / "traces";
+  traced.insert(traced.end(), {"--traces", traces.string()});
+  const json t = json::parse(run_morphcheck(traced).out);
+  int verified = 0;
+  for (const json& c : t.at("cases")) {
+    if (!c.at("states_up_to_mirror").get<bool>()) continue;
+    ASSERT_FALSE(c.at("trace_file").is_null());
+    const CommandResult v = run_morphcheck({"trace", c.at("trace_file").get<std::string>()});
+    EXPECT_EQ(v.exit_code, 0) << v.err;
+    EXPECT_NE(v.out.find("verified"), std::string::npos);
+    ++verified;
+  }
+  EXPECT_EQ(verified, 4);
+}
+
 TEST(Sweep, BadOptionsAreBadInput) {
   EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--shard", "4/3"}).exit_code, 2);
   EXPECT_EQ(run_morphcheck({"sweep", "--max-robots", "2", "--variant", "nonsense"}).exit_code, 2);

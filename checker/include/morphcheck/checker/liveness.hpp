@@ -41,6 +41,12 @@ struct LivenessDef {
   /// capacity) for this thread's next search, as a sweep's job runs one
   /// search after the other. Ignored under a memory limit.
   bool reuse_buffers = false;
+  /// check_safety_and_liveness, always-assemblable alone, no metrics: search
+  /// the quotient by this automorphism (symmetry.hpp; a sweep's self-mirror
+  /// shape under multiple entries), one state per orbit, and lift every
+  /// trace back to a run of the system (docs/checker.md, "Sweeps"). The
+  /// counts are then those of the quotient. Null: the whole state space.
+  const StateSymmetry* symmetry = nullptr;
 };
 
 struct LivenessOutcome {
@@ -91,6 +97,9 @@ struct SafetyAndLiveness {
   /// LivenessDef::stop_when_decided stopped the search: every property is
   /// violated, the state count is that of the levels explored.
   bool stopped_when_decided = false;
+  /// LivenessDef::symmetry was used: states and transitions are counted
+  /// one per mirror orbit.
+  bool up_to_symmetry = false;
 };
 
 /// One exploration for both (a sweep's case): the safety properties in

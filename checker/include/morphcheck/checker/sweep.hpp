@@ -64,6 +64,10 @@ struct SweepCase {
   /// The search stopped once every property was violated (docs/checker.md,
   /// "Sweeps"): `states` counts the breadth-first levels explored up to then.
   bool stopped_when_decided = false;
+  /// A self-mirror shape under multiple entries, searched up to its mirror
+  /// image (docs/checker.md, "Sweeps"): `states` counts one state per
+  /// mirror orbit.
+  bool states_up_to_mirror = false;
 };
 
 /// A sweep's cases compare equal when everything but the timing agrees.

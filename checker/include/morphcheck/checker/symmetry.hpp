@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "morphcheck/checker/result.hpp"
 #include "morphcheck/checker/transition_system.hpp"
 
 namespace morphcheck::model {
@@ -36,6 +37,14 @@ bool canonicalise(const StateSymmetry& g, int words, const std::uint64_t* state,
 /// state that the canonical successor stands for). breadth_first_search
 /// with CheckDef::symmetry set explores it and lifts its counterexamples.
 std::unique_ptr<TransitionSystem> quotient_system(const TransitionSystem& system, const StateSymmetry& g);
+
+/// A counterexample of the quotient (its states canonical) as a run of
+/// `system` of the same length: from the initial state, each step the first
+/// concrete step into the next orbit; the last one, when the trace ends with
+/// a violating step, also violates `property` as a step. Used by the sweep's
+/// single-pass search (check_safety_and_liveness with LivenessDef::symmetry).
+Counterexample lift_counterexample(const TransitionSystem& system, const StateSymmetry& g, const Counterexample& quotient,
+                                   PropertyMask property);
 
 /// The protocol model's mirror automorphism (model/mirror_map.hpp) as a
 /// StateSymmetry; null with `why_not` set when the instance has none.

@@ -15,6 +15,7 @@ namespace morphcheck::reports {
 inline constexpr const char* kSweepFormat = "morphcheck-sweep";
 /// Version 2 adds each case's `mirror_of` (version 1 reports read as having none).
 /// Each case may carry `stopped_when_decided` (optional, false when absent: the case was explored whole).
+/// Each case may carry `states_up_to_mirror` (optional, false when absent: every state was counted).
 inline constexpr int kSweepVersion = 2;
 
 /// What was swept: identical in every shard of one sweep.
