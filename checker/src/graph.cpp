@@ -71,6 +71,12 @@ class IdTable {
     return {next, true};
   }
   std::size_t bytes() const { return slots_.capacity() * sizeof(Slot); }
+  std::size_t size() const { return count_; }
+  /// Gives the slots back (the exploration moved on to a WordSet).
+  void release() {
+    std::vector<Slot, HugePageAllocator<Slot>> none;
+    none.swap(slots_);
+  }
 
  private:
   struct Slot {
@@ -114,6 +120,69 @@ class IdTable {
 inline void append_words(std::vector<std::uint64_t>& to, const std::uint64_t* s, std::size_t words) {
   for (std::size_t w = 0; w < words; ++w) to.push_back(s[w]);
 }
+
+/// Membership only, for one-word states, once no edge is kept any more
+/// (SafetyWatch::refute_by_dead_end): a new state's id is the next one and
+/// a known state's id is not needed, so a slot is the state word itself, 8
+/// bytes where IdTable takes 16. The table is probed at random, once per
+/// successor, and on this machine that probe's cache and TLB misses are
+/// most of the exploration's own cost: half the bytes, fewer misses
+/// (docs/performance.md, "Sweeps and liveness"). The home slot is the same
+/// tag as IdTable's, so successors hashed for one serve the other.
+class WordSet {
+ public:
+  WordSet() { resize(10); }
+  void prefetch(std::uint32_t tag) const { __builtin_prefetch(&slots_[home(tag)]); }
+  void reserve(std::size_t n) {
+    while ((count_ + n) * 4 > slots_.size() * 3) grow();
+  }
+  /// True when `word` was not in the set (and is now). Call reserve first.
+  bool insert(std::uint64_t word, std::uint32_t tag) {
+    if (word == 0) {  // 0 marks an empty slot: the zero state is kept aside
+      if (has_zero_) return false;
+      has_zero_ = true;
+      ++count_;
+      return true;
+    }
+    std::size_t i = home(tag);
+    for (;;) {
+      const std::uint64_t slot = slots_[i];
+      if (slot == 0) break;
+      if (slot == word) return false;
+      i = (i + 1) & mask_;
+    }
+    slots_[i] = word;
+    ++count_;
+    return true;
+  }
+  std::size_t bytes() const { return slots_.capacity() * sizeof(std::uint64_t); }
+
+ private:
+  std::size_t home(std::uint32_t tag) const { return static_cast<std::size_t>(tag) >> (32 - bits_); }
+  void resize(int bits) {
+    bits_ = bits;
+    slots_.assign(std::size_t{1} << bits, 0);
+    mask_ = slots_.size() - 1;
+  }
+  void grow() {
+    if (bits_ >= 32) throw std::length_error("the liveness graph's state set passed 2^32 slots");
+    HugeVector<std::uint64_t> old;
+    old.swap(slots_);
+    resize(bits_ + 1);
+    for (const std::uint64_t w : old) {
+      if (w == 0) continue;
+      std::size_t i = home(IdTable::tag_of(&w, 1));
+      while (slots_[i] != 0) i = (i + 1) & mask_;
+      slots_[i] = w;
+    }
+  }
+
+  int bits_ = 0;
+  HugeVector<std::uint64_t> slots_;
+  std::size_t mask_ = 0;
+  std::size_t count_ = 0;
+  bool has_zero_ = false;
+};
 
 /// A state's successors, their labels and what each step violates.
 /// The arrays only grow (a state has a few dozen successors at most), so
@@ -239,14 +308,27 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
   Batch first_batch(g.words), second_batch(g.words);
   Batch* ready = &first_batch;  // expanded, waiting to be inserted
   Batch* next = &second_batch;  // the one being expanded
+  std::optional<WordSet> word_set;  // replaces the table once no edge is kept (one-word states)
   auto insert_batch = [&](Batch& b) {
     b.pending = false;
     const std::size_t n = b.succ.size();
-    table.reserve(n);
+    if (!word_set) table.reserve(n);
     // Checked once a batch (it may stop up to n states early), not once a successor.
     if (g.parent.size() + n >= kNoVertex - 1 || edges.size() + g.targets.size() + n >= std::numeric_limits<std::uint32_t>::max() - 1) {
       stopped = "the graph passed 2^32 states or edges";
       return false;
+    }
+    if (word_set) {
+      // No edges any more, one-word states: membership is all that is asked.
+      word_set->reserve(n);
+      for (std::size_t j = 0; j < n; ++j) {
+        const std::uint64_t s = b.succ.states[j];
+        if (!word_set->insert(s, b.tags[j])) continue;
+        g.states.push_back(s);
+        g.parent.push_back(b.v);
+        g.parent_label.push_back(b.succ.labels[j]);
+      }
+      return true;
     }
     for (std::size_t j = 0; j < n; ++j) {
       const std::uint64_t* s = &b.succ.states[j * uw];
@@ -295,7 +377,8 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
     if (v >= g.parent.size() && ready->pending && !insert_batch(*ready)) break;
     if (v >= g.parent.size()) break;  // every state expanded
     if ((v & 1023) == 0 && v > 0) {
-      const std::size_t used = vector_bytes(g.states) + table.bytes() + edge_bytes() + g.parent.size() * 13;
+      const std::size_t used = vector_bytes(g.states) + table.bytes() + (word_set ? word_set->bytes() : 0) + edge_bytes() +
+                               g.parent.size() * 13;
       if (def.max_memory_bytes && used > def.max_memory_bytes) { stopped = "memory limit reached"; break; }
       if (def.time_limit_seconds > 0 &&
           std::chrono::duration<double>(Clock::now() - start).count() > def.time_limit_seconds) {
@@ -337,12 +420,24 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
       g.edges_dropped = true;
       g.row.clear();
       g.targets.clear();
+      if (g.words == 1) {
+        // Every state stored so far is in the table: move them to the set.
+        word_set.emplace();
+        word_set->reserve(table.size());
+        for (const std::uint64_t s : g.states) word_set->insert(s, IdTable::tag_of(&s, 1));
+        table.release();
+      }
     }
     g.transitions += n;
     b.tags.resize(n);
     for (std::size_t j = 0; j < n; ++j) {
       b.tags[j] = IdTable::tag_of(&b.succ.states[j * uw], g.words);
-      table.prefetch(b.tags[j]);  // a hint: a table that grows meanwhile only wastes it
+      // A hint: a table that grows meanwhile only wastes it.
+      if (word_set) {
+        word_set->prefetch(b.tags[j]);
+      } else {
+        table.prefetch(b.tags[j]);
+      }
     }
     b.pending = true;
     if (ready->pending && !insert_batch(*ready)) break;

@@ -130,6 +130,7 @@ TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
       {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready"}, 0, true},         // always-assemblable alone
   };
   int stopped = 0;
+  int word_sets = 0;  // lean searches that moved to the one-word membership set (graph.cpp, WordSet)
   for (const Early& e : cases) {
     const Case& c = e.c;
     SCOPED_TRACE(std::string(c.shape) + " " + std::string(model::to_string(c.strategy)) + " " + c.faults +
@@ -159,6 +160,7 @@ TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
     EXPECT_TRUE(lean.safety.exhausted);
     EXPECT_EQ(lean.safety.stats.states, full.safety.stats.states);
     EXPECT_EQ(lean.safety.stats.transitions, full.safety.stats.transitions);
+    if (bfs.system->words() == 1 && lean.liveness.stats.edges == 0 && lean.safety.stats.transitions > 0) ++word_sets;
     EXPECT_EQ(early.stopped_when_decided, e.stops);
     stopped += early.stopped_when_decided ? 1 : 0;
     if (e.stops) {
@@ -189,6 +191,7 @@ TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
     if (e.stops) EXPECT_EQ(full.liveness.outcomes[0].verdict, Verdict::Violated);
   }
   EXPECT_EQ(stopped, 3);
+  EXPECT_GT(word_sets, 0) << "the set that replaces the id table is exercised";
 }
 
 // A sweep searches a self-mirror shape under multiple entries up to its
