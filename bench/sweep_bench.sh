@@ -2,7 +2,8 @@
 # The sweep benchmarks of docs/performance.md ("Sweeps and liveness"). Not
 # run by ctest. Usage: bench/sweep_bench.sh [BUILD_DIR] [JOBS]
 # (default build/release, 2 jobs; MORPHCHECK_BENCH_EXPLORE_ALL=1 adds row 2
-# with --explore-all, MORPHCHECK_BENCH_8=1 the whole of n = 8). Prints each sweep's summary table and its
+# with --explore-all, MORPHCHECK_BENCH_NO_SYMMETRY=1 with --no-symmetry,
+# MORPHCHECK_BENCH_8=1 the whole of n = 8). Prints each sweep's summary table and its
 # wall time, peak memory and shapes per second.
 set -eu
 build=${1:-build/release}
@@ -29,6 +30,12 @@ run "7 robots, paper, K=2, ir-loss, safety + always-assemblable" --max-robots 7 
 if [ "${MORPHCHECK_BENCH_EXPLORE_ALL:-0}" = 1 ]; then
   run "7 robots, as row 2, --explore-all" --max-robots 7 --strategy single,multiple \
     --variant paper -k 2 --faults ir-loss --property all,always-assemblable --explore-all
+fi
+# 2''. The same with --no-symmetry (self-mirror shapes counted state by state,
+# not one state per mirror orbit), for the quotient's share.
+if [ "${MORPHCHECK_BENCH_NO_SYMMETRY:-0}" = 1 ]; then
+  run "7 robots, as row 2, --no-symmetry" --max-robots 7 --strategy single,multiple \
+    --variant paper -k 2 --faults ir-loss --property all,always-assemblable --no-symmetry
 fi
 # 3. The stretch, estimated: every 200th shape of exactly 8 robots, as row 2
 # (multiply the states and CPU seconds by 200 for the whole of n = 8).
