@@ -188,7 +188,9 @@ TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
       EXPECT_EQ(r->liveness.outcomes[0].reason, full.liveness.outcomes[0].reason);
       EXPECT_FALSE(r->liveness.outcomes[0].trace) << "no liveness trace was asked";
     }
-    if (e.stops) EXPECT_EQ(full.liveness.outcomes[0].verdict, Verdict::Violated);
+    if (e.stops) {
+      EXPECT_EQ(full.liveness.outcomes[0].verdict, Verdict::Violated);
+    }
   }
   EXPECT_EQ(stopped, 3);
   EXPECT_GT(word_sets, 0) << "the set that replaces the id table is exercised";
