@@ -16,6 +16,7 @@ morphcheck_add_library(checker
     src/symbolic_check.cpp
     src/symbolic_invariant.cpp
     src/symbolic_seeds.cpp
+    src/symbolic_strengthen.cpp
     src/any_k.cpp
     src/symmetry.cpp
   PUBLIC morphcheck::model morphcheck::properties

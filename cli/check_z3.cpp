@@ -50,6 +50,12 @@ std::string z3_stats_line(const Z3Run& run) {
                           z.invariant_seeded_out, z.invariant_seeds, z.seed_k, z.seed_seconds, z.invariant_queries);
     }
     line += fmt::format(", {} by induction relative to it", z.proved_by_induction);
+    if (z.strengthen_queries > 0) {
+      line += fmt::format(", {} by strengthening ({} counterexamples to induction blocked, {} lemmas kept of {} tried, "
+                          "{} Z3 queries, {:.2f} s)",
+                          z.proved_by_strengthening, z.strengthen_ctis, z.strengthen_lemmas_kept, z.strengthen_lemmas_tried,
+                          z.strengthen_queries, z.strengthen_seconds);
+    }
   } else if (run.all_k) {
     line += fmt::format("; no invariant (Houdini stopped in round {} of {} candidates, {:.2f} s)", z.invariant_rounds,
                         z.invariant_candidates, z.invariant_seconds);
@@ -87,7 +93,13 @@ std::string with_z3_json(const std::string& doc, const Z3Run& run) {
                                                          {"seeded_out", z.invariant_seeded_out},
                                                          {"seed_seconds", z.seed_seconds},
                                                          {"queries", z.invariant_queries},
-                                                         {"proved_by_induction", z.proved_by_induction}}
+                                                         {"proved_by_induction", z.proved_by_induction},
+                                                         {"proved_by_strengthening", z.proved_by_strengthening},
+                                                         {"strengthening", {{"ctis", z.strengthen_ctis},
+                                                                            {"lemmas_tried", z.strengthen_lemmas_tried},
+                                                                            {"lemmas_kept", z.strengthen_lemmas_kept},
+                                                                            {"queries", z.strengthen_queries},
+                                                                            {"seconds", z.strengthen_seconds}}}}
                                         : nlohmann::json(nullptr)},
                 {"spacer", run.all_k ? nlohmann::json{{"proved", z.spacer_proved},
                                                       {"refuted", z.spacer_refuted},

@@ -279,6 +279,8 @@ void experiment_params(z3::params& params) {
   }
 }
 
+z3::expr ctx_false(SymbolicEncoding& enc) { return enc.ctx().bool_val(false); }
+
 /// Whether no state satisfying the (inductive) invariant violates p, nor
 /// any step from one: then p holds in every reachable state, for every K.
 bool excluded_by(SymbolicEncoding& enc, const DomainInvariant& dom, PropertyId p, double seconds) {
@@ -457,6 +459,9 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     zs.invariant_facts = static_cast<int>(dom.facts.size());
     zs.excluded_site_codes = dom.count(DomainInvariant::Kind::SiteNot);
     zs.excluded_free_codes = dom.count(DomainInvariant::Kind::CodeUnused);
+    // Facts proved invariant (with dom) by induction relative to it or by
+    // strengthening: assumed by the later strengthenings.
+    std::vector<z3::expr> proved;
     for (int p = 0; p < properties::kPropertyCount; ++p) {
       if (!((wanted >> p) & 1u)) continue;
       if (def.stop && def.stop->load()) {
@@ -473,7 +478,28 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         // Not excluded by the invariant alone, but inductive relative to it: proved, no Spacer needed.
         verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
         ++zs.proved_by_induction;
+        proved.push_back(!enc.state_bad(static_cast<PropertyId>(p)));
         continue;
+      }
+      if (dom.inductive && def.strengthen) {
+        // Lemmas from counterexamples to induction, checked by Z3 (symbolic_strengthen.cpp).
+        const auto t = std::chrono::steady_clock::now();
+        const PropertyId id = static_cast<PropertyId>(p);
+        const Strengthening st = strengthen(enc, dom, proved, id, enc.state_bad(id),
+                                            is_step_property(id) ? enc.step_bad(id) : ctx_false(enc), seeds,
+                                            def.strengthen_seconds > 0 ? def.strengthen_seconds : def.time_limit_seconds);
+        zs.strengthen_seconds += since(t);
+        zs.strengthen_ctis += st.ctis;
+        zs.strengthen_lemmas_tried += st.lemmas_tried;
+        zs.strengthen_queries += st.queries;
+        if (st.proved) {
+          verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
+          ++zs.proved_by_strengthening;
+          zs.strengthen_lemmas_kept += static_cast<int>(st.kept.size());
+          proved.push_back(!enc.state_bad(id));
+          for (const z3::expr& l : st.kept) proved.push_back(l);
+          continue;
+        }
       }
       const auto t = std::chrono::steady_clock::now();
       const SpacerRun run = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds, dom);

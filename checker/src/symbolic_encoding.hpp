@@ -9,6 +9,7 @@
 #include <z3++.h>
 
 #include <map>
+#include <string>
 #include <vector>
 
 #include "morphcheck/checker/symbolic.hpp"
@@ -72,6 +73,8 @@ class SymbolicEncoding {
   const std::vector<Rule>& rules() const { return rules_; }
   /// Over X: the run has ended (complete, or a robot locked off target); every rule's guard excludes it.
   z3::expr run_ended() const { return complete_ || off_target_; }
+  /// Over X: every node of the target is docked (no newcomer joins any more).
+  z3::expr finished() const { return finished_; }
 
  private:
   // The model's facts as formulas over X.
@@ -163,5 +166,35 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, con
 /// Reachable states of the explicit model at K = 1 .. max_k, breadth first,
 /// at most `max_states` expanded in all (symbolic_seeds.cpp).
 std::vector<SymbolicState> explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states);
+
+/// A lemma of the strengthening (symbolic_strengthen.cpp): "not (A and
+/// B)", each atom "site s has code k" or "at least l robots have code c",
+/// or its negation.
+struct StrengthenLemma {
+  struct Atom {
+    bool site = true;  // site var has code value; else count var (a free code) >= value
+    int var = 0, value = 0;
+    bool negated = false;
+  };
+  Atom a, b;
+  bool holds(const SymbolicState& s) const;
+  z3::expr over(const Frame& f) const;
+  std::string text() const;
+  std::string key() const;  // the same for (a, b) and (b, a)
+};
+struct Strengthening {
+  bool proved = false;
+  std::vector<z3::expr> kept;  // over X: with P, inductive relative to the invariant (when proved)
+  int ctis = 0, lemmas_tried = 0, lemmas_dropped = 0, queries = 0;
+};
+/// Tries to prove "never `bad`" (over X; `bad_step` over X, Y: a violating
+/// step, or false) for every K: Houdini over lemmas made from
+/// counterexamples to induction, with the property kept, relative to `dom`
+/// (inductive) and to `proved` (formulas over X proved invariant with it).
+/// Not proved when the time is up, Z3 gives up or no lemma blocks a
+/// counterexample to induction.
+Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, const std::vector<z3::expr>& proved,
+                         properties::PropertyId p, const z3::expr& bad, const z3::expr& bad_step,
+                         const std::vector<SymbolicState>& seeds, double seconds);
 
 }  // namespace morphcheck::checker

@@ -17,7 +17,7 @@ morphcheck_add_test(liveness_test
 
 # The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
 morphcheck_add_test(symbolic_test
-  SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp symbolic_invariant_test.cpp
+  SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp symbolic_invariant_test.cpp symbolic_strengthen_test.cpp
   LIBS morphcheck::checker morphcheck::organisms fmt::fmt
   LABELS checker z3)
 morphcheck_add_test(symbolic_cli_test

@@ -253,7 +253,7 @@ TEST(SymbolicAgreement, StatisticsSayWhatZ3Did) {
   EXPECT_TRUE(z.z3.invariant_inductive);
   EXPECT_GT(z.z3.invariant_facts, 0);
   EXPECT_LE(z.z3.invariant_facts, z.z3.invariant_candidates);
-  EXPECT_EQ(z.z3.spacer_proved + z.z3.proved_by_invariant, 2);
+  EXPECT_EQ(z.z3.spacer_proved + z.z3.proved_by_invariant + z.z3.proved_by_induction + z.z3.proved_by_strengthening, 2);
   EXPECT_EQ(z.z3.spacer_refuted, 0);
   EXPECT_EQ(z.z3.spacer_unknown, 0);
   if (z.z3.spacer_proved > 0) {

@@ -84,6 +84,11 @@ struct SymbolicDef {
   int seed_k = 3;
   std::size_t seed_states = 500000;
   double time_limit_seconds = 0;  // per property; 0: none
+  /// Before Spacer, strengthening from counterexamples to induction
+  /// (symbolic_strengthen.cpp), within strengthen_seconds per property
+  /// (0: the time limit).
+  bool strengthen = true;
+  double strengthen_seconds = 0;
   /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -112,6 +117,13 @@ struct SymbolicStats {
   double seed_seconds = 0;
   // Properties proved by induction relative to the invariant (no Spacer).
   int proved_by_induction = 0;
+  // Properties proved by strengthening (symbolic_strengthen.cpp: lemmas
+  // from counterexamples to induction), over every property tried: the
+  // counterexamples to induction blocked, the lemmas tried and those kept
+  // in the proofs, and the time it took.
+  int proved_by_strengthening = 0;
+  int strengthen_ctis = 0, strengthen_lemmas_tried = 0, strengthen_lemmas_kept = 0, strengthen_queries = 0;
+  double strengthen_seconds = 0;
   double invariant_seconds = 0;
   double spacer_seconds = 0;
   int bmc_depth = 0;           // steps BMC unrolled (0: BMC not run)

@@ -1,0 +1,325 @@
+// Strengthening for the Z3 engine's all-K proofs (docs/checker.md, "The Z3
+// engine", "Strengthening from counterexamples to induction"): a property
+// P that the Houdini invariant neither excludes nor makes 1-inductive is
+// tried here before Spacer. The method is Houdini again, with P kept:
+//
+//   - a query asks for a step of one guarded command from a state of the
+//     invariant, of P and of every kept lemma, to a state that breaks P or
+//     a kept lemma;
+//   - a kept lemma the step breaks is dropped (as in Houdini);
+//   - when the step breaks P, its first state (a counterexample to
+//     induction) is blocked: new lemmas are made that are false in it, each
+//     "not (A and B)" for two facts A, B of that state ("site s has code k",
+//     "at least l robots have code c", or the negation of the latter), and
+//     only those true in every state the explicit engine reaches at
+//     K = 1..3 (the seeds) are added: a lemma false in a reachable state is
+//     no invariant;
+//   - when no new lemma can block it, the method gives up.
+//
+// When no command has such a step, P and the kept lemmas together are
+// inductive relative to the invariant (which is inductive by itself); Z3
+// then checks that the initial state satisfies them, for every K, and P
+// holds in every reachable state, for every K. Nothing is assumed: the
+// seeds only choose which lemmas are tried. Lemmas ever dropped are never
+// tried again, so the method ends.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "symbolic_encoding.hpp"
+
+namespace morphcheck::checker {
+
+namespace {
+
+using Atom = StrengthenLemma::Atom;
+
+// Atom ids for the seed tables: site atoms first, then count atoms (c, l).
+struct AtomIds {
+  int sites = 0, site_codes = 0, codes = 0;  // codes: free codes 1 .. codes - 1
+  int site_atom(int s, int v) const { return s * site_codes + v; }
+  int count_atom(int c, int l) const { return sites * site_codes + (c - 1) * 2 + (l - 1); }
+};
+
+std::uint64_t pair_key(int a, int b) {
+  if (a > b) std::swap(a, b);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
+}
+
+/// What the seeds say about pairs of atoms: which pairs of positive atoms
+/// occur together, and per positive atom the count atoms every seed with
+/// it also has (absent: no seed has it).
+struct SeedTables {
+  AtomIds ids;
+  std::unordered_set<std::uint64_t> together;
+  std::unordered_map<int, std::vector<int>> always_with;
+
+  SeedTables(const AtomIds& i, const std::vector<SymbolicState>& seeds) : ids(i) {
+    std::vector<int> pos, counts;
+    for (const SymbolicState& s : seeds) {
+      pos.clear();
+      counts.clear();
+      for (int a = 0; a < ids.sites; ++a) pos.push_back(ids.site_atom(a, s.site[static_cast<std::size_t>(a)]));
+      for (int c = 1; c < ids.codes; ++c) {
+        const int n = s.count[static_cast<std::size_t>(c - 1)];
+        if (n >= 1) counts.push_back(ids.count_atom(c, 1));
+        if (n >= 2) counts.push_back(ids.count_atom(c, 2));
+      }
+      pos.insert(pos.end(), counts.begin(), counts.end());  // sorted: site atoms < count atoms, counts ascending
+      for (std::size_t x = 0; x < pos.size(); ++x) {
+        for (std::size_t y = x + 1; y < pos.size(); ++y) together.insert(pair_key(pos[x], pos[y]));
+        auto [it, fresh] = always_with.try_emplace(pos[x], counts);
+        if (!fresh) {
+          std::vector<int> both;
+          std::set_intersection(it->second.begin(), it->second.end(), counts.begin(), counts.end(), std::back_inserter(both));
+          it->second = std::move(both);
+        }
+      }
+    }
+  }
+  bool seen(int atom) const { return always_with.count(atom) != 0; }
+  bool ever_together(int a, int b) const { return together.count(pair_key(a, b)) != 0; }
+  bool implies(int a, int count_atom) const {
+    const auto it = always_with.find(a);
+    return it != always_with.end() && std::binary_search(it->second.begin(), it->second.end(), count_atom);
+  }
+};
+
+z3::expr atom_over(const Atom& a, const Frame& f) {
+  const z3::expr e = a.site ? f.site[static_cast<std::size_t>(a.var)] == a.value
+                            : f.count[static_cast<std::size_t>(a.var - 1)] >= a.value;
+  return a.negated ? !e : e;
+}
+
+bool atom_holds(const Atom& a, const SymbolicState& s) {
+  const bool e = a.site ? s.site[static_cast<std::size_t>(a.var)] == a.value : s.count[static_cast<std::size_t>(a.var - 1)] >= a.value;
+  return a.negated ? !e : e;
+}
+
+std::string atom_text(const Atom& a) {
+  if (a.site) return fmt::format("site{} {} {}", a.var, a.negated ? "!=" : "==", a.value);
+  return fmt::format("n{} {} {}", a.var, a.negated ? "<" : ">=", a.value);
+}
+
+/// Lemmas false in s, true in every seed (when there are seeds).
+std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedTables& t, bool have_seeds) {
+  const AtomIds& ids = t.ids;
+  std::vector<StrengthenLemma> out;
+  struct Pos {
+    Atom atom;
+    int id;
+  };
+  std::vector<Pos> pos;  // positive atoms true in s
+  std::vector<std::pair<Atom, int>> absent;  // count atoms false in s (their negation is true in s)
+  for (int a = 0; a < ids.sites; ++a) {
+    const int v = s.site[static_cast<std::size_t>(a)];
+    pos.push_back({Atom{true, a, v, false}, ids.site_atom(a, v)});
+  }
+  for (int c = 1; c < ids.codes; ++c) {
+    const int n = s.count[static_cast<std::size_t>(c - 1)];
+    for (int l = 1; l <= 2; ++l) {
+      if (n >= l) {
+        pos.push_back({Atom{false, c, l, false}, ids.count_atom(c, l)});
+      } else {
+        absent.emplace_back(Atom{false, c, l, false}, ids.count_atom(c, l));
+      }
+    }
+  }
+  // not A: no seed has A (Houdini's unit facts, now relative to P).
+  for (const Pos& p : pos) {
+    if (have_seeds && !t.seen(p.id)) out.push_back({p.atom, p.atom});
+  }
+  // not (A and B), A and B positive: they never occur together in a seed.
+  for (std::size_t x = 0; x < pos.size(); ++x) {
+    for (std::size_t y = x + 1; y < pos.size(); ++y) {
+      if (have_seeds && (!t.seen(pos[x].id) || !t.seen(pos[y].id))) continue;  // a unit fact's business (Houdini's)
+      if (have_seeds && t.ever_together(pos[x].id, pos[y].id)) continue;
+      out.push_back({pos[x].atom, pos[y].atom});
+    }
+  }
+  // not (A and n(c) < l), i.e. A implies n(c) >= l: every seed with A has it.
+  if (have_seeds) {
+    for (const Pos& p : pos) {
+      if (!t.seen(p.id)) continue;
+      for (const auto& [atom, id] : absent) {
+        if (!t.implies(p.id, id)) continue;
+        Atom neg = atom;
+        neg.negated = true;
+        out.push_back({p.atom, neg});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+bool StrengthenLemma::holds(const SymbolicState& s) const { return !(atom_holds(a, s) && atom_holds(b, s)); }
+z3::expr StrengthenLemma::over(const Frame& f) const { return !(atom_over(a, f) && atom_over(b, f)); }
+std::string StrengthenLemma::text() const { return fmt::format("not ({} and {})", atom_text(a), atom_text(b)); }
+std::string StrengthenLemma::key() const {
+  std::string x = atom_text(a), y = atom_text(b);
+  if (y < x) std::swap(x, y);
+  return x + "|" + y;
+}
+
+Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, const std::vector<z3::expr>& proved, properties::PropertyId p,
+                         const z3::expr& bad, const z3::expr& bad_step, const std::vector<SymbolicState>& seeds, double seconds) {
+  z3::context& ctx = enc.ctx();
+  const Frame& x = enc.x();
+  const Frame& y = enc.y();
+  const model::AbstractModel& m = enc.model();
+  AtomIds ids{static_cast<int>(x.site.size()), m.site_codes(), m.free_codes()};
+  const SeedTables tables(ids, seeds);
+  Strengthening out;
+  const bool debug = std::getenv("MORPHCHECK_STRENGTHEN_DEBUG") != nullptr;
+  const auto start = std::chrono::steady_clock::now();
+  auto left = [&] { return seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+
+  z3::solver solver(ctx);
+  solver.add(dom.over(enc, x));
+  for (const z3::expr& e : proved) solver.add(e);
+  solver.add(!bad);  // P, kept: assumed in the first state of every step asked about
+  const z3::expr bad_next = enc.rename(bad, x, y) || bad_step;
+  const std::vector<Rule>& rules = enc.rules();
+  std::vector<z3::expr> command;
+  for (std::size_t r = 0; r < rules.size(); ++r) {
+    command.push_back(ctx.bool_const(fmt::format("strengthen{}_command{}", static_cast<int>(p), r).c_str()));
+    solver.add(z3::implies(command.back(), rules[r].guard && rules[r].effect));
+  }
+  std::vector<z3::expr> lemmas;  // over X: every lemma ever tried, by index
+  std::vector<bool> kept;
+  std::vector<z3::expr> lits, next;
+  std::unordered_set<std::string> tried;
+  auto add_formula = [&](const z3::expr& over_x) {
+    lemmas.push_back(over_x);
+    kept.push_back(true);
+    lits.push_back(ctx.bool_const(fmt::format("lemma{}_{}", static_cast<int>(p), lemmas.size()).c_str()));
+    solver.add(z3::implies(lits.back(), over_x));
+    next.push_back(enc.rename(over_x, x, y));
+    ++out.lemmas_tried;
+  };
+  auto add_lemma = [&](const StrengthenLemma& l) {
+    if (tried.insert(l.key()).second) add_formula(l.over(x));
+  };
+  // The free robots' total, which no two-fact lemma can state: K until the
+  // target is complete (a newcomer joins whenever a robot docks), so never
+  // 0 before then. Tried like any lemma (Houdini drops them if they fail).
+  {
+    z3::expr_vector all(ctx);
+    for (const z3::expr& n : x.count) all.push_back(n);
+    const z3::expr total = all.empty() ? ctx.int_val(0) : z3::sum(all);
+    add_formula(enc.finished() || total >= 1);
+    add_formula(enc.finished() || total == x.k);
+    add_formula(total <= x.k);
+  }
+  z3::expr ask = ctx.bool_val(true);
+  int epoch = 0;
+  auto renew_ask = [&] {
+    z3::expr_vector broken(ctx);
+    broken.push_back(bad_next);
+    for (std::size_t i = 0; i < lemmas.size(); ++i) {
+      if (kept[i]) broken.push_back(!next[i]);
+    }
+    ask = ctx.bool_const(fmt::format("strengthen{}_round{}", static_cast<int>(p), epoch).c_str());
+    solver.add(z3::implies(ask, z3::mk_or(broken)));
+  };
+  renew_ask();
+  std::vector<int> clean_at(rules.size(), -1);
+  for (bool all_clean = false; !all_clean;) {
+    all_clean = true;
+    for (std::size_t r = 0; r < rules.size(); ++r) {
+      while (clean_at[r] != epoch) {
+        all_clean = false;
+        if (seconds > 0) {
+          if (left() <= 0) return out;  // the time limit: not proved
+          set_timeout(solver, left());
+        }
+        z3::expr_vector assumptions(ctx);
+        for (std::size_t i = 0; i < lemmas.size(); ++i) {
+          if (kept[i]) assumptions.push_back(lits[i]);
+        }
+        assumptions.push_back(command[r]);
+        assumptions.push_back(ask);
+        ++out.queries;
+        z3::check_result answer = z3::unknown;
+        try {
+          answer = solver.check(assumptions);
+        } catch (const z3::exception&) {
+        }
+        if (answer == z3::unsat) {
+          clean_at[r] = epoch;
+          break;
+        }
+        if (answer == z3::unknown) return out;
+        const z3::model mdl = solver.get_model();
+        // The step's first state is blocked when new lemmas can exclude it
+        // (then the step says nothing against P or the kept lemmas); if
+        // none can, a kept lemma it breaks is dropped (Houdini), and if it
+        // breaks P, P is not proved this way.
+        const bool p_broken = mdl.eval(bad_next, true).is_true();
+        const SymbolicState s = enc.read(mdl, x);
+        const std::size_t before = lemmas.size();
+        for (const StrengthenLemma& l : blocking_lemmas(s, tables, !seeds.empty())) add_lemma(l);
+        const bool blocked = lemmas.size() > before;
+        if (p_broken) ++out.ctis;
+        if (debug) {
+          std::string text;
+          for (std::size_t i = 0; i < s.site.size(); ++i) text += fmt::format(" site{}={}", i, s.site[i]);
+          for (std::size_t i = 0; i < s.count.size(); ++i) {
+            if (s.count[i]) text += fmt::format(" n{}={}", i + 1, s.count[i]);
+          }
+          const SymbolicState t = enc.read(mdl, y);
+          std::string after;
+          for (std::size_t i = 0; i < t.site.size(); ++i) {
+            if (t.site[i] != s.site[i]) after += fmt::format(" site{}={}", i, t.site[i]);
+          }
+          for (std::size_t i = 0; i < t.count.size(); ++i) {
+            if (t.count[i] != s.count[i]) after += fmt::format(" n{}={}", i + 1, t.count[i]);
+          }
+          std::fprintf(stderr, "%s (command %zu):%s ->%s; %zu new lemmas\n", p_broken ? "cti" : "lemma break", r, text.c_str(),
+                       after.c_str(), lemmas.size() - before);
+        }
+        if (!blocked) {
+          if (p_broken) return out;  // nothing new blocks it: not proved
+          for (std::size_t i = 0; i < before; ++i) {
+            if (kept[i] && !mdl.eval(next[i], true).is_true()) {
+              kept[i] = false;
+              ++out.lemmas_dropped;
+            }
+          }
+        }
+        ++epoch;
+        renew_ask();
+      }
+    }
+  }
+  // Inductive together; the initial state must satisfy them for every K.
+  z3::solver init(ctx);
+  set_timeout(init, std::max(1.0, seconds > 0 ? left() : 0));
+  init.add(enc.initial());
+  z3::expr_vector all(ctx);
+  all.push_back(!bad);
+  for (std::size_t i = 0; i < lemmas.size(); ++i) {
+    if (kept[i]) all.push_back(lemmas[i]);
+  }
+  init.add(!z3::mk_and(all));
+  try {
+    if (init.check() != z3::unsat) return out;
+  } catch (const z3::exception&) {
+    return out;
+  }
+  out.proved = true;
+  for (std::size_t i = 0; i < lemmas.size(); ++i) {
+    if (kept[i]) out.kept.push_back(lemmas[i]);
+  }
+  return out;
+}
+
+}  // namespace morphcheck::checker

@@ -1,0 +1,107 @@
+// Strengthening from counterexamples to induction (checker/src/
+// symbolic_strengthen.cpp): the Z3 engine's all-K proofs of what the Houdini
+// invariant and induction relative to it leave open. A proof must be a
+// proof: a property a mutant violates, or one violated at K = 2, must never
+// come out `holds`, seeds or no seeds; and what it proves must hold at the K
+// the explicit engine can reach.
+
+#include <gtest/gtest.h>
+
+#include "morphcheck/checker/bfs.hpp"
+#include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/symbolic.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+
+namespace morphcheck::checker {
+namespace {
+
+using properties::PropertyId;
+
+model::Instance instance(const std::string& shape, model::Strategy st, model::Variant v, model::WorldKind w, int k,
+                         model::Mutation mutation = model::Mutation::None) {
+  model::Instance inst;
+  inst.target = organisms::resolve_shape(shape).tree;
+  inst.protocol = {st, v, mutation};
+  inst.free_robots = k;
+  inst.faults = model::faults_for(inst.protocol, {});
+  inst.world = w;
+  return inst;
+}
+
+Verdict verdict(const SymbolicResult& r, PropertyId p) {
+  for (const auto& o : r.result.outcomes) {
+    if (o.property == static_cast<int>(p)) return o.verdict;
+  }
+  return Verdict::Incomplete;
+}
+
+Verdict explicit_verdict(const model::Instance& inst, PropertyId p) {
+  const model::AbstractModel m(inst);
+  const ProtocolSystem sys(m);
+  CheckDef def;
+  def.properties = properties::bit(p);
+  const CheckResult r = breadth_first_search(sys, def);
+  return r.outcomes.at(0).verdict;
+}
+
+TEST(SymbolicStrengthen, ProvesNoDeadlockSpacerLeftOpen) {
+  // BB00, multiple entries, hardened, permissive world: no-deadlock was
+  // incomplete after 120 s of Spacer (docs/checker.md, "All-K results");
+  // neither the invariant nor induction relative to it proves it.
+  const auto inst = [](int k) {
+    return instance("BB00", model::Strategy::MultipleEntries, model::Variant::Hardened, model::WorldKind::Permissive, k);
+  };
+  const model::AbstractModel m(inst(1));
+  SymbolicDef def;
+  def.properties = properties::bit(PropertyId::NoDeadlock);
+  def.time_limit_seconds = 120;
+  const SymbolicResult z = symbolic_check(m, def);
+  ASSERT_TRUE(z.all_k);
+  EXPECT_EQ(verdict(z, PropertyId::NoDeadlock), Verdict::Holds);
+  EXPECT_EQ(z.z3.proved_by_strengthening, 1);
+  EXPECT_EQ(z.z3.proved_by_invariant + z.z3.proved_by_induction + z.z3.spacer_proved, 0);
+  EXPECT_GT(z.z3.strengthen_ctis, 0);
+  EXPECT_GT(z.z3.strengthen_lemmas_kept, 0);
+  // Beyond the seeds' K = 1..3: the explicit engine at K = 4 agrees.
+  EXPECT_EQ(explicit_verdict(inst(4), PropertyId::NoDeadlock), Verdict::Holds);
+}
+
+TEST(SymbolicStrengthen, NeverProvesWhatAMutantViolates) {
+  // The beacon stays on after the lock: beacon-discipline is violated at
+  // K = 1 (the explicit engine), so no inductive strengthening exists.
+  // Without seeds every blocking lemma is tried, reachable or not; with
+  // them, the violation's states stop it at once. Either way: not holds.
+  const model::Instance inst = instance("B0", model::Strategy::MultipleEntries, model::Variant::Hardened,
+                                        model::WorldKind::Exclusive, 1, model::Mutation::BeaconStaysOn);
+  ASSERT_EQ(explicit_verdict(inst, PropertyId::BeaconDiscipline), Verdict::Violated);
+  const model::AbstractModel m(inst);
+  for (std::size_t seeds : {std::size_t{0}, std::size_t{500000}}) {
+    SymbolicDef def;
+    def.properties = properties::bit(PropertyId::BeaconDiscipline);
+    def.seed_states = seeds;
+    def.time_limit_seconds = 60;
+    const SymbolicResult z = symbolic_check(m, def);
+    EXPECT_EQ(verdict(z, PropertyId::BeaconDiscipline), Verdict::Violated) << "seeds " << seeds;
+    EXPECT_EQ(z.z3.proved_by_strengthening, 0) << "seeds " << seeds;
+  }
+}
+
+TEST(SymbolicStrengthen, NeverProvesADeadlockAtKTwo) {
+  // B0, multiple entries, paper: no-deadlock is violated at K = 2 (9 steps),
+  // not at K = 1. Seeded at K = 1 only, the lemmas tried are true at K = 1
+  // and some false at K = 2: Z3 must drop them, and must not prove it.
+  // No time limit: the verdict does not depend on the machine's load.
+  const model::Instance inst =
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1);
+  const model::AbstractModel m(inst);
+  SymbolicDef def;
+  def.properties = properties::bit(PropertyId::NoDeadlock);
+  def.seed_k = 1;
+  const SymbolicResult z = symbolic_check(m, def);
+  EXPECT_EQ(verdict(z, PropertyId::NoDeadlock), Verdict::Violated);
+  EXPECT_EQ(z.z3.proved_by_strengthening, 0);
+  EXPECT_EQ(z.trace_k, 2);
+}
+
+}  // namespace
+}  // namespace morphcheck::checker
