@@ -18,6 +18,10 @@
 # limit bounds the whole question. BMC runs at K = 2; a depth is skipped
 # when a smaller one was not reached in LIMIT (BMC to D passes through
 # every smaller depth), and the line says so. Runs at nice -n 10 (NICE=19 for 19).
+# CPU_LIMIT=N bounds each question by N seconds of CPU (ulimit -t: the run
+# is killed, exit 137 or 152) instead of LIMIT seconds of wall, and gives
+# morphcheck's own --time-limit (wall) a day: on a loaded machine a CPU
+# bound says "not within N CPU seconds", a wall bound says little.
 set -uo pipefail
 bin=$1
 shape=$2
@@ -35,7 +39,11 @@ measure() {
   shift 2
   local start end code
   start=$(date +%s.%N)
-  /usr/bin/time -f "%U %S" -o "$tmp.time" timeout -k 20 "$limit" nice -n "${NICE:-10}" "$bin" "$@" > "$tmp" 2>&1
+  if [ -n "${CPU_LIMIT:-}" ]; then
+    /usr/bin/time -f "%U %S" -o "$tmp.time" bash -c 'ulimit -t "$0"; exec "$@"' "$CPU_LIMIT" nice -n "${NICE:-10}" "$bin" "$@" > "$tmp" 2>&1
+  else
+    /usr/bin/time -f "%U %S" -o "$tmp.time" timeout -k 20 "$limit" nice -n "${NICE:-10}" "$bin" "$@" > "$tmp" 2>&1
+  fi
   code=$?
   end=$(date +%s.%N)
   local cpu wall summary
@@ -50,14 +58,17 @@ measure() {
 
 measure "z3 all-K (Houdini + Spacer)" "$all_k_limit" "${common[@]}" --engine z3 --time-limit "$all_k_limit"
 measure "explicit all-K (--free-robots any)" "$all_k_limit" "${common[@]}" --free-robots any --time-limit "$all_k_limit" --max-memory 3G
+bound="$limit s"
+[ -n "${CPU_LIMIT:-}" ] && bound="$CPU_LIMIT s of CPU"
 reached=1
 for d in $depths; do
   if [ "$reached" = 0 ]; then
-    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$shape" "BMC K = 2 to depth $d" "-" "not run: a smaller depth was not reached in $limit s" "-" "-"
+    printf '%s\t%s\t%s\t%s\t%s\t%s\n' "$shape" "BMC K = 2 to depth $d" "-" "not run: a smaller depth was not reached in $bound" "-" "-"
     continue
   fi
   measure "BMC K = 2 to depth $d" "$limit" "${common[@]}" --engine z3 --free-robots 2 --depth "$d" --time-limit "$limit"
   code=$?
   [ "$code" -ge 124 ] && reached=0
+  [ -n "${CPU_LIMIT:-}" ] && grep -q "incomplete" "$tmp" 2>/dev/null && reached=0
 done
 measure "explicit K = 3" "$limit" "${common[@]}" --free-robots 3 --time-limit "$limit" --max-memory 3G

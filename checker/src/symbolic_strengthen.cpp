@@ -108,8 +108,14 @@ std::string atom_text(const Atom& a) {
 }
 
 /// Lemmas false in s, true in every seed (when there are seeds).
-std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedTables& t, bool have_seeds) {
+std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedTables& t, bool have_seeds,
+                                             const std::vector<bool>* relevant) {
   const AtomIds& ids = t.ids;
+  // Only atoms over relevant variables (null: every variable): site s is
+  // variable s, the counter of code c variable sites + c - 1.
+  auto skip = [&](bool site, int var) {
+    return relevant && !(*relevant)[static_cast<std::size_t>(site ? var : ids.sites + var - 1)];
+  };
   std::vector<StrengthenLemma> out;
   struct Pos {
     Atom atom;
@@ -118,10 +124,12 @@ std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedT
   std::vector<Pos> pos;  // positive atoms true in s
   std::vector<std::pair<Atom, int>> absent;  // count atoms false in s (their negation is true in s)
   for (int a = 0; a < ids.sites; ++a) {
+    if (skip(true, a)) continue;
     const int v = s.site[static_cast<std::size_t>(a)];
     pos.push_back({Atom{true, a, v, false}, ids.site_atom(a, v)});
   }
   for (int c = 1; c < ids.codes; ++c) {
+    if (skip(false, c)) continue;
     const int n = s.count[static_cast<std::size_t>(c - 1)];
     for (int l = 1; l <= 2; ++l) {
       if (n >= l) {
@@ -156,6 +164,30 @@ std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedT
     }
   }
   return out;
+}
+
+/// The state variables (by index, as in blocking_lemmas) e mentions.
+std::vector<bool> vars_of(const z3::expr& e, const std::unordered_map<unsigned, std::size_t>& index, std::size_t size) {
+  std::vector<bool> out(size, false);
+  std::unordered_set<unsigned> seen;
+  std::vector<z3::expr> todo{e};
+  while (!todo.empty()) {
+    const z3::expr t = todo.back();
+    todo.pop_back();
+    if (!seen.insert(t.id()).second) continue;
+    if (t.is_app()) {
+      if (t.num_args() == 0) {
+        const auto it = index.find(t.id());
+        if (it != index.end()) out[it->second] = true;
+      }
+      for (unsigned i = 0; i < t.num_args(); ++i) todo.push_back(t.arg(i));
+    }
+  }
+  return out;
+}
+
+void mark(std::vector<bool>& into, const std::vector<bool>& from) {
+  for (std::size_t i = 0; i < into.size(); ++i) into[i] = into[i] || from[i];
 }
 
 }  // namespace
@@ -193,13 +225,25 @@ Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, cons
     command.push_back(ctx.bool_const(fmt::format("strengthen{}_command{}", static_cast<int>(p), r).c_str()));
     solver.add(z3::implies(command.back(), rules[r].guard && rules[r].effect));
   }
+  // Relevance: the variables a rule's guard, the property and each lemma mention.
+  const std::size_t nvars = x.site.size() + x.count.size();
+  std::unordered_map<unsigned, std::size_t> var_index;
+  for (std::size_t i = 0; i < x.site.size(); ++i) var_index.emplace(x.site[i].id(), i);
+  for (std::size_t i = 0; i < x.count.size(); ++i) var_index.emplace(x.count[i].id(), x.site.size() + i);
+  const std::vector<bool> bad_vars = vars_of(bad, var_index, nvars);
+  std::vector<std::vector<bool>> guard_vars(enc.rules().size());
+  std::vector<std::vector<bool>> lemma_vars;
   std::vector<z3::expr> lemmas;  // over X: every lemma ever tried, by index
   std::vector<bool> kept;
+  std::vector<int> blocks;  // per lemma: how many of its breaks were blocked
+  constexpr int kBlocks = 4;
   std::vector<z3::expr> lits, next;
   std::unordered_set<std::string> tried;
   auto add_formula = [&](const z3::expr& over_x) {
     lemmas.push_back(over_x);
     kept.push_back(true);
+    blocks.push_back(0);
+    lemma_vars.push_back(vars_of(over_x, var_index, nvars));
     lits.push_back(ctx.bool_const(fmt::format("lemma{}_{}", static_cast<int>(p), lemmas.size()).c_str()));
     solver.add(z3::implies(lits.back(), over_x));
     next.push_back(enc.rename(over_x, x, y));
@@ -263,11 +307,37 @@ Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, cons
         // (then the step says nothing against P or the kept lemmas); if
         // none can, a kept lemma it breaks is dropped (Houdini), and if it
         // breaks P, P is not proved this way.
+        // A lemma whose breaks were blocked kBlocks times already is
+        // dropped at the next: its breaking states differ in what does not
+        // matter, and blocking each of them only adds lemmas that do not
+        // help (found on organism 2).
         const bool p_broken = mdl.eval(bad_next, true).is_true();
         const SymbolicState s = enc.read(mdl, x);
         const std::size_t before = lemmas.size();
-        for (const StrengthenLemma& l : blocking_lemmas(s, tables, !seeds.empty())) add_lemma(l);
+        std::vector<std::size_t> broken;
+        bool spent = false;
+        for (std::size_t i = 0; i < before; ++i) {
+          if (kept[i] && !mdl.eval(next[i], true).is_true()) {
+            broken.push_back(i);
+            spent = spent || blocks[i] >= kBlocks;
+          }
+        }
+        if (p_broken || !spent) {
+          // First lemmas over the variables that matter here: those the
+          // command's guard reads and those of what it breaks.
+          if (guard_vars[r].empty()) guard_vars[r] = vars_of(rules[r].guard, var_index, nvars);
+          std::vector<bool> relevant = guard_vars[r];
+          if (p_broken) mark(relevant, bad_vars);
+          for (std::size_t i : broken) mark(relevant, lemma_vars[i]);
+          for (const StrengthenLemma& l : blocking_lemmas(s, tables, !seeds.empty(), &relevant)) add_lemma(l);
+          if (p_broken && lemmas.size() == before) {
+            for (const StrengthenLemma& l : blocking_lemmas(s, tables, !seeds.empty(), nullptr)) add_lemma(l);
+          }
+        }
         const bool blocked = lemmas.size() > before;
+        if (blocked) {
+          for (std::size_t i : broken) ++blocks[i];
+        }
         if (p_broken) ++out.ctis;
         if (debug) {
           std::string text;
@@ -288,11 +358,9 @@ Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, cons
         }
         if (!blocked) {
           if (p_broken) return out;  // nothing new blocks it: not proved
-          for (std::size_t i = 0; i < before; ++i) {
-            if (kept[i] && !mdl.eval(next[i], true).is_true()) {
-              kept[i] = false;
-              ++out.lemmas_dropped;
-            }
+          for (std::size_t i : broken) {
+            kept[i] = false;
+            ++out.lemmas_dropped;
           }
         }
         ++epoch;

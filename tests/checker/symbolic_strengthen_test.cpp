@@ -44,26 +44,30 @@ Verdict explicit_verdict(const model::Instance& inst, PropertyId p) {
   return r.outcomes.at(0).verdict;
 }
 
-TEST(SymbolicStrengthen, ProvesNoDeadlockSpacerLeftOpen) {
+TEST(SymbolicStrengthen, ProvesWhatSpacerLeftOpen) {
   // BB00, multiple entries, hardened, permissive world: no-deadlock was
-  // incomplete after 120 s of Spacer (docs/checker.md, "All-K results");
-  // neither the invariant nor induction relative to it proves it.
+  // incomplete after 120 s of Spacer (docs/checker.md, "All-K results").
+  // The invariant proves two properties; strengthening the four others,
+  // each on the lemmas of those before it (no-deadlock alone is not
+  // proved this way): no Spacer.
   const auto inst = [](int k) {
     return instance("BB00", model::Strategy::MultipleEntries, model::Variant::Hardened, model::WorldKind::Permissive, k);
   };
   const model::AbstractModel m(inst(1));
   SymbolicDef def;
-  def.properties = properties::bit(PropertyId::NoDeadlock);
-  def.time_limit_seconds = 120;
   const SymbolicResult z = symbolic_check(m, def);
   ASSERT_TRUE(z.all_k);
-  EXPECT_EQ(verdict(z, PropertyId::NoDeadlock), Verdict::Holds);
-  EXPECT_EQ(z.z3.proved_by_strengthening, 1);
-  EXPECT_EQ(z.z3.proved_by_invariant + z.z3.proved_by_induction + z.z3.spacer_proved, 0);
+  ASSERT_EQ(z.result.outcomes.size(), 6u);
+  for (const auto& o : z.result.outcomes) EXPECT_EQ(o.verdict, Verdict::Holds) << o.property;
+  EXPECT_EQ(z.z3.proved_by_invariant, 2);
+  EXPECT_EQ(z.z3.proved_by_strengthening, 4);
+  EXPECT_EQ(z.z3.spacer_proved + z.z3.spacer_refuted + z.z3.spacer_unknown, 0);
   EXPECT_GT(z.z3.strengthen_ctis, 0);
   EXPECT_GT(z.z3.strengthen_lemmas_kept, 0);
   // Beyond the seeds' K = 1..3: the explicit engine at K = 4 agrees.
-  EXPECT_EQ(explicit_verdict(inst(4), PropertyId::NoDeadlock), Verdict::Holds);
+  for (PropertyId p : {PropertyId::BeaconDiscipline, PropertyId::NoDeadlock}) {
+    EXPECT_EQ(explicit_verdict(inst(4), p), Verdict::Holds) << static_cast<int>(p);
+  }
 }
 
 TEST(SymbolicStrengthen, NeverProvesWhatAMutantViolates) {
