@@ -221,21 +221,26 @@ TEST(StateStore, CompactOneWordMatchesTheOracle) {
   }
 }
 
-TEST(StateStore, CompactOneWordStatesChosenToCollideInEveryShard) {
-  // Through the inverse mix: for each shard, runs of states whose mixed
-  // rest is consecutive (one home, different remainders), and states whose
-  // rests differ only in their home bits (equal remainders).
-  const int bits = 50;
-  const BitMixer mix(bits);
+// One-word states of 50 bits chosen, through the inverse mix, to collide:
+// for each shard, runs of states whose mixed rest is consecutive (one home,
+// different remainders), and states whose rests differ only in their home
+// bits (equal remainders); each twice.
+constexpr int kCollidingBits = 50;
+std::vector<std::vector<std::uint64_t>> colliding_states() {
+  const BitMixer mix(kCollidingBits);
   std::vector<std::vector<std::uint64_t>> states;
   for (std::uint64_t shard = 0; shard < 64; ++shard) {
-    const std::uint64_t top = shard << (bits - 6);
+    const std::uint64_t top = shard << (kCollidingBits - 6);
     for (std::uint64_t i = 0; i < 100; ++i) states.push_back({mix.unmix(top | ((std::uint64_t{7} << 30) + i))});
     for (std::uint64_t home = 0; home < 100; ++home) states.push_back({mix.unmix(top | (home << 37) | 11)});
   }
   const auto first = states;
   states.insert(states.end(), first.begin(), first.end());
-  check_store(StoreKind::compact, 1, bits, states, 200 * 32);
+  return states;
+}
+
+TEST(StateStore, CompactOneWordStatesChosenToCollideInEveryShard) {
+  check_store(StoreKind::compact, 1, kCollidingBits, colliding_states(), 200 * 32);
 }
 
 TEST(StateStore, CompactOneWordRefusesBitsBeyondTheDeclaredWidth) {
@@ -383,17 +388,8 @@ TEST(StateStore, AutomaticOneWordChangesEachShardToCompactAtItsShareAndMatchesTh
 }
 
 TEST(StateStore, AutomaticOneWordStatesChosenToCollideAcrossTheChange) {
-  const int bits = 50;
-  const BitMixer mix(bits);
-  std::vector<std::vector<std::uint64_t>> states;
-  for (std::uint64_t shard = 0; shard < 64; ++shard) {
-    const std::uint64_t top = shard << (bits - 6);
-    for (std::uint64_t i = 0; i < 100; ++i) states.push_back({mix.unmix(top | ((std::uint64_t{7} << 30) + i))});
-    for (std::uint64_t home = 0; home < 100; ++home) states.push_back({mix.unmix(top | (home << 37) | 11)});
-  }
-  const auto first = states;
-  states.insert(states.end(), first.begin(), first.end());
-  EXPECT_EQ(check_store(StoreKind::automatic, 1, bits, states, 200 * 32, StateStore::kShards * 1024), StateStore::kShards);
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, kCollidingBits, colliding_states(), 200 * 32, StateStore::kShards * 1024),
+            StateStore::kShards);
 }
 
 TEST(StateStore, SearchWhoseStoreChangesLayoutMidwayCountsAsEitherLayout) {
