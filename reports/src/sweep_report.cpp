@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 namespace morphcheck::reports {
 
@@ -39,40 +41,30 @@ checker::Verdict verdict_from(const std::string& word) {
 
 json text_or_null(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 
-std::size_t mirrored_cases(const SweepReport& r) {
-  std::size_t n = 0;
-  for (const SweepCase& c : r.cases) n += c.mirror_of.empty() ? 0 : 1;
-  return n;
+std::size_t count_cases(const SweepReport& r, bool (*counted)(const SweepCase&)) {
+  return static_cast<std::size_t>(std::count_if(r.cases.begin(), r.cases.end(), counted));
 }
 
-std::string mirror_note(std::size_t shared) {
-  return fmt::format("{} case{} not searched: each has the outcome of its mirror image under the same "
-                     "configuration (multiple entries treats left and right alike; --no-mirror searches them)",
-                     shared, shared == 1 ? "" : "s");
-}
-
-std::size_t cases_stopped_when_decided(const SweepReport& r) {
-  std::size_t n = 0;
-  for (const SweepCase& c : r.cases) n += c.stopped_when_decided ? 1 : 0;
-  return n;
-}
-
-std::string stopped_note(std::size_t stopped) {
-  return fmt::format("{} case{} stopped once every property was violated: states counted up to that breadth-first "
-                     "level (--explore-all explores everything)",
-                     stopped, stopped == 1 ? "" : "s");
-}
-
-std::size_t cases_up_to_mirror(const SweepReport& r) {
-  std::size_t n = 0;
-  for (const SweepCase& c : r.cases) n += c.states_up_to_mirror ? 1 : 0;
-  return n;
-}
-
-std::string up_to_mirror_note(std::size_t searched) {
-  return fmt::format("{} case{} of self-mirror shapes searched up to the mirror image: states counted one per mirror "
-                     "orbit (--no-symmetry counts every state)",
-                     searched, searched == 1 ? "" : "s");
+/// The notes under the summary of the text and markdown reports: how some
+/// cases were decided or counted otherwise than by a whole search.
+std::vector<std::string> case_notes(const SweepReport& r) {
+  std::vector<std::string> notes;
+  if (const std::size_t n = count_cases(r, [](const SweepCase& c) { return !c.mirror_of.empty(); })) {
+    notes.push_back(fmt::format("{} case{} not searched: each has the outcome of its mirror image under the same "
+                                "configuration (multiple entries treats left and right alike; --no-mirror searches them)",
+                                n, n == 1 ? "" : "s"));
+  }
+  if (const std::size_t n = count_cases(r, [](const SweepCase& c) { return c.stopped_when_decided; })) {
+    notes.push_back(fmt::format("{} case{} stopped once every property was violated: states counted up to that "
+                                "breadth-first level (--explore-all explores everything)",
+                                n, n == 1 ? "" : "s"));
+  }
+  if (const std::size_t n = count_cases(r, [](const SweepCase& c) { return c.states_up_to_mirror; })) {
+    notes.push_back(fmt::format("{} case{} of self-mirror shapes searched up to the mirror image: states counted one "
+                                "per mirror orbit (--no-symmetry counts every state)",
+                                n, n == 1 ? "" : "s"));
+  }
+  return notes;
 }
 
 std::string text_of(const json& j, const char* key) {
@@ -264,9 +256,7 @@ std::string sweep_to_text(const SweepReport& r) {
   }
   if (!condemned.empty()) out += "condemned by the geometry (no search):\n" + condemned;
   if (!failures.empty()) out += "failures:\n" + failures;
-  if (const std::size_t shared = mirrored_cases(r)) out += mirror_note(shared) + "\n";
-  if (const std::size_t stopped = cases_stopped_when_decided(r)) out += stopped_note(stopped) + "\n";
-  if (const std::size_t reduced = cases_up_to_mirror(r)) out += up_to_mirror_note(reduced) + "\n";
+  for (const std::string& note : case_notes(r)) out += note + "\n";
   out += fmt::format("{:.2f} s wall, {} job{}\n", r.wall_seconds, r.jobs, r.jobs == 1 ? "" : "s");
   return out;
 }
@@ -294,9 +284,7 @@ std::string sweep_to_markdown(const SweepReport& r) {
     }
   }
   if (!failures.empty()) out += "\n### Failures\n\n" + failures;
-  if (const std::size_t shared = mirrored_cases(r)) out += "\n" + mirror_note(shared) + "\n";
-  if (const std::size_t stopped = cases_stopped_when_decided(r)) out += "\n" + stopped_note(stopped) + "\n";
-  if (const std::size_t reduced = cases_up_to_mirror(r)) out += "\n" + up_to_mirror_note(reduced) + "\n";
+  for (const std::string& note : case_notes(r)) out += "\n" + note + "\n";
   if (!condemned.empty()) {
     out += "\n<details><summary>Condemned by the geometry (reported, not searched)</summary>\n\n" + condemned +
            "\n</details>\n";
