@@ -144,12 +144,26 @@ struct BmcHit {
 std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds, PropertyMask& unknown,
                           int& depth_reached) {
   z3::context& ctx = enc.ctx();
-  z3::solver solver(ctx);
+  // Every variable of an unrolled frame is bounded: a site's code lies in
+  // its codebook, a counter between 0 and K (there are K free robots; at
+  // most kMaxFreeRobots when K is free), so the unrolling is a finite-domain
+  // problem. Z3's QF_FD solver bit-blasts it to its incremental SAT solver;
+  // on B0 (hardened, K = 2) depth 20 took 1.5 s of CPU where the default
+  // arithmetic solver had not finished in 60 s (docs/performance.md, "BMC
+  // on the finite-domain solver").
+  z3::solver solver(ctx, "QF_FD");
   set_timeout(solver, seconds);
+  const int kmax = k > 0 ? k : model::kMaxFreeRobots;
+  auto bound = [&](const Frame& f) {
+    for (const auto& v : f.site) solver.add(v >= 0 && v < enc.model().site_codes());
+    for (const auto& v : f.count) solver.add(v >= 0 && v <= kmax);
+    solver.add(f.k >= 1 && f.k <= kmax);
+  };
   std::vector<Frame> frames;
   frames.reserve(static_cast<std::size_t>(depth) + 1);  // references to frames stay valid
   frames.push_back(enc.make_frame("f0_"));
   solver.add(enc.rename(enc.initial(), enc.x(), frames[0]));
+  bound(frames[0]);
   if (k > 0) {
     solver.add(frames[0].k == k);
   } else {
@@ -218,6 +232,7 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
     frames.push_back(enc.make_frame(fmt::format("f{}_", d + 1)));
     depth_reached = d + 1;  // the step properties are asked on paths of d + 1 steps
     const Frame& g = frames.back();
+    bound(g);
     auto step_frame = [&](const z3::expr& e) {
       z3::expr_vector from(ctx), to(ctx);
       for (const auto& v : enc.x().all()) from.push_back(v);
