@@ -163,13 +163,16 @@ struct DomainInvariant {
 /// query is about one guarded command.
 DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const std::vector<SymbolicState>& seeds = {});
 
-/// Reachable states of the explicit model at K = 1 .. max_k, breadth first,
-/// at most `max_states` expanded in all (symbolic_seeds.cpp).
+/// Reachable states of the explicit model at K = 1 .. max_k, an equal share
+/// of `max_states` per K, whole or as a beam (symbolic_seeds.cpp).
 std::vector<SymbolicState> explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states);
 
 /// A lemma of the strengthening (symbolic_strengthen.cpp): "not (A and
 /// B)", each atom "site s has code k" or "at least l robots have code c",
-/// or its negation.
+/// or its negation; or, when `allowed` is not empty, "A implies that the
+/// variable of b (b.site, b.var) takes one of the values in `allowed`"
+/// (for a site: its codes; for a counter: the classes 0, 1 and 2 for "two
+/// or more").
 struct StrengthenLemma {
   struct Atom {
     bool site = true;  // site var has code value; else count var (a free code) >= value
@@ -177,6 +180,7 @@ struct StrengthenLemma {
     bool negated = false;
   };
   Atom a, b;
+  std::vector<int> allowed;
   bool holds(const SymbolicState& s) const;
   z3::expr over(const Frame& f) const;
   std::string text() const;

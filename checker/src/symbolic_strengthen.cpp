@@ -24,8 +24,10 @@
 // tried again, so the method ends.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
+#include <bitset>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -59,9 +61,43 @@ struct SeedTables {
   AtomIds ids;
   std::unordered_set<std::uint64_t> together;
   std::unordered_map<int, std::vector<int>> always_with;
+  // Per positive atom A and variable v (sites first, then the counters):
+  // the values v takes in the seeds where A holds (a counter's class: 0, 1,
+  // 2 for "two or more"). Counters are 0 in most seeds, so per (A, v) only
+  // the seeds with v > 0 are counted; class 0 is seen when fewer than all
+  // of A's seeds have it.
+  std::vector<std::bitset<256>> site_values;  // [atom * sites + site]
+  std::vector<std::uint32_t> atom_seeds, nonzero;  // [atom], [atom * counters + c - 1]
+  std::vector<std::uint8_t> count_classes;    // [atom * counters + c - 1]: bits for classes 1 and 2
+  int atoms() const { return ids.sites * ids.site_codes + (ids.codes - 1) * 2; }
+
+  /// The values variable `var` (as in blocking_lemmas) takes in the seeds
+  /// where atom `a` holds.
+  std::vector<int> values_with(int a, int var) const {
+    std::vector<int> out;
+    const std::size_t at = static_cast<std::size_t>(a);
+    if (var < ids.sites) {
+      const auto& bits = site_values[at * static_cast<std::size_t>(ids.sites) + static_cast<std::size_t>(var)];
+      for (int v = 0; v < ids.site_codes; ++v) {
+        if (bits.test(static_cast<std::size_t>(v))) out.push_back(v);
+      }
+      return out;
+    }
+    const std::size_t j = at * static_cast<std::size_t>(ids.codes - 1) + static_cast<std::size_t>(var - ids.sites);
+    if (nonzero[j] < atom_seeds[at]) out.push_back(0);
+    if (count_classes[j] & 1u) out.push_back(1);
+    if (count_classes[j] & 2u) out.push_back(2);
+    return out;
+  }
 
   SeedTables(const AtomIds& i, const std::vector<SymbolicState>& seeds) : ids(i) {
-    std::vector<int> pos, counts;
+    const std::size_t na = static_cast<std::size_t>(atoms());
+    const std::size_t nc = static_cast<std::size_t>(ids.codes - 1);
+    site_values.assign(na * static_cast<std::size_t>(ids.sites), {});
+    atom_seeds.assign(na, 0);
+    nonzero.assign(na * nc, 0);
+    count_classes.assign(na * nc, 0);
+    std::vector<int> pos, counts, present;
     for (const SymbolicState& s : seeds) {
       pos.clear();
       counts.clear();
@@ -72,6 +108,23 @@ struct SeedTables {
         if (n >= 2) counts.push_back(ids.count_atom(c, 2));
       }
       pos.insert(pos.end(), counts.begin(), counts.end());  // sorted: site atoms < count atoms, counts ascending
+      present.clear();
+      for (int c = 1; c < ids.codes; ++c) {
+        if (s.count[static_cast<std::size_t>(c - 1)] > 0) present.push_back(c);
+      }
+      for (int a : pos) {
+        const std::size_t at = static_cast<std::size_t>(a);
+        ++atom_seeds[at];
+        for (int v = 0; v < ids.sites; ++v) {
+          site_values[at * static_cast<std::size_t>(ids.sites) + static_cast<std::size_t>(v)].set(
+              static_cast<std::size_t>(s.site[static_cast<std::size_t>(v)]));
+        }
+        for (int c : present) {
+          const std::size_t j = at * nc + static_cast<std::size_t>(c - 1);
+          ++nonzero[j];
+          count_classes[j] |= s.count[static_cast<std::size_t>(c - 1)] >= 2 ? 2u : 1u;
+        }
+      }
       for (std::size_t x = 0; x < pos.size(); ++x) {
         for (std::size_t y = x + 1; y < pos.size(); ++y) together.insert(pair_key(pos[x], pos[y]));
         auto [it, fresh] = always_with.try_emplace(pos[x], counts);
@@ -166,6 +219,50 @@ std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedT
   return out;
 }
 
+/// Lemmas "A implies v in V", false in s, for A a fact of s and v another
+/// variable, V the values v takes in the seeds where A holds: one such lemma
+/// excludes every state like s whatever v's value outside V, where "not (A
+/// and B)" excludes one value of v (organism 2's counterexamples to
+/// induction came in families that differ only there). Only with seeds.
+std::vector<StrengthenLemma> implication_lemmas(const SymbolicState& s, const SeedTables& t, const std::vector<bool>* relevant) {
+  const AtomIds& ids = t.ids;
+  const int nvars = ids.sites + ids.codes - 1;
+  auto wanted = [&](int v) { return !relevant || (*relevant)[static_cast<std::size_t>(v)]; };
+  auto value_of = [&](int v) {
+    if (v < ids.sites) return s.site[static_cast<std::size_t>(v)];
+    return std::min(s.count[static_cast<std::size_t>(v - ids.sites)], 2);
+  };
+  std::vector<std::pair<Atom, int>> facts;  // positive atoms of s, with their ids and variables
+  std::vector<int> fact_var;
+  for (int v = 0; v < nvars; ++v) {
+    if (!wanted(v)) continue;
+    if (v < ids.sites) {
+      const int code = s.site[static_cast<std::size_t>(v)];
+      facts.emplace_back(Atom{true, v, code, false}, ids.site_atom(v, code));
+      fact_var.push_back(v);
+    } else {
+      const int c = v - ids.sites + 1;
+      for (int l = 1; l <= std::min(s.count[static_cast<std::size_t>(c - 1)], 2); ++l) {
+        facts.emplace_back(Atom{false, c, l, false}, ids.count_atom(c, l));
+        fact_var.push_back(v);
+      }
+    }
+  }
+  std::vector<StrengthenLemma> out;
+  for (std::size_t f = 0; f < facts.size(); ++f) {
+    const auto& [atom, id] = facts[f];
+    if (!t.seen(id)) continue;  // "not A" is a unit lemma (blocking_lemmas)
+    for (int v = 0; v < nvars; ++v) {
+      if (v == fact_var[f] || !wanted(v)) continue;
+      std::vector<int> allowed = t.values_with(id, v);
+      if (allowed.empty() || std::binary_search(allowed.begin(), allowed.end(), value_of(v))) continue;
+      StrengthenLemma l{atom, Atom{v < ids.sites, v < ids.sites ? v : v - ids.sites + 1, 0, false}, std::move(allowed)};
+      out.push_back(std::move(l));
+    }
+  }
+  return out;
+}
+
 /// The state variables (by index, as in blocking_lemmas) e mentions.
 std::vector<bool> vars_of(const z3::expr& e, const std::unordered_map<unsigned, std::size_t>& index, std::size_t size) {
   std::vector<bool> out(size, false);
@@ -192,10 +289,31 @@ void mark(std::vector<bool>& into, const std::vector<bool>& from) {
 
 }  // namespace
 
-bool StrengthenLemma::holds(const SymbolicState& s) const { return !(atom_holds(a, s) && atom_holds(b, s)); }
-z3::expr StrengthenLemma::over(const Frame& f) const { return !(atom_over(a, f) && atom_over(b, f)); }
-std::string StrengthenLemma::text() const { return fmt::format("not ({} and {})", atom_text(a), atom_text(b)); }
+bool StrengthenLemma::holds(const SymbolicState& s) const {
+  if (allowed.empty()) return !(atom_holds(a, s) && atom_holds(b, s));
+  const int v = b.site ? s.site[static_cast<std::size_t>(b.var)] : std::min(s.count[static_cast<std::size_t>(b.var - 1)], 2);
+  return !atom_holds(a, s) || std::binary_search(allowed.begin(), allowed.end(), v);
+}
+z3::expr StrengthenLemma::over(const Frame& f) const {
+  if (allowed.empty()) return !(atom_over(a, f) && atom_over(b, f));
+  z3::context& ctx = f.k.ctx();
+  z3::expr_vector in(ctx);
+  for (int v : allowed) {
+    if (b.site) {
+      in.push_back(f.site[static_cast<std::size_t>(b.var)] == v);
+    } else {
+      const z3::expr& n = f.count[static_cast<std::size_t>(b.var - 1)];
+      in.push_back(v == 2 ? n >= 2 : n == v);
+    }
+  }
+  return !atom_over(a, f) || z3::mk_or(in);
+}
+std::string StrengthenLemma::text() const {
+  if (!allowed.empty()) return fmt::format("{} implies {}{} in {{{}}}", atom_text(a), b.site ? "site" : "n", b.var, fmt::join(allowed, ","));
+  return fmt::format("not ({} and {})", atom_text(a), atom_text(b));
+}
 std::string StrengthenLemma::key() const {
+  if (!allowed.empty()) return text();
   std::string x = atom_text(a), y = atom_text(b);
   if (y < x) std::swap(x, y);
   return x + "|" + y;
@@ -230,7 +348,27 @@ Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, cons
   std::unordered_map<unsigned, std::size_t> var_index;
   for (std::size_t i = 0; i < x.site.size(); ++i) var_index.emplace(x.site[i].id(), i);
   for (std::size_t i = 0; i < x.count.size(); ++i) var_index.emplace(x.count[i].id(), x.site.size() + i);
-  const std::vector<bool> bad_vars = vars_of(bad, var_index, nvars);
+  // The property's disjuncts (a beacon on at one site, a robot in one
+  // cell, ...), each with the variables it mentions: a counterexample to
+  // induction is blocked by lemmas over the variables of the disjuncts its
+  // step makes true, not of all of them (on organism 2, a lemma over every
+  // site the property mentions named the code of some unrelated site, and
+  // each value of that site needed a lemma of its own).
+  struct Part {
+    z3::expr next;
+    std::vector<bool> vars;
+  };
+  std::vector<Part> bad_parts;
+  {
+    std::vector<z3::expr> parts;
+    if (bad.is_app() && bad.decl().decl_kind() == Z3_OP_OR) {
+      for (unsigned i = 0; i < bad.num_args(); ++i) parts.push_back(bad.arg(i));
+    } else {
+      parts.push_back(bad);
+    }
+    for (const z3::expr& e : parts) bad_parts.push_back({enc.rename(e, x, y), vars_of(e, var_index, nvars)});
+    bad_parts.push_back({bad_step, vars_of(bad_step, var_index, nvars)});
+  }
   std::vector<std::vector<bool>> guard_vars(enc.rules().size());
   std::vector<std::vector<bool>> lemma_vars;
   std::vector<z3::expr> lemmas;  // over X: every lemma ever tried, by index
@@ -327,11 +465,24 @@ Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, cons
           // command's guard reads and those of what it breaks.
           if (guard_vars[r].empty()) guard_vars[r] = vars_of(rules[r].guard, var_index, nvars);
           std::vector<bool> relevant = guard_vars[r];
-          if (p_broken) mark(relevant, bad_vars);
+          if (p_broken) {
+            for (const Part& part : bad_parts) {
+              if (mdl.eval(part.next, true).is_true()) mark(relevant, part.vars);
+            }
+          }
           for (std::size_t i : broken) mark(relevant, lemma_vars[i]);
-          for (const StrengthenLemma& l : blocking_lemmas(s, tables, !seeds.empty(), &relevant)) add_lemma(l);
-          if (p_broken && lemmas.size() == before) {
-            for (const StrengthenLemma& l : blocking_lemmas(s, tables, !seeds.empty(), nullptr)) add_lemma(l);
+          // The strongest new lemmas first: implications over the relevant
+          // variables, then pairs over them; for a counterexample to
+          // induction, the same over every variable if those are spent.
+          const bool have = !seeds.empty();
+          for (const std::vector<bool>* over : {static_cast<const std::vector<bool>*>(&relevant), static_cast<const std::vector<bool>*>(nullptr)}) {
+            if (over == nullptr && !p_broken) break;
+            if (have && lemmas.size() == before) {
+              for (const StrengthenLemma& l : implication_lemmas(s, tables, over)) add_lemma(l);
+            }
+            if (lemmas.size() == before) {
+              for (const StrengthenLemma& l : blocking_lemmas(s, tables, have, over)) add_lemma(l);
+            }
           }
         }
         const bool blocked = lemmas.size() > before;
