@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include <bit>
 #include <chrono>
 #include <cstdlib>
 #include <thread>
@@ -463,7 +464,12 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     zs.seed_seconds = since(seeding);
     zs.seed_k = def.seed_states > 0 ? def.seed_k : 0;
     const auto houdini = std::chrono::steady_clock::now();
-    const DomainInvariant dom = find_domain_invariant(enc, def.time_limit_seconds, seeds);
+    // The invariant serves every property asked: its budget is the
+    // per-property limit times their number (with the limit alone, organism
+    // 1's Houdini, about 60 s, stopped at --time-limit 60 and every
+    // property lost it).
+    const double houdini_seconds = def.time_limit_seconds * std::popcount(static_cast<unsigned>(wanted));
+    const DomainInvariant dom = find_domain_invariant(enc, houdini_seconds, seeds);
     zs.invariant_seconds = since(houdini);
     zs.invariant_seeds = dom.seeds;
     zs.invariant_seeded_out = dom.seeded_out;
