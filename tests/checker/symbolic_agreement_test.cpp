@@ -138,8 +138,8 @@ TEST(SymbolicAgreement, SampleOfTheMatrix) {
   } else if (full) {
     FAIL() << "MORPHCHECK_Z3_AGREEMENT: expected full, robots:N or shapes:SEQ,SEQ, got '" << slice << "'";
   } else {
-    // Eight since BMC runs on the finite-domain solver (the whole matrix
-    // then took about an hour at nice 19 on the shared machine); two before.
+    // Eight since BMC runs on the finite-domain solver (about 20 s of CPU
+    // for the eight); two before.
     for (int i = 0; i < 8; ++i) chosen.push_back(all[std::uniform_int_distribution<std::size_t>(0, all.size() - 1)(rng)]);
   }
   int compared = 0;
