@@ -164,12 +164,8 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
   frames.reserve(static_cast<std::size_t>(depth) + 1);  // references to frames stay valid
   frames.push_back(enc.make_frame("f0_"));
   solver.add(enc.rename(enc.initial(), enc.x(), frames[0]));
-  bound(frames[0]);
-  if (k > 0) {
-    solver.add(frames[0].k == k);
-  } else {
-    solver.add(frames[0].k <= model::kMaxFreeRobots);
-  }
+  bound(frames[0]);  // K <= kMaxFreeRobots when K is free
+  if (k > 0) solver.add(frames[0].k == k);
   const z3::expr trans = enc.transition();
   std::map<int, BmcHit> hits;
   auto ask = [&](PropertyId p, const z3::expr& bad, int last_frame, bool step) {

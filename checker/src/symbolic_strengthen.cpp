@@ -49,99 +49,89 @@ struct AtomIds {
   int count_atom(int c, int l) const { return sites * site_codes + (c - 1) * 2 + (l - 1); }
 };
 
-std::uint64_t pair_key(int a, int b) {
-  if (a > b) std::swap(a, b);
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(a)) << 32) | static_cast<std::uint32_t>(b);
-}
-
-/// What the seeds say about pairs of atoms: which pairs of positive atoms
-/// occur together, and per positive atom the count atoms every seed with
-/// it also has (absent: no seed has it).
+/// What the seeds say, per positive atom A: in how many seeds A holds, and
+/// which values every other variable takes in them (a site's codes; a
+/// counter's class 0, 1, or 2 for "two or more"). Counters are 0 in most
+/// seeds, so per (A, counter) only the seeds where it is positive are
+/// counted; class 0 occurs with A when fewer than all of A's seeds have it.
+/// Which atoms occur together, and which counts A implies, follow from that.
 struct SeedTables {
   AtomIds ids;
-  std::unordered_set<std::uint64_t> together;
-  std::unordered_map<int, std::vector<int>> always_with;
-  // Per positive atom A and variable v (sites first, then the counters):
-  // the values v takes in the seeds where A holds (a counter's class: 0, 1,
-  // 2 for "two or more"). Counters are 0 in most seeds, so per (A, v) only
-  // the seeds with v > 0 are counted; class 0 is seen when fewer than all
-  // of A's seeds have it.
+  std::vector<std::uint32_t> atom_seeds;      // [atom]
   std::vector<std::bitset<256>> site_values;  // [atom * sites + site]
-  std::vector<std::uint32_t> atom_seeds, nonzero;  // [atom], [atom * counters + c - 1]
+  std::vector<std::uint32_t> nonzero;         // [atom * counters + c - 1]
   std::vector<std::uint8_t> count_classes;    // [atom * counters + c - 1]: bits for classes 1 and 2
-  int atoms() const { return ids.sites * ids.site_codes + (ids.codes - 1) * 2; }
 
+  SeedTables(const AtomIds& i, const std::vector<SymbolicState>& seeds) : ids(i) {
+    const std::size_t na = static_cast<std::size_t>(ids.sites * ids.site_codes + (ids.codes - 1) * 2);
+    atom_seeds.assign(na, 0);
+    site_values.assign(na * static_cast<std::size_t>(ids.sites), {});
+    nonzero.assign(na * counters(), 0);
+    count_classes.assign(na * counters(), 0);
+    std::vector<int> pos, present;
+    for (const SymbolicState& s : seeds) {
+      pos.clear();
+      present.clear();
+      for (int a = 0; a < ids.sites; ++a) pos.push_back(ids.site_atom(a, s.site[static_cast<std::size_t>(a)]));
+      for (int c = 1; c < ids.codes; ++c) {
+        const int n = s.count[static_cast<std::size_t>(c - 1)];
+        if (n >= 1) pos.push_back(ids.count_atom(c, 1)), present.push_back(c);
+        if (n >= 2) pos.push_back(ids.count_atom(c, 2));
+      }
+      for (int a : pos) {
+        const std::size_t at = static_cast<std::size_t>(a);
+        ++atom_seeds[at];
+        for (int v = 0; v < ids.sites; ++v) site_values[site_slot(at, v)].set(static_cast<std::size_t>(s.site[static_cast<std::size_t>(v)]));
+        for (int c : present) {
+          ++nonzero[count_slot(at, c)];
+          count_classes[count_slot(at, c)] |= s.count[static_cast<std::size_t>(c - 1)] >= 2 ? 2u : 1u;
+        }
+      }
+    }
+  }
+
+  bool seen(int atom) const { return atom_seeds[static_cast<std::size_t>(atom)] != 0; }
+  /// Some seed has both atoms.
+  bool ever_together(int a, int b) const {
+    const std::size_t at = static_cast<std::size_t>(a);
+    const int base = ids.sites * ids.site_codes;
+    if (b < base) return site_values[site_slot(at, b / ids.site_codes)].test(static_cast<std::size_t>(b % ids.site_codes));
+    const int c = (b - base) / 2 + 1, l = (b - base) % 2 + 1;
+    return l == 1 ? nonzero[count_slot(at, c)] != 0 : (count_classes[count_slot(at, c)] & 2u) != 0;
+  }
+  /// Every seed with atom a has count atom `count_atom` (a seen).
+  bool implies(int a, int count_atom) const {
+    const std::size_t at = static_cast<std::size_t>(a);
+    const int r = count_atom - ids.sites * ids.site_codes;
+    const int c = r / 2 + 1, l = r % 2 + 1;
+    const bool always_positive = seen(a) && nonzero[count_slot(at, c)] == atom_seeds[at];
+    return l == 1 ? always_positive : always_positive && !(count_classes[count_slot(at, c)] & 1u);
+  }
   /// The values variable `var` (as in blocking_lemmas) takes in the seeds
   /// where atom `a` holds.
   std::vector<int> values_with(int a, int var) const {
     std::vector<int> out;
     const std::size_t at = static_cast<std::size_t>(a);
     if (var < ids.sites) {
-      const auto& bits = site_values[at * static_cast<std::size_t>(ids.sites) + static_cast<std::size_t>(var)];
+      const auto& bits = site_values[site_slot(at, var)];
       for (int v = 0; v < ids.site_codes; ++v) {
         if (bits.test(static_cast<std::size_t>(v))) out.push_back(v);
       }
       return out;
     }
-    const std::size_t j = at * static_cast<std::size_t>(ids.codes - 1) + static_cast<std::size_t>(var - ids.sites);
+    const std::size_t j = count_slot(at, var - ids.sites + 1);
     if (nonzero[j] < atom_seeds[at]) out.push_back(0);
     if (count_classes[j] & 1u) out.push_back(1);
     if (count_classes[j] & 2u) out.push_back(2);
     return out;
   }
 
-  SeedTables(const AtomIds& i, const std::vector<SymbolicState>& seeds) : ids(i) {
-    const std::size_t na = static_cast<std::size_t>(atoms());
-    const std::size_t nc = static_cast<std::size_t>(ids.codes - 1);
-    site_values.assign(na * static_cast<std::size_t>(ids.sites), {});
-    atom_seeds.assign(na, 0);
-    nonzero.assign(na * nc, 0);
-    count_classes.assign(na * nc, 0);
-    std::vector<int> pos, counts, present;
-    for (const SymbolicState& s : seeds) {
-      pos.clear();
-      counts.clear();
-      for (int a = 0; a < ids.sites; ++a) pos.push_back(ids.site_atom(a, s.site[static_cast<std::size_t>(a)]));
-      for (int c = 1; c < ids.codes; ++c) {
-        const int n = s.count[static_cast<std::size_t>(c - 1)];
-        if (n >= 1) counts.push_back(ids.count_atom(c, 1));
-        if (n >= 2) counts.push_back(ids.count_atom(c, 2));
-      }
-      pos.insert(pos.end(), counts.begin(), counts.end());  // sorted: site atoms < count atoms, counts ascending
-      present.clear();
-      for (int c = 1; c < ids.codes; ++c) {
-        if (s.count[static_cast<std::size_t>(c - 1)] > 0) present.push_back(c);
-      }
-      for (int a : pos) {
-        const std::size_t at = static_cast<std::size_t>(a);
-        ++atom_seeds[at];
-        for (int v = 0; v < ids.sites; ++v) {
-          site_values[at * static_cast<std::size_t>(ids.sites) + static_cast<std::size_t>(v)].set(
-              static_cast<std::size_t>(s.site[static_cast<std::size_t>(v)]));
-        }
-        for (int c : present) {
-          const std::size_t j = at * nc + static_cast<std::size_t>(c - 1);
-          ++nonzero[j];
-          count_classes[j] |= s.count[static_cast<std::size_t>(c - 1)] >= 2 ? 2u : 1u;
-        }
-      }
-      for (std::size_t x = 0; x < pos.size(); ++x) {
-        for (std::size_t y = x + 1; y < pos.size(); ++y) together.insert(pair_key(pos[x], pos[y]));
-        auto [it, fresh] = always_with.try_emplace(pos[x], counts);
-        if (!fresh) {
-          std::vector<int> both;
-          std::set_intersection(it->second.begin(), it->second.end(), counts.begin(), counts.end(), std::back_inserter(both));
-          it->second = std::move(both);
-        }
-      }
-    }
+ private:
+  std::size_t counters() const { return static_cast<std::size_t>(ids.codes - 1); }
+  std::size_t site_slot(std::size_t atom, int site) const {
+    return atom * static_cast<std::size_t>(ids.sites) + static_cast<std::size_t>(site);
   }
-  bool seen(int atom) const { return always_with.count(atom) != 0; }
-  bool ever_together(int a, int b) const { return together.count(pair_key(a, b)) != 0; }
-  bool implies(int a, int count_atom) const {
-    const auto it = always_with.find(a);
-    return it != always_with.end() && std::binary_search(it->second.begin(), it->second.end(), count_atom);
-  }
+  std::size_t count_slot(std::size_t atom, int code) const { return atom * counters() + static_cast<std::size_t>(code - 1); }
 };
 
 z3::expr atom_over(const Atom& a, const Frame& f) {
@@ -475,15 +465,16 @@ Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, cons
           // variables, then pairs over them; for a counterexample to
           // induction, the same over every variable if those are spent.
           const bool have = !seeds.empty();
-          for (const std::vector<bool>* over : {static_cast<const std::vector<bool>*>(&relevant), static_cast<const std::vector<bool>*>(nullptr)}) {
-            if (over == nullptr && !p_broken) break;
-            if (have && lemmas.size() == before) {
+          auto block = [&](const std::vector<bool>* over) {
+            if (have) {
               for (const StrengthenLemma& l : implication_lemmas(s, tables, over)) add_lemma(l);
             }
             if (lemmas.size() == before) {
               for (const StrengthenLemma& l : blocking_lemmas(s, tables, have, over)) add_lemma(l);
             }
-          }
+          };
+          block(&relevant);
+          if (p_broken && lemmas.size() == before) block(nullptr);
         }
         const bool blocked = lemmas.size() > before;
         if (blocked) {
