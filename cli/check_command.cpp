@@ -71,6 +71,7 @@ struct CheckOptions {
   bool replay = false;   // replay each counterexample in Box2D (replay_option.hpp)
   std::string engine = "explicit";  // or z3 (check_z3.hpp)
   int depth = 0;                     // --engine z3: BMC to this depth; 0: prove for all K
+  std::optional<std::size_t> seed_states;  // --engine z3, all K: the seeds' budget (check_z3.hpp)
   std::string reduction = "none";    // or por: partial-order reduction; or symmetry: the mirror quotient (docs/checker.md)
 };
 
@@ -140,6 +141,9 @@ int run_check(const CheckOptions& o) {
     throw InputError("--free-robots any is the explicit engine's answer for every K; --engine z3 gives its own "
                      "(without --depth it proves for every K): choose one");
   }
+  if (o.seed_states && (o.engine != "z3" || o.depth > 0)) {
+    throw InputError("--seed-states sets the seeds of --engine z3's proof for every K: it needs --engine z3 without --depth");
+  }
   if (o.reduction == "por") {
     // The reduction preserves the safety properties only (docs/checker.md).
     if (liveness.any()) {
@@ -194,7 +198,11 @@ int run_check(const CheckOptions& o) {
     }
     // --engine z3 (check_z3.hpp): its traces are states of the explicit model at their K.
     std::optional<Z3Run> z3_run;
-    if (o.engine == "z3") z3_run = run_z3(*model, def.properties, o.depth, o.time_limit, liveness.any(), def.stop);
+    if (o.engine == "z3") {
+      Z3Options z3{o.depth, o.time_limit};
+      if (o.seed_states) z3.seed_states = *o.seed_states;
+      z3_run = run_z3(*model, def.properties, z3, liveness.any(), def.stop);
+    }
     const checker::ProtocolSystem system(z3_run && z3_run->trace_model ? *z3_run->trace_model : *model);
     // --reduction symmetry: the mirror automorphism where the instance has one, else a full search and the reason.
     std::string symmetry_off;
@@ -352,6 +360,11 @@ void register_check_command(CLI::App& app) {
       ->check(CLI::IsMember({"none", "por", "symmetry"}))->capture_default_str();
   cmd->add_option("--depth", opts->depth, "--engine z3: bounded model checking to this many steps")
       ->check(CLI::Range(1, 100000));
+  cmd->add_option("--seed-states", opts->seed_states,
+                  fmt::format("--engine z3 without --depth: explicit states (at K = 1, 2, 3) whose facts filter the "
+                              "invariant's candidates and lemmas before Z3 is asked; more take longer and memory but "
+                              "leave Z3 fewer wrong lemmas to drop; 0: none [{}]",
+                              checker::SymbolicDef{}.seed_states));
   // ",,," is no list of faults or properties: refused, not read as "none".
   cmd->get_option("--faults")->check(comma_list());
   cmd->get_option("--property")->check(comma_list());

@@ -8,8 +8,9 @@
 
 namespace morphcheck::cli {
 
-Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, int depth, double time_limit,
+Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, const Z3Options& options,
              bool liveness_requested, const std::atomic<bool>* stop) {
+  const int depth = options.depth;
   if (liveness_requested) {
     throw InputError("--engine z3 decides the safety properties only; always-assemblable and eventually-assembled "
                      "need the explicit engine");
@@ -17,7 +18,8 @@ Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties
   checker::SymbolicDef def;
   def.properties = properties;
   def.depth = depth;
-  def.time_limit_seconds = time_limit;
+  def.time_limit_seconds = options.time_limit;
+  def.seed_states = options.seed_states;
   def.stop = stop;
   checker::SymbolicResult r;
   try {

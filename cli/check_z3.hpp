@@ -23,7 +23,14 @@ struct Z3Run {
 std::string z3_stats_line(const Z3Run& run);
 
 /// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
-Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, int depth, double time_limit,
+/// What `check --engine z3` was asked.
+struct Z3Options {
+  int depth = 0;          // --depth: bounded model checking to this depth; 0: prove for every K
+  double time_limit = 0;  // --time-limit, per property
+  /// --seed-states: the explicit states expanded for the all-K proof's seeds.
+  std::size_t seed_states = checker::SymbolicDef{}.seed_states;
+};
+Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, const Z3Options& options,
              bool liveness_requested, const std::atomic<bool>* stop);
 /// The check report's JSON with the engine's fields added.
 std::string with_z3_json(const std::string& doc, const Z3Run& run);

@@ -40,8 +40,7 @@ const DomainInvariant& SymbolicModel::invariant() const {
   return *invariant_;
 }
 InvariantSummary SymbolicModel::invariant_with_seeds(int seed_k, std::size_t max_states) const {
-  const std::vector<SymbolicState> seeds =
-      seed_k > 0 ? explicit_seeds(enc_->model(), seed_k, max_states) : std::vector<SymbolicState>{};
+  const SeedStates seeds = seed_k > 0 ? explicit_seeds(enc_->model(), seed_k, max_states) : SeedStates{};
   const DomainInvariant d = find_domain_invariant(*enc_, 0, seeds);
   InvariantSummary out;
   out.inductive = d.inductive;
@@ -455,8 +454,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     out.all_k = true;
     PropertyMask refuted = 0;
     const auto seeding = std::chrono::steady_clock::now();
-    const std::vector<SymbolicState> seeds =
-        def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states) : std::vector<SymbolicState>{};
+    const SeedStates seeds = def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states) : SeedStates{};
     zs.seed_seconds = since(seeding);
     zs.seed_k = def.seed_states > 0 ? def.seed_k : 0;
     const auto houdini = std::chrono::steady_clock::now();

@@ -14,6 +14,7 @@
 
 #include "morphcheck/checker/symbolic.hpp"
 #include "morphcheck/properties/property.hpp"
+#include "symbolic_seeds.hpp"
 
 namespace morphcheck::checker {
 
@@ -161,11 +162,7 @@ struct DomainInvariant {
 /// limit). Not inductive when Z3 gave up. Candidates false in one of
 /// `seeds` (reachable states) are dropped before the first query; each
 /// query is about one guarded command.
-DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const std::vector<SymbolicState>& seeds = {});
-
-/// Reachable states of the explicit model at K = 1 .. max_k, an equal share
-/// of `max_states` per K, whole or as a beam (symbolic_seeds.cpp).
-std::vector<SymbolicState> explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states);
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const SeedStates& seeds = {});
 
 /// A lemma of the strengthening (symbolic_strengthen.cpp): "not (A and
 /// B)", each atom "site s has code k" or "at least l robots have code c",
@@ -199,6 +196,6 @@ struct Strengthening {
 /// counterexample to induction.
 Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, const std::vector<z3::expr>& proved,
                          properties::PropertyId p, const z3::expr& bad, const z3::expr& bad_step,
-                         const std::vector<SymbolicState>& seeds, double seconds);
+                         const SeedStates& seeds, double seconds);
 
 }  // namespace morphcheck::checker

@@ -89,7 +89,7 @@ bool DomainInvariant::code_unused(int c) const {
   return false;
 }
 
-DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const std::vector<SymbolicState>& seeds) {
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const SeedStates& seeds) {
   z3::context& ctx = enc.ctx();
   const model::AbstractModel& m = enc.model();
   const Frame& x = enc.x();
@@ -122,16 +122,20 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, con
   }
 
   // The seeds: a candidate false in a reachable state is no invariant.
+  // Only the candidates still alive are checked on each seed (millions of
+  // seeds, thousands of candidates, most dropped by the first few seeds).
   std::vector<bool> kept(cands.size(), true);
   inv.seeds = static_cast<int>(seeds.size());
-  for (const SymbolicState& s : seeds) {
-    for (std::size_t i = 0; i < cands.size(); ++i) {
-      if (kept[i] && !cands[i].holds(s)) {
-        kept[i] = false;
-        ++inv.seeded_out;
-      }
-    }
-  }
+  std::vector<std::size_t> alive(cands.size());
+  for (std::size_t i = 0; i < alive.size(); ++i) alive[i] = i;
+  seeds.for_each([&](const SymbolicState& s) {
+    std::erase_if(alive, [&](std::size_t i) {
+      if (cands[i].holds(s)) return false;
+      kept[i] = false;
+      ++inv.seeded_out;
+      return true;
+    });
+  });
 
   const auto start = std::chrono::steady_clock::now();
   z3::solver solver(ctx);

@@ -1,11 +1,10 @@
-// Seeds for the Z3 engine's Houdini (symbolic_invariant.cpp) and its
-// strengthening (symbolic_strengthen.cpp): states the explicit model
-// reaches at small K, as the symbolic encoding sees them. A candidate fact
-// false in one of them is not invariant, so Houdini need not ask Z3 to find
-// that out; on the organisms most candidates go this way, and Z3's queries
-// are left with the few that may be inductive. This is a speed-up only:
-// whatever survives the seeds is still checked inductive by Z3 for every K,
-// and a partial exploration only leaves more candidates for Z3 to drop.
+// Seeds for the Z3 engine (symbolic_seeds.hpp). A candidate fact or lemma
+// false in a seed is not invariant, so Houdini and the strengthening need
+// not ask Z3 to find that out; on the organisms most candidates go this
+// way, and Z3's queries are left with the few that may be inductive. This
+// is a speed-up only: whatever survives the seeds is still checked
+// inductive by Z3 for every K, and a partial exploration only leaves more
+// candidates for Z3 to drop.
 //
 // Each K gets an equal share of the budget. A K whose whole state space
 // fits in its share is explored completely. One that does not is explored
@@ -15,50 +14,90 @@
 // Without the beam, organism 2 at K = 2 (9.5 million states, depth 110)
 // gave seeds only from the first few dozen levels, and the strengthening
 // spent most of its queries dropping lemmas that deep states break.
+//
+// How many seeds are enough was measured on organism 2 (hardened, multiple
+// entries; docs/performance.md): with 500,000 expanded states the
+// strengthening of beacon-discipline and no-deadlock spent its time
+// dropping lemmas that unexplored states break and proved neither; with
+// 3,000,000 (3.7 million distinct seeds) it kept 517 of the 518 lemmas it
+// tried and proved both.
+
+#include "symbolic_seeds.hpp"
 
 #include <algorithm>
-#include <set>
-#include <unordered_set>
+#include <numeric>
+#include <stdexcept>
 
 #include "morphcheck/checker/protocol_system.hpp"
+#include "morphcheck/checker/state_store.hpp"
 #include "symbolic_encoding.hpp"
 
 namespace morphcheck::checker {
 
-namespace {
+SeedStates::SeedStates(int sites, int counters, int robots)
+    : width_(static_cast<std::size_t>(sites + robots)), sites_(sites), counters_(counters) {}
 
-using Words = std::vector<std::uint64_t>;
-
-std::uint64_t words_hash(const Words& v) {
-  std::uint64_t h = 0x9e3779b97f4a7c15ull;
-  for (std::uint64_t w : v) h = (h ^ w) * 0xff51afd7ed558ccdull, h ^= h >> 32;
-  return h;
+void SeedStates::get(std::size_t i, SymbolicState& out) const {
+  const std::uint16_t* row = rows_.data() + i * width_;
+  out.site.assign(row, row + sites_);
+  out.count.assign(static_cast<std::size_t>(counters_), 0);
+  for (std::size_t j = static_cast<std::size_t>(sites_); j < width_; ++j) {
+    if (row[j] != 0) ++out.count[row[j] - 1u];
+  }
 }
 
-struct WordsHash {
-  std::size_t operator()(const Words& v) const { return static_cast<std::size_t>(words_hash(v)); }
-};
+void SeedStates::add(const model::Decoded& d, int sites, int free_slots) {
+  const std::size_t robots = width_ - static_cast<std::size_t>(sites_);
+  if (sites != sites_ || static_cast<std::size_t>(free_slots) > robots) throw std::logic_error("a seed wider than its table");
+  for (int s = 0; s < sites; ++s) rows_.push_back(d.site_code[static_cast<std::size_t>(s)]);
+  // Decoded keeps the codes sorted, so equal multisets give equal rows.
+  for (std::size_t r = 0; r < robots; ++r) {
+    rows_.push_back(r < static_cast<std::size_t>(free_slots) ? d.free_code[r] : std::uint16_t{0});
+  }
+}
+
+void SeedStates::finish() {
+  const std::size_t n = size();
+  std::vector<std::uint32_t> order(n);
+  std::iota(order.begin(), order.end(), 0u);
+  auto row = [&](std::uint32_t i) { return rows_.data() + static_cast<std::size_t>(i) * width_; };
+  auto less = [&](std::uint32_t a, std::uint32_t b) { return std::lexicographical_compare(row(a), row(a) + width_, row(b), row(b) + width_); };
+  std::sort(order.begin(), order.end(), less);
+  scratch_.clear();
+  scratch_.reserve(rows_.size());
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0 && std::equal(row(order[k]), row(order[k]) + width_, row(order[k - 1]))) continue;
+    scratch_.insert(scratch_.end(), row(order[k]), row(order[k]) + width_);
+  }
+  rows_.swap(scratch_);
+  rows_.shrink_to_fit();
+  std::vector<std::uint16_t>().swap(scratch_);
+}
+
+namespace {
 
 struct Collect final : SuccessorVisitor {
   int words;
-  std::vector<Words> out;
-  explicit Collect(int w) : words(w) {}
-  void operator()(const std::uint64_t* s, std::uint64_t, PropertyMask) override { out.emplace_back(s, s + words); }
+  std::vector<std::uint64_t>& out;
+  Collect(int w, std::vector<std::uint64_t>& o) : words(w), out(o) {}
+  void operator()(const std::uint64_t* s, std::uint64_t, PropertyMask) override { out.insert(out.end(), s, s + words); }
 };
 
 /// Keeps the `width` states of smallest hash: a choice that depends on the
 /// states only, so the seeds are the same on every run.
-void thin(std::vector<Words>& level, std::size_t width) {
-  if (level.size() <= width) return;
+void thin(std::vector<std::uint64_t>& level, int words, std::size_t width) {
+  const auto w = static_cast<std::size_t>(words);
+  const std::size_t n = level.size() / w;
+  if (n <= width) return;
   std::vector<std::pair<std::uint64_t, std::size_t>> order;
-  order.reserve(level.size());
-  for (std::size_t i = 0; i < level.size(); ++i) order.emplace_back(words_hash(level[i]), i);
+  order.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) order.emplace_back(StateStore::hash(&level[i * w], words), i);
   std::nth_element(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(width), order.end());
   order.resize(width);
   std::sort(order.begin(), order.end());
-  std::vector<Words> kept;
-  kept.reserve(width);
-  for (const auto& [h, i] : order) kept.push_back(std::move(level[i]));
+  std::vector<std::uint64_t> kept;
+  kept.reserve(width * w);
+  for (const auto& [h, i] : order) kept.insert(kept.end(), &level[i * w], &level[i * w] + w);
   level = std::move(kept);
 }
 
@@ -66,35 +105,47 @@ void thin(std::vector<Words>& level, std::size_t width) {
 /// with `width` > 0 each level is thinned to that many. Returns whether the
 /// whole state space was expanded.
 bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::size_t budget, std::size_t width,
-             std::set<SymbolicState>& into) {
+             SeedStates& into) {
+  const int words = sys.words();
+  const auto w = static_cast<std::size_t>(words);
   auto ex = sys.make_expander();
-  std::unordered_set<Words, WordsHash> seen;
-  std::vector<Words> level(1, Words(static_cast<std::size_t>(sys.words())));
-  sys.initial_state(level[0].data());
-  seen.insert(level[0]);
+  StateStore seen(words, StoreKind::automatic, sys.state_bits());
+  auto insert = [&](const std::uint64_t* s) {
+    const std::uint64_t h = seen.key_hash(s);
+    return seen.insert(StateStore::shard_of(h), h, s);
+  };
+  std::vector<std::uint64_t> level(w), next, successors;
+  sys.initial_state(level.data());
+  insert(level.data());
+  model::Decoded d;
+  const int sites = static_cast<int>(mk.sites().size());
   while (!level.empty()) {
-    std::vector<Words> next;
-    for (const Words& s : level) {
+    next.clear();
+    for (std::size_t i = 0; i < level.size(); i += w) {
       if (budget == 0) return false;
       --budget;
-      into.insert(symbolic_state(mk, s.data()));
-      Collect c(sys.words());
-      ex->expand(s.data(), c);
-      for (Words& t : c.out) {
-        if (seen.insert(t).second) next.push_back(std::move(t));
+      mk.decode(&level[i], d);
+      into.add(d, sites, mk.free_slots());
+      successors.clear();
+      Collect c(words, successors);
+      ex->expand(&level[i], c);
+      for (std::size_t j = 0; j < successors.size(); j += w) {
+        if (insert(&successors[j])) next.insert(next.end(), &successors[j], &successors[j] + w);
       }
     }
-    if (width > 0) thin(next, width);
-    level = std::move(next);
+    if (width > 0) thin(next, words, width);
+    level.swap(next);
   }
   return true;
 }
 
 }  // namespace
 
-std::vector<SymbolicState> explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states) {
-  std::set<SymbolicState> distinct;
+SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states) {
   if (max_k <= 0) return {};
+  // At most max_k robots, and one more where robots die (a newcomer joins
+  // before the dead one's slot is freed).
+  SeedStates out(static_cast<int>(m.sites().size()), m.free_codes() - 1, max_k + 1);
   const std::size_t share = max_states / static_cast<std::size_t>(max_k);
   // The beam's width: enough levels for the deepest assemblies the suite
   // knows (organism 2 at K = 2 ends at depth 110) within the share.
@@ -106,13 +157,14 @@ std::vector<SymbolicState> explicit_seeds(const model::AbstractModel& m, int max
     try {
       const model::AbstractModel mk(inst);
       const ProtocolSystem sys(mk);
-      if (!explore(mk, sys, share, 0, distinct)) explore(mk, sys, share, width, distinct);
+      if (!explore(mk, sys, share, 0, out)) explore(mk, sys, share, width, out);
     } catch (const std::exception&) {
       // An instance this K cannot build, or a run the explicit model cannot
       // represent (ModelLimitation): the states collected so far are still reachable.
     }
   }
-  return {distinct.begin(), distinct.end()};
+  out.finish();
+  return out;
 }
 
 }  // namespace morphcheck::checker

@@ -62,14 +62,14 @@ struct SeedTables {
   std::vector<std::uint32_t> nonzero;         // [atom * counters + c - 1]
   std::vector<std::uint8_t> count_classes;    // [atom * counters + c - 1]: bits for classes 1 and 2
 
-  SeedTables(const AtomIds& i, const std::vector<SymbolicState>& seeds) : ids(i) {
+  SeedTables(const AtomIds& i, const SeedStates& seeds) : ids(i) {
     const std::size_t na = static_cast<std::size_t>(ids.sites * ids.site_codes + (ids.codes - 1) * 2);
     atom_seeds.assign(na, 0);
     site_values.assign(na * static_cast<std::size_t>(ids.sites), {});
     nonzero.assign(na * counters(), 0);
     count_classes.assign(na * counters(), 0);
     std::vector<int> pos, present;
-    for (const SymbolicState& s : seeds) {
+    seeds.for_each([&](const SymbolicState& s) {
       pos.clear();
       present.clear();
       for (int a = 0; a < ids.sites; ++a) pos.push_back(ids.site_atom(a, s.site[static_cast<std::size_t>(a)]));
@@ -84,10 +84,10 @@ struct SeedTables {
         for (int v = 0; v < ids.sites; ++v) site_values[site_slot(at, v)].set(static_cast<std::size_t>(s.site[static_cast<std::size_t>(v)]));
         for (int c : present) {
           ++nonzero[count_slot(at, c)];
-          count_classes[count_slot(at, c)] |= s.count[static_cast<std::size_t>(c - 1)] >= 2 ? 2u : 1u;
+          count_classes[count_slot(at, c)] |= static_cast<std::uint8_t>(s.count[static_cast<std::size_t>(c - 1)] >= 2 ? 2 : 1);
         }
       }
-    }
+    });
   }
 
   bool seen(int atom) const { return atom_seeds[static_cast<std::size_t>(atom)] != 0; }
@@ -184,14 +184,14 @@ std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedT
   }
   // not A: no seed has A (Houdini's unit facts, now relative to P).
   for (const Pos& p : pos) {
-    if (have_seeds && !t.seen(p.id)) out.push_back({p.atom, p.atom});
+    if (have_seeds && !t.seen(p.id)) out.push_back({p.atom, p.atom, {}});
   }
   // not (A and B), A and B positive: they never occur together in a seed.
   for (std::size_t x = 0; x < pos.size(); ++x) {
     for (std::size_t y = x + 1; y < pos.size(); ++y) {
       if (have_seeds && (!t.seen(pos[x].id) || !t.seen(pos[y].id))) continue;  // a unit fact's business (Houdini's)
       if (have_seeds && t.ever_together(pos[x].id, pos[y].id)) continue;
-      out.push_back({pos[x].atom, pos[y].atom});
+      out.push_back({pos[x].atom, pos[y].atom, {}});
     }
   }
   // not (A and n(c) < l), i.e. A implies n(c) >= l: every seed with A has it.
@@ -202,7 +202,7 @@ std::vector<StrengthenLemma> blocking_lemmas(const SymbolicState& s, const SeedT
         if (!t.implies(p.id, id)) continue;
         Atom neg = atom;
         neg.negated = true;
-        out.push_back({p.atom, neg});
+        out.push_back({p.atom, neg, {}});
       }
     }
   }
@@ -310,7 +310,7 @@ std::string StrengthenLemma::key() const {
 }
 
 Strengthening strengthen(SymbolicEncoding& enc, const DomainInvariant& dom, const std::vector<z3::expr>& proved, properties::PropertyId p,
-                         const z3::expr& bad, const z3::expr& bad_step, const std::vector<SymbolicState>& seeds, double seconds) {
+                         const z3::expr& bad, const z3::expr& bad_step, const SeedStates& seeds, double seconds) {
   z3::context& ctx = enc.ctx();
   const Frame& x = enc.x();
   const Frame& y = enc.y();

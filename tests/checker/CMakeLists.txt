@@ -18,8 +18,11 @@ morphcheck_add_test(liveness_test
 # The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
 morphcheck_add_test(symbolic_test
   SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp symbolic_invariant_test.cpp symbolic_strengthen_test.cpp
+          symbolic_seeds_test.cpp
   LIBS morphcheck::checker morphcheck::organisms fmt::fmt
   LABELS checker z3)
+# symbolic_seeds_test.cpp tests the seeds' packed table, internal to the checker.
+target_include_directories(symbolic_test PRIVATE ${PROJECT_SOURCE_DIR}/checker/src)
 morphcheck_add_test(symbolic_cli_test
   SOURCES symbolic_cli_test.cpp ../cli/run_command.cpp
   LIBS nlohmann_json::nlohmann_json fmt::fmt

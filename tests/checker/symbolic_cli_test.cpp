@@ -53,5 +53,30 @@ TEST(SymbolicCli, JsonStatsAreZ3s) {
   EXPECT_EQ(j.at("verdicts").at(0).at("trace_length"), 9);
 }
 
+TEST(SymbolicCli, SeedStatesSetTheSeedsOfTheAllKProof) {
+  // Without seeds Houdini asks Z3 about every candidate; the verdicts are
+  // the same (the seeds are a speed-up), the seeds are 0, the rounds more.
+  const auto seeded = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "hardened", "-q", "--json"});
+  const auto plain = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "hardened", "-q", "--json", "--seed-states", "0"});
+  ASSERT_EQ(seeded.exit_code, 0) << seeded.err;
+  ASSERT_EQ(plain.exit_code, 0) << plain.err;
+  const json a = json::parse(seeded.out), b = json::parse(plain.out);
+  EXPECT_EQ(a.at("verdicts"), b.at("verdicts"));
+  EXPECT_GT(a.at("stats").at("invariant").at("seeds").get<int>(), 0);
+  EXPECT_EQ(b.at("stats").at("invariant").at("seeds"), 0);
+  EXPECT_GT(b.at("stats").at("invariant").at("rounds").get<int>(), a.at("stats").at("invariant").at("rounds").get<int>());
+}
+
+TEST(SymbolicCli, SeedStatesNeedTheAllKProof) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"check", "B0", "--seed-states", "10"},
+                                               {"check", "B0", "--engine", "z3", "--depth", "4", "--seed-states", "10"}}) {
+    const auto r = run_morphcheck(args);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find("--seed-states sets the seeds of --engine z3's proof for every K: it needs --engine z3 without --depth"),
+              std::string::npos) << r.err;
+  }
+}
+
 }  // namespace
 }  // namespace morphcheck::testing

@@ -128,6 +128,24 @@ TEST(SymbolicInvariantSeeds, SameInvariantWithFewerQueries) {
   }
 }
 
+TEST(SymbolicInvariantSeeds, SeedsAreTheDistinctSymbolicStatesAtKOneToThree) {
+  // The seeds are kept packed (per state its site codes and its robots'
+  // codes) and deduplicated: their number must be that of the distinct
+  // symbolic states the explicit model reaches at K = 1, 2, 3, counted here
+  // the plain way. With deaths a state has K + 1 robot slots.
+  for (const Config& c : {Config{"B0", model::Strategy::MultipleEntries, model::Variant::Hardened, model::WorldKind::Exclusive, "none"},
+                          Config{"BB00", model::Strategy::SingleEntry, model::Variant::Paper, model::WorldKind::Exclusive, "ir-loss"},
+                          Config{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Permissive, "death"}}) {
+    std::set<SymbolicState> distinct;
+    for (int k = 1; k <= 3; ++k) {
+      for (SymbolicState& s : reachable(model::AbstractModel(instance(c, k)))) distinct.insert(std::move(s));
+    }
+    const model::AbstractModel m(instance(c, 1));
+    const SymbolicModel z(m);
+    EXPECT_EQ(z.invariant_with_seeds(3, 10'000'000).seeds, static_cast<int>(distinct.size())) << c.shape << " " << c.faults;
+  }
+}
+
 using model::Strategy;
 using model::Variant;
 using model::WorldKind;

@@ -82,7 +82,7 @@ struct SymbolicDef {
   /// states at K = 1 .. seed_k, at most seed_states expanded (0: no seeds).
   /// A speed-up only: the invariant is checked inductive by Z3 either way.
   int seed_k = 3;
-  std::size_t seed_states = 500000;
+  std::size_t seed_states = 3000000;
   double time_limit_seconds = 0;  // per property; 0: none
   /// Before Spacer, strengthening from counterexamples to induction
   /// (symbolic_strengthen.cpp), within strengthen_seconds per property
