@@ -44,7 +44,7 @@ int run_any_k_check(const std::string& shape_name, const std::vector<model::Inst
       throw InputError(e.what());
     }
     const checker::AnyKResult& r = results.back();
-    const reports::CheckContext ctx{shape_name, r.capped.stats.threads, {}};
+    const reports::CheckContext ctx{shape_name, r.capped.stats.threads, {}, {}};
     if (o.json) {
       json_docs.push_back(reports::any_k_to_json(r, ctx));
     } else {

@@ -213,7 +213,8 @@ int run_check(const CheckOptions& o) {
     // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).
     const std::optional<checker::LivenessResult> live = z3_run ? std::nullopt : run_liveness(system, def, liveness);
     if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
-    const reports::CheckContext ctx{shape.name, result.stats.threads, z3_run ? z3_stats_line(*z3_run) : std::string()};
+    const reports::CheckContext ctx{shape.name, result.stats.threads, z3_run ? z3_stats_line(*z3_run) : std::string(),
+                                    z3_run && z3_run->all_k ? "any" : ""};
     if (o.json) {
       json_docs.push_back(reports::check_to_json(system, result, ctx));
       if (live) json_docs.back() = reports::with_liveness_json(json_docs.back(), *live);

@@ -70,6 +70,9 @@ std::string z3_stats_line(const Z3Run& run) {
     const std::string ks = z.bmc_k_min == z.bmc_k_max ? fmt::format("K = {}", z.bmc_k_min)
                                                       : fmt::format("K = {}..{}", z.bmc_k_min, z.bmc_k_max);
     line += fmt::format("; BMC at {} unrolled to depth {}, {:.2f} s", ks, z.bmc_depth, z.bmc_seconds);
+    if (z.bmc_found > 0) {
+      line += fmt::format(" ({} violation{} Spacer had not refuted)", z.bmc_found, z.bmc_found == 1 ? "" : "s");
+    }
   }
   return line + fmt::format("; {:.2f} s in all\n", run.result.stats.seconds);
 }
@@ -112,6 +115,7 @@ std::string with_z3_json(const std::string& doc, const Z3Run& run) {
                 {"bmc", bmc_run ? nlohmann::json{{"depth", z.bmc_depth},
                                                  {"k_min", z.bmc_k_min},
                                                  {"k_max", z.bmc_k_max},
+                                                 {"found_without_spacer", z.bmc_found},
                                                  {"seconds", z.bmc_seconds}}
                                 : nlohmann::json(nullptr)}};
   j["engine"] = {{"name", "z3"},

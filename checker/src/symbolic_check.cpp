@@ -134,7 +134,9 @@ Counterexample replay(const model::AbstractModel& m, const std::vector<SymbolicS
 
 /// BMC from the initial state to `depth` steps; K fixed (k > 0) or in
 /// [1, kMaxFreeRobots] (k == 0). Fills `outcomes` for the properties in
-/// `wanted` that it finds violated, with their paths and K.
+/// `wanted` that it finds violated, with their paths and K. `seconds`
+/// bounds each query, `total_seconds` (0: none) all of them together; a
+/// property not decided within either is in `unknown`.
 struct BmcHit {
   std::vector<SymbolicState> path;
   bool step = false;
@@ -142,8 +144,10 @@ struct BmcHit {
 };
 
 std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds, PropertyMask& unknown,
-                          int& depth_reached) {
+                          int& depth_reached, double total_seconds = 0) {
   z3::context& ctx = enc.ctx();
+  const auto start = std::chrono::steady_clock::now();
+  auto left = [&] { return total_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
   // Every variable of an unrolled frame is bounded: a site's code lies in
   // its codebook, a counter between 0 and K (there are K free robots; at
   // most kMaxFreeRobots when K is free), so the unrolling is a finite-domain
@@ -170,6 +174,13 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
   auto ask = [&](PropertyId p, const z3::expr& bad, int last_frame, bool step) {
     const int bitn = static_cast<int>(p);
     if (!(wanted & properties::bit(p)) || hits.count(bitn) || (unknown & properties::bit(p))) return;
+    if (total_seconds > 0) {
+      if (left() <= 0) {
+        unknown |= properties::bit(p);
+        return;
+      }
+      set_timeout(solver, seconds > 0 ? std::min(seconds, left()) : left());
+    }
     const z3::expr lit = ctx.bool_const(fmt::format("ask_{}_{}_{}", bitn, last_frame, step).c_str());
     solver.add(z3::implies(lit, bad));
     z3::expr_vector assumptions(ctx);
@@ -453,6 +464,8 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
   } else {
     out.all_k = true;
     PropertyMask refuted = 0;
+    PropertyMask undecided = 0;  // Spacer stopped
+    PropertyMask to_spacer = 0;  // not proved by the invariant, induction or strengthening
     const auto seeding = std::chrono::steady_clock::now();
     const SeedStates seeds = def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states) : SeedStates{};
     zs.seed_seconds = since(seeding);
@@ -516,8 +529,37 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
           continue;
         }
       }
+      to_spacer |= PropertyMask{1} << p;
+    }
+    // Before Spacer, a short counterexample search over what is still open
+    // (def.quick_bmc_depth steps, K = 1 .. kMaxFreeRobots): the paper
+    // variant's violations on the organisms are 9 steps long, found so in
+    // seconds, where Spacer spent its whole time limit without deciding.
+    if (to_spacer && def.quick_bmc_depth > 0) {
+      PropertyMask unknown = 0;
       const auto t = std::chrono::steady_clock::now();
-      const SpacerRun run = prove(enc, static_cast<PropertyId>(p), def.time_limit_seconds, dom);
+      int depth = 0;
+      std::map<int, BmcHit> quick = bmc(enc, 0, def.quick_bmc_depth, to_spacer, def.time_limit_seconds, unknown, depth,
+                                        def.time_limit_seconds);
+      zs.bmc_seconds += since(t);
+      zs.bmc_depth = std::max(zs.bmc_depth, depth);
+      zs.bmc_k_min = 1;
+      zs.bmc_k_max = model::kMaxFreeRobots;
+      for (auto& [p, hit] : quick) {
+        verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
+        to_spacer &= ~(PropertyMask{1} << p);
+        ++zs.bmc_found;
+        hits.emplace(p, std::move(hit));
+      }
+    }
+    for (int p = 0; p < properties::kPropertyCount; ++p) {
+      if (!((to_spacer >> p) & 1u)) continue;
+      if (def.stop && def.stop->load()) {
+        r.incomplete_reason = "interrupted";
+        continue;
+      }
+      const auto t = std::chrono::steady_clock::now();
+      const SpacerRun run = prove(enc, static_cast<PropertyId>(p), def.spacer_seconds > 0 ? def.spacer_seconds : def.time_limit_seconds, dom);
       zs.spacer_seconds += since(t);
       zs.spacer_max_level = std::max(zs.spacer_max_level, run.max_level);
       const z3::check_result c = run.answer;
@@ -526,18 +568,30 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       if (c == z3::unknown) ++zs.spacer_unknown;
       if (c == z3::unsat) verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
       if (c == z3::sat) refuted |= PropertyMask{1} << p;
-      if (c == z3::unknown) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
+      if (c == z3::unknown) undecided |= PropertyMask{1} << p;
     }
-    if (refuted) {
+    if (refuted || undecided) {
       // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots,
-      // at the smallest K that has one of that length.
+      // at the smallest K that has one of that length. The properties
+      // Spacer left undecided are searched too, within the time limit in
+      // all: a path found is a violation like any other (replayed on the
+      // explicit model below); none found leaves them incomplete.
       PropertyMask unknown = 0;
       const auto t = std::chrono::steady_clock::now();
-      hits = bmc(enc, 0, def.search_depth, refuted, def.time_limit_seconds, unknown, zs.bmc_depth);
-      zs.bmc_seconds = since(t);
+      int depth = 0;
+      hits.merge(bmc(enc, 0, def.search_depth, refuted | undecided, def.time_limit_seconds, unknown, depth,
+                     undecided ? def.time_limit_seconds : 0));
+      zs.bmc_seconds += since(t);
+      zs.bmc_depth = std::max(zs.bmc_depth, depth);
       zs.bmc_k_min = 1;
       zs.bmc_k_max = model::kMaxFreeRobots;
       for (int p = 0; p < properties::kPropertyCount; ++p) {
+        if (((undecided >> p) & 1u) && hits.count(p)) {
+          verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
+          ++zs.bmc_found;
+          continue;
+        }
+        if (((undecided >> p) & 1u)) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
         if (!((refuted >> p) & 1u)) continue;
         verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
         if (!hits.count(p)) {

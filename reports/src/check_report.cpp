@@ -52,7 +52,8 @@ std::string check_to_text(const checker::ProtocolSystem& system, const checker::
   const model::Instance& inst = system.model().instance();
   std::string out = fmt::format("{} ({} robots), {} entry, variant {}, world {}, K = {}, faults {}{}\n", ctx.shape,
                                 inst.target.size(), model::to_string(inst.protocol.strategy),
-                                model::to_string(inst.protocol.variant), model::to_string(inst.world), inst.free_robots,
+                                model::to_string(inst.protocol.variant), model::to_string(inst.world),
+                                ctx.k_label.empty() ? std::to_string(inst.free_robots) : ctx.k_label,
                                 model::to_string(inst.faults),
                                 inst.protocol.mutation == model::Mutation::None
                                     ? "" : fmt::format(", mutant {}", model::to_string(inst.protocol.mutation)));

@@ -225,7 +225,8 @@ TEST(SymbolicAgreement, AllKCounterexampleHasTheShortestLengthAtTheSmallestK) {
   EXPECT_EQ(z.z3.bmc_k_min, 1);
   EXPECT_EQ(z.z3.bmc_k_max, model::kMaxFreeRobots);
   EXPECT_EQ(z.z3.bmc_depth, 9);  // BMC stopped once both were found
-  EXPECT_EQ(z.z3.spacer_refuted, 2);
+  EXPECT_EQ(z.z3.bmc_found, 2);  // by the short search before Spacer
+  EXPECT_EQ(z.z3.spacer_refuted, 0);
   // The K below has no counterexample of that length, and the K above has
   // one of the same length (so the smallest K was chosen, not the only one).
   for (const auto& [k, expect] : {std::pair{1, Verdict::Bounded}, std::pair{3, Verdict::Violated}}) {

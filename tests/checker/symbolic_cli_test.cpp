@@ -17,6 +17,7 @@ TEST(SymbolicCli, BmcStatisticsLineHasNoStateCount) {
   const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--depth", "4", "--free-robots", "2",
                                  "--property", "shape-correct", "-q"});
   EXPECT_EQ(r.exit_code, 3) << r.err;  // no violation up to depth 4: never a pass
+  EXPECT_NE(r.out.find(", K = 2, faults none\n"), std::string::npos) << r.out;  // BMC is at one K
   EXPECT_NE(r.out.find("shape-correct        no violation up to depth 4"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find(" states,"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find(" guarded commands; BMC at K = 2 unrolled to depth 4, "), std::string::npos) << r.out;
@@ -27,10 +28,14 @@ TEST(SymbolicCli, AllKStatisticsNameSpacerAndTheCounterexampleSearch) {
   const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
                                  "--property", "lock-on-sender", "-q"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
+  // The header's K is "any" (the proof is for every K), the counterexample's its own.
+  EXPECT_NE(r.out.find("variant paper, world exclusive, K = any, faults none\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("lock-on-sender       violated  (counterexample of 9 steps)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("; counterexamples at K = 2"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("; Spacer: 0 proved, 1 refuted, 0 undecided, deepest level "), std::string::npos) << r.out;
+  // Found by the short search before Spacer, which is then not asked.
+  EXPECT_NE(r.out.find("; Spacer: 0 proved, 0 refuted, 0 undecided, deepest level 0, "), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("; BMC at K = 1..8 unrolled to depth 9, "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" s (1 violation Spacer had not refuted); "), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find(" states,"), std::string::npos) << r.out;
 }
 
@@ -44,8 +49,9 @@ TEST(SymbolicCli, JsonStatsAreZ3s) {
   EXPECT_FALSE(s.contains("transitions"));
   EXPECT_GT(s.at("variables").get<int>(), 0);
   EXPECT_GT(s.at("commands").get<int>(), 0);
-  EXPECT_EQ(s.at("spacer").at("refuted"), 1);
+  EXPECT_EQ(s.at("spacer").at("refuted"), 0);  // found before Spacer was asked
   EXPECT_EQ(s.at("spacer").at("proved"), 0);
+  EXPECT_EQ(s.at("bmc").at("found_without_spacer"), 1);
   EXPECT_EQ(s.at("bmc").at("depth"), 9);
   EXPECT_EQ(s.at("bmc").at("k_min"), 1);
   EXPECT_EQ(s.at("bmc").at("k_max"), 8);

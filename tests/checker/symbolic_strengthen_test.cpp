@@ -107,5 +107,48 @@ TEST(SymbolicStrengthen, NeverProvesADeadlockAtKTwo) {
   EXPECT_EQ(z.trace_k, 2);
 }
 
+TEST(SymbolicUndecided, WhatSpacerLeavesUndecidedIsSearchedByBmc) {
+  // B0, multiple entries, paper: lock-on-sender is violated at K = 2 in 9
+  // steps. With Spacer given 2 ms it cannot refute it; the counterexample
+  // search that follows (within the time limit) must still find the
+  // violation, at its shortest length and smallest K.
+  const model::AbstractModel m(
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+  SymbolicDef def;
+  def.properties = properties::bit(PropertyId::LockOnSender);
+  def.strengthen = false;
+  def.quick_bmc_depth = 0;  // no search before Spacer (the next test has it)
+  def.spacer_seconds = 0.001;
+  def.time_limit_seconds = 120;
+  const SymbolicResult z = symbolic_check(m, def);
+  ASSERT_EQ(z.z3.spacer_unknown, 1);
+  EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Violated);
+  EXPECT_EQ(z.z3.bmc_found, 1);
+  EXPECT_EQ(z.trace_k, 2);
+  ASSERT_TRUE(z.result.outcomes.at(0).trace.has_value());
+  EXPECT_EQ(z.result.outcomes.at(0).trace->length(), 9u);
+}
+
+TEST(SymbolicUndecided, AShortViolationIsFoundBeforeSpacerRuns) {
+  // The same violation, with the short search before Spacer (12 steps by
+  // default): found there, Spacer is never asked; a search too short for
+  // it (8 steps) leaves it to Spacer, which refutes it.
+  const model::AbstractModel m(
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+  for (int depth : {12, 8}) {
+    SymbolicDef def;
+    def.properties = properties::bit(PropertyId::LockOnSender);
+    def.strengthen = false;
+    def.quick_bmc_depth = depth;
+    const SymbolicResult z = symbolic_check(m, def);
+    EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Violated) << depth;
+    EXPECT_EQ(z.z3.spacer_refuted + z.z3.spacer_unknown + z.z3.spacer_proved, depth == 12 ? 0 : 1) << depth;
+    EXPECT_EQ(z.z3.spacer_refuted, depth == 12 ? 0 : 1) << depth;
+    EXPECT_EQ(z.z3.bmc_found, depth == 12 ? 1 : 0) << depth;
+    ASSERT_TRUE(z.result.outcomes.at(0).trace.has_value()) << depth;
+    EXPECT_EQ(z.result.outcomes.at(0).trace->length(), 9u) << depth;
+  }
+}
+
 }  // namespace
 }  // namespace morphcheck::checker

@@ -89,6 +89,12 @@ struct SymbolicDef {
   /// (0: the time limit).
   bool strengthen = true;
   double strengthen_seconds = 0;
+  /// Spacer's time per property (0: the time limit). What Spacer leaves
+  /// undecided is then searched by BMC within the time limit.
+  double spacer_seconds = 0;
+  /// Before Spacer, BMC to this many steps (K = 1 .. kMaxFreeRobots) over
+  /// the properties still open, within the time limit (0: none).
+  int quick_bmc_depth = 12;
   /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -128,6 +134,9 @@ struct SymbolicStats {
   double spacer_seconds = 0;
   int bmc_depth = 0;           // steps BMC unrolled (0: BMC not run)
   int bmc_k_min = 0, bmc_k_max = 0;  // the K it searched
+  /// Violations BMC found that Spacer had not refuted (before Spacer ran,
+  /// or after it stopped undecided).
+  int bmc_found = 0;
   double bmc_seconds = 0;
 };
 

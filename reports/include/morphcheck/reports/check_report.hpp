@@ -18,6 +18,9 @@ struct CheckContext {
   /// When set, printed instead of the explicit search's statistics line
   /// (the Z3 engine stores no states; check_z3.cpp says what it did).
   std::string stats_line;
+  /// When set, the header's K instead of the instance's: "any" for the Z3
+  /// engine's proofs for every K (its counterexamples have their own K).
+  std::string k_label;
 };
 
 std::string check_to_text(const checker::ProtocolSystem& system, const checker::CheckResult& result,
