@@ -22,7 +22,6 @@ struct Z3Run {
 /// The text report's statistics line for this engine (what Z3 did; no state count).
 std::string z3_stats_line(const Z3Run& run);
 
-/// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
 /// What `check --engine z3` was asked.
 struct Z3Options {
   int depth = 0;          // --depth: bounded model checking to this depth; 0: prove for every K
@@ -30,6 +29,7 @@ struct Z3Options {
   /// --seed-states: the explicit states expanded for the all-K proof's seeds.
   std::size_t seed_states = checker::SymbolicDef{}.seed_states;
 };
+/// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
 Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, const Z3Options& options,
              bool liveness_requested, const std::atomic<bool>* stop);
 /// The check report's JSON with the engine's fields added.

@@ -132,17 +132,19 @@ Counterexample replay(const model::AbstractModel& m, const std::vector<SymbolicS
   return cx;
 }
 
-/// BMC from the initial state to `depth` steps; K fixed (k > 0) or in
-/// [1, kMaxFreeRobots] (k == 0). Fills `outcomes` for the properties in
-/// `wanted` that it finds violated, with their paths and K. `seconds`
-/// bounds each query, `total_seconds` (0: none) all of them together; a
-/// property not decided within either is in `unknown`.
+/// A violation BMC found: the path's symbolic states, whether its last
+/// step is the violation, and its K.
 struct BmcHit {
   std::vector<SymbolicState> path;
   bool step = false;
   int k = 0;
 };
 
+/// BMC from the initial state to `depth` steps; K fixed (k > 0) or in
+/// [1, kMaxFreeRobots] (k == 0). Returns the properties in `wanted` that it
+/// finds violated, with their paths and K. `seconds` bounds each query,
+/// `total_seconds` (0: none) all of them together; a property not decided
+/// within either is in `unknown`.
 std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask wanted, double seconds, PropertyMask& unknown,
                           int& depth_reached, double total_seconds = 0) {
   z3::context& ctx = enc.ctx();
@@ -531,21 +533,25 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       }
       to_spacer |= PropertyMask{1} << p;
     }
-    // Before Spacer, a short counterexample search over what is still open
-    // (def.quick_bmc_depth steps, K = 1 .. kMaxFreeRobots): the paper
-    // variant's violations on the organisms are 9 steps long, found so in
-    // seconds, where Spacer spent its whole time limit without deciding.
-    if (to_spacer && def.quick_bmc_depth > 0) {
+    // The counterexample searches, before and after Spacer: K = 1 ..
+    // kMaxFreeRobots, their statistics added up.
+    auto search_all_k = [&](int depth, PropertyMask which, double total_seconds) {
       PropertyMask unknown = 0;
       const auto t = std::chrono::steady_clock::now();
-      int depth = 0;
-      std::map<int, BmcHit> quick = bmc(enc, 0, def.quick_bmc_depth, to_spacer, def.time_limit_seconds, unknown, depth,
-                                        def.time_limit_seconds);
+      int reached = 0;
+      std::map<int, BmcHit> found = bmc(enc, 0, depth, which, def.time_limit_seconds, unknown, reached, total_seconds);
       zs.bmc_seconds += since(t);
-      zs.bmc_depth = std::max(zs.bmc_depth, depth);
+      zs.bmc_depth = std::max(zs.bmc_depth, reached);
       zs.bmc_k_min = 1;
       zs.bmc_k_max = model::kMaxFreeRobots;
-      for (auto& [p, hit] : quick) {
+      return found;
+    };
+    // Before Spacer, a short search over what is still open
+    // (def.quick_bmc_depth steps): the paper variant's violations on the
+    // organisms are 9 steps long, found so in seconds, where Spacer spent
+    // its whole time limit without deciding.
+    if (to_spacer && def.quick_bmc_depth > 0) {
+      for (auto& [p, hit] : search_all_k(def.quick_bmc_depth, to_spacer, def.time_limit_seconds)) {
         verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
         to_spacer &= ~(PropertyMask{1} << p);
         ++zs.bmc_found;
@@ -576,27 +582,22 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       // Spacer left undecided are searched too, within the time limit in
       // all: a path found is a violation like any other (replayed on the
       // explicit model below); none found leaves them incomplete.
-      PropertyMask unknown = 0;
-      const auto t = std::chrono::steady_clock::now();
-      int depth = 0;
-      hits.merge(bmc(enc, 0, def.search_depth, refuted | undecided, def.time_limit_seconds, unknown, depth,
-                     undecided ? def.time_limit_seconds : 0));
-      zs.bmc_seconds += since(t);
-      zs.bmc_depth = std::max(zs.bmc_depth, depth);
-      zs.bmc_k_min = 1;
-      zs.bmc_k_max = model::kMaxFreeRobots;
+      hits.merge(search_all_k(def.search_depth, refuted | undecided, undecided ? def.time_limit_seconds : 0));
       for (int p = 0; p < properties::kPropertyCount; ++p) {
-        if (((undecided >> p) & 1u) && hits.count(p)) {
+        const bool found = hits.count(p) != 0;
+        if ((undecided >> p) & 1u) {
+          if (found) {
+            verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
+            ++zs.bmc_found;
+          } else {
+            r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
+          }
+        } else if ((refuted >> p) & 1u) {
           verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
-          ++zs.bmc_found;
-          continue;
-        }
-        if (((undecided >> p) & 1u)) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
-        if (!((refuted >> p) & 1u)) continue;
-        verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
-        if (!hits.count(p)) {
-          r.incomplete_reason = fmt::format("violated for some K, but no counterexample with K <= {} within {} steps",
-                                            model::kMaxFreeRobots, def.search_depth);
+          if (!found) {
+            r.incomplete_reason = fmt::format("violated for some K, but no counterexample with K <= {} within {} steps",
+                                              model::kMaxFreeRobots, def.search_depth);
+          }
         }
       }
     }

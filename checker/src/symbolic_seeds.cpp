@@ -30,7 +30,7 @@
 
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/state_store.hpp"
-#include "symbolic_encoding.hpp"
+#include "morphcheck/model/abstract_model.hpp"
 
 namespace morphcheck::checker {
 
@@ -46,10 +46,10 @@ void SeedStates::get(std::size_t i, SymbolicState& out) const {
   }
 }
 
-void SeedStates::add(const model::Decoded& d, int sites, int free_slots) {
+void SeedStates::add(const model::Decoded& d, int free_slots) {
   const std::size_t robots = width_ - static_cast<std::size_t>(sites_);
-  if (sites != sites_ || static_cast<std::size_t>(free_slots) > robots) throw std::logic_error("a seed wider than its table");
-  for (int s = 0; s < sites; ++s) rows_.push_back(d.site_code[static_cast<std::size_t>(s)]);
+  if (static_cast<std::size_t>(free_slots) > robots) throw std::logic_error("a seed wider than its table");
+  for (int s = 0; s < sites_; ++s) rows_.push_back(d.site_code[static_cast<std::size_t>(s)]);
   // Decoded keeps the codes sorted, so equal multisets give equal rows.
   for (std::size_t r = 0; r < robots; ++r) {
     rows_.push_back(r < static_cast<std::size_t>(free_slots) ? d.free_code[r] : std::uint16_t{0});
@@ -63,15 +63,14 @@ void SeedStates::finish() {
   auto row = [&](std::uint32_t i) { return rows_.data() + static_cast<std::size_t>(i) * width_; };
   auto less = [&](std::uint32_t a, std::uint32_t b) { return std::lexicographical_compare(row(a), row(a) + width_, row(b), row(b) + width_); };
   std::sort(order.begin(), order.end(), less);
-  scratch_.clear();
-  scratch_.reserve(rows_.size());
+  std::vector<std::uint16_t> distinct;
+  distinct.reserve(rows_.size());
   for (std::size_t k = 0; k < n; ++k) {
     if (k > 0 && std::equal(row(order[k]), row(order[k]) + width_, row(order[k - 1]))) continue;
-    scratch_.insert(scratch_.end(), row(order[k]), row(order[k]) + width_);
+    distinct.insert(distinct.end(), row(order[k]), row(order[k]) + width_);
   }
-  rows_.swap(scratch_);
-  rows_.shrink_to_fit();
-  std::vector<std::uint16_t>().swap(scratch_);
+  distinct.shrink_to_fit();
+  rows_ = std::move(distinct);
 }
 
 namespace {
@@ -118,14 +117,13 @@ bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::siz
   sys.initial_state(level.data());
   insert(level.data());
   model::Decoded d;
-  const int sites = static_cast<int>(mk.sites().size());
   while (!level.empty()) {
     next.clear();
     for (std::size_t i = 0; i < level.size(); i += w) {
       if (budget == 0) return false;
       --budget;
       mk.decode(&level[i], d);
-      into.add(d, sites, mk.free_slots());
+      into.add(d, mk.free_slots());
       successors.clear();
       Collect c(words, successors);
       ex->expand(&level[i], c);

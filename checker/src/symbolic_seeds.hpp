@@ -47,8 +47,9 @@ class SeedStates {
     }
   }
 
-  /// Adds a decoded explicit state (duplicates are removed by finish()).
-  void add(const model::Decoded& d, int sites, int free_slots);
+  /// Adds a decoded explicit state with `free_slots` robot slots
+  /// (duplicates are removed by finish()).
+  void add(const model::Decoded& d, int free_slots);
   /// Sorts the seeds and removes duplicates; call once after the last add.
   void finish();
 
@@ -56,7 +57,6 @@ class SeedStates {
   std::size_t width_ = 0;
   int sites_ = 0, counters_ = 0;
   std::vector<std::uint16_t> rows_;
-  std::vector<std::uint16_t> scratch_;
 };
 
 /// Reachable states of the explicit model at K = 1 .. max_k, an equal share

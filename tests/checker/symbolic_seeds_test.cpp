@@ -21,11 +21,11 @@ model::Decoded decoded(std::initializer_list<int> sites, std::initializer_list<i
 
 TEST(SeedStates, KeepsEachStateOnceInOrderAndCountsRobotsPerCode) {
   SeedStates seeds(2, 5, 3);  // 2 sites, codes 1..5, at most 3 robots
-  seeds.add(decoded({1, 0}, {4, 2}), 2, 2);
-  seeds.add(decoded({0, 0}, {1}), 2, 1);
-  seeds.add(decoded({1, 0}, {4, 2}), 2, 2);     // the first again
-  seeds.add(decoded({1, 0}, {4, 2, 0}), 2, 3);  // the same robots with a free slot more
-  seeds.add(decoded({1, 0}, {5, 5, 3}), 2, 3);
+  seeds.add(decoded({1, 0}, {4, 2}), 2);
+  seeds.add(decoded({0, 0}, {1}), 1);
+  seeds.add(decoded({1, 0}, {4, 2}), 2);     // the first again
+  seeds.add(decoded({1, 0}, {4, 2, 0}), 3);  // the same robots with a free slot more
+  seeds.add(decoded({1, 0}, {5, 5, 3}), 3);
   seeds.finish();
   ASSERT_EQ(seeds.size(), 3u);
   SymbolicState s;
@@ -44,7 +44,7 @@ TEST(SeedStates, KeepsEachStateOnceInOrderAndCountsRobotsPerCode) {
 
 TEST(SeedStates, RefusesMoreRobotsThanItsWidth) {
   SeedStates seeds(1, 3, 1);
-  EXPECT_THROW(seeds.add(decoded({0}, {1, 1}), 1, 2), std::logic_error);
+  EXPECT_THROW(seeds.add(decoded({0}, {1, 1}), 2), std::logic_error);
   EXPECT_TRUE(SeedStates().empty());
 }
 
