@@ -72,6 +72,7 @@ struct CheckOptions {
   std::string engine = "explicit";  // or z3 (check_z3.hpp)
   int depth = 0;                     // --engine z3: BMC to this depth; 0: prove for all K
   std::optional<std::size_t> seed_states;  // --engine z3, all K: the seeds' budget (check_z3.hpp)
+  std::optional<int> explicit_k;           // --engine z3, all K: the explicit search of what stays undecided
   std::string reduction = "none";    // or por: partial-order reduction; or symmetry: the mirror quotient (docs/checker.md)
 };
 
@@ -144,6 +145,10 @@ int run_check(const CheckOptions& o) {
   if (o.seed_states && (o.engine != "z3" || o.depth > 0)) {
     throw InputError("--seed-states sets the seeds of --engine z3's proof for every K: it needs --engine z3 without --depth");
   }
+  if (o.explicit_k && (o.engine != "z3" || o.depth > 0)) {
+    throw InputError("--explicit-k sets how far --engine z3 searches explicitly what its proof for every K leaves "
+                     "undecided: it needs --engine z3 without --depth");
+  }
   if (o.reduction == "por") {
     // The reduction preserves the safety properties only (docs/checker.md).
     if (liveness.any()) {
@@ -199,8 +204,12 @@ int run_check(const CheckOptions& o) {
     // --engine z3 (check_z3.hpp): its traces are states of the explicit model at their K.
     std::optional<Z3Run> z3_run;
     if (o.engine == "z3") {
-      Z3Options z3{o.depth, o.time_limit};
+      Z3Options z3;
+      z3.depth = o.depth;
+      z3.time_limit = o.time_limit;
       if (o.seed_states) z3.seed_states = *o.seed_states;
+      if (o.explicit_k) z3.explicit_k = *o.explicit_k;
+      z3.explicit_search = def;
       z3_run = run_z3(*model, def.properties, z3, liveness.any(), def.stop);
     }
     const checker::ProtocolSystem system(z3_run && z3_run->trace_model ? *z3_run->trace_model : *model);
@@ -366,6 +375,12 @@ void register_check_command(CLI::App& app) {
                               "invariant's candidates and lemmas before Z3 is asked; more take longer and memory but "
                               "leave Z3 fewer wrong lemmas to drop; 0: none [{}]",
                               checker::SymbolicDef{}.seed_states));
+  cmd->add_option("--explicit-k", opts->explicit_k,
+                  fmt::format("--engine z3 without --depth: what Spacer and BMC leave undecided is searched last by the "
+                              "explicit engine at K = 1..N, within the time limit (a violation found is reported at "
+                              "the first K that has one); 0: not [{}]",
+                              checker::SymbolicDef{}.explicit_k))
+      ->check(CLI::Range(0, model::kMaxFreeRobots));
   // ",,," is no list of faults or properties: refused, not read as "none".
   cmd->get_option("--faults")->check(comma_list());
   cmd->get_option("--property")->check(comma_list());

@@ -20,6 +20,8 @@ Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties
   def.depth = depth;
   def.time_limit_seconds = options.time_limit;
   def.seed_states = options.seed_states;
+  def.explicit_k = options.explicit_k;
+  def.explicit_search = options.explicit_search;
   def.stop = stop;
   checker::SymbolicResult r;
   try {
@@ -74,6 +76,13 @@ std::string z3_stats_line(const Z3Run& run) {
       line += fmt::format(" ({} violation{} Spacer had not refuted)", z.bmc_found, z.bmc_found == 1 ? "" : "s");
     }
   }
+  if (z.explicit_k_max > 0) {
+    const std::string ks = z.explicit_k_max == 1 ? "K = 1" : fmt::format("K = 1..{}", z.explicit_k_max);
+    line += fmt::format("; explicit engine at {} ({} searched to the end): {} violation{} found, "
+                        "{} states, {:.2f} s",
+                        ks, z.explicit_k_done == 0 ? "none" : fmt::format("K <= {}", z.explicit_k_done), z.explicit_found,
+                        z.explicit_found == 1 ? "" : "s", z.explicit_states, z.explicit_seconds);
+  }
   return line + fmt::format("; {:.2f} s in all\n", run.result.stats.seconds);
 }
 
@@ -117,7 +126,13 @@ std::string with_z3_json(const std::string& doc, const Z3Run& run) {
                                                  {"k_max", z.bmc_k_max},
                                                  {"found_without_spacer", z.bmc_found},
                                                  {"seconds", z.bmc_seconds}}
-                                : nlohmann::json(nullptr)}};
+                                : nlohmann::json(nullptr)},
+                {"explicit", z.explicit_k_max > 0 ? nlohmann::json{{"k_max", z.explicit_k_max},
+                                                                   {"k_done", z.explicit_k_done},
+                                                                   {"found", z.explicit_found},
+                                                                   {"states", z.explicit_states},
+                                                                   {"seconds", z.explicit_seconds}}
+                                                  : nlohmann::json(nullptr)}};
   j["engine"] = {{"name", "z3"},
                  {"all_k", run.all_k},
                  {"bmc_depth", run.all_k ? nlohmann::json(nullptr) : nlohmann::json(run.depth)},

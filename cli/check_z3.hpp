@@ -28,6 +28,10 @@ struct Z3Options {
   double time_limit = 0;  // --time-limit, per property
   /// --seed-states: the explicit states expanded for the all-K proof's seeds.
   std::size_t seed_states = checker::SymbolicDef{}.seed_states;
+  int explicit_k = checker::SymbolicDef{}.explicit_k;  // --explicit-k
+  /// --threads, --max-memory and --store, for the explicit search of what
+  /// Spacer and BMC leave undecided.
+  checker::CheckDef explicit_search;
 };
 /// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
 Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, const Z3Options& options,

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "morphcheck/checker/bfs.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/symbolic.hpp"
 #include "symbolic_encoding.hpp"
@@ -415,6 +416,50 @@ SpacerRun prove(SymbolicEncoding& enc, PropertyId p, double seconds, const Domai
   return run;
 }
 
+/// The explicit engine at K = 1 .. def.explicit_k on the properties in
+/// `open`, within def.time_limit_seconds in all and at most max_states
+/// states at each K (0: no limit): each violation it finds, as a path of
+/// symbolic states at the first K that has one (the shortest there), for
+/// the replay like BMC's.
+std::map<int, BmcHit> search_explicitly(const model::AbstractModel& m, const SymbolicDef& def, PropertyMask open,
+                                        std::uint64_t max_states, SymbolicStats& zs) {
+  const auto start = std::chrono::steady_clock::now();
+  std::map<int, BmcHit> found;
+  for (int k = 1; k <= std::min(def.explicit_k, model::kMaxFreeRobots) && open; ++k) {
+    CheckDef cd = def.explicit_search;
+    cd.properties = open;
+    cd.stop = def.stop;
+    cd.want_traces = true;
+    cd.max_states = max_states;
+    if (def.time_limit_seconds > 0) {
+      const double left = def.time_limit_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (left <= 0) break;
+      cd.time_limit_seconds = left;
+    }
+    model::Instance inst = m.instance();
+    inst.free_robots = k;
+    inst.free_cap = 0;
+    const model::AbstractModel mk(inst);
+    const ProtocolSystem system(mk);
+    const CheckResult run = breadth_first_search(system, cd);
+    zs.explicit_k_max = k;
+    zs.explicit_states += run.stats.states;
+    for (const PropertyOutcome& o : run.outcomes) {
+      if (o.verdict != Verdict::Violated || !o.trace) continue;
+      BmcHit hit;
+      for (const auto& s : o.trace->states) hit.path.push_back(symbolic_state(mk, s.data()));
+      hit.step = o.trace->ends_with_violating_step;
+      hit.k = k;
+      found.emplace(o.property, std::move(hit));
+      open &= ~properties::bit(static_cast<PropertyId>(o.property));
+      ++zs.explicit_found;
+    }
+    if (!run.exhausted) break;  // a limit: no larger K either
+    zs.explicit_k_done = std::max(zs.explicit_k_done, k);
+  }
+  return found;
+}
+
 }  // namespace
 
 SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& def) {
@@ -558,6 +603,20 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         hits.emplace(p, std::move(hit));
       }
     }
+    // Then the explicit engine, a bounded number of states at each K: a
+    // violation longer than that BMC is often found at K = 2 in a second
+    // (organism 2's 27-step deadlock under the paper's multiple entries,
+    // where Spacer and BMC spent their time limits without deciding).
+    auto search_explicitly_timed = [&](PropertyMask which, std::uint64_t max_states) {
+      const auto t = std::chrono::steady_clock::now();
+      for (auto& [p, hit] : search_explicitly(m, def, which, max_states, zs)) {
+        verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
+        to_spacer &= ~(PropertyMask{1} << p);
+        hits.emplace(p, std::move(hit));
+      }
+      zs.explicit_seconds += since(t);
+    };
+    if (to_spacer && def.explicit_k > 0 && def.quick_explicit_states > 0) search_explicitly_timed(to_spacer, def.quick_explicit_states);
     for (int p = 0; p < properties::kPropertyCount; ++p) {
       if (!((to_spacer >> p) & 1u)) continue;
       if (def.stop && def.stop->load()) {
@@ -576,6 +635,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       if (c == z3::sat) refuted |= PropertyMask{1} << p;
       if (c == z3::unknown) undecided |= PropertyMask{1} << p;
     }
+    PropertyMask still_open = 0;  // undecided by Spacer, and no path found by BMC
     if (refuted || undecided) {
       // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots,
       // at the smallest K that has one of that length. The properties
@@ -590,7 +650,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
             verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
             ++zs.bmc_found;
           } else {
-            r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
+            still_open |= PropertyMask{1} << p;
           }
         } else if ((refuted >> p) & 1u) {
           verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
@@ -601,6 +661,13 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         }
       }
     }
+    // Last, the explicit engine again on what is still open, now with no
+    // bound on the states (the time limit still holds).
+    if (still_open && def.explicit_k > 0 && !(def.stop && def.stop->load())) {
+      search_explicitly_timed(still_open, 0);
+      for (const auto& [p, hit] : hits) still_open &= ~(PropertyMask{1} << p);
+    }
+    if (still_open) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
   }
   // One trace model: the K of the first violation (the report prints one K).
   for (int p = 0; p < properties::kPropertyCount; ++p) {

@@ -84,5 +84,29 @@ TEST(SymbolicCli, SeedStatesNeedTheAllKProof) {
   }
 }
 
+TEST(SymbolicCli, ExplicitKNeedsTheAllKProof) {
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"check", "B0", "--explicit-k", "2"},
+                                               {"check", "B0", "--engine", "z3", "--depth", "4", "--explicit-k", "2"}}) {
+    const auto r = run_morphcheck(args);
+    EXPECT_EQ(r.exit_code, 2);
+    EXPECT_EQ(r.out, "");
+    EXPECT_NE(r.err.find("--explicit-k sets how far --engine z3 searches explicitly what its proof for every K leaves "
+                         "undecided: it needs --engine z3 without --depth"),
+              std::string::npos) << r.err;
+  }
+  const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--explicit-k", "9"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--explicit-k"), std::string::npos) << r.err;
+}
+
+TEST(SymbolicCli, TheExplicitSearchIsReported) {
+  // B0, paper, multiple entries: lock-on-sender and no-deadlock are
+  // violated at K = 2 in 9 steps; BMC before Spacer finds both, so the
+  // explicit search is not run (null in the JSON) ...
+  const auto bmc = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple", "-q", "--json"});
+  ASSERT_EQ(bmc.exit_code, 1) << bmc.err;
+  EXPECT_TRUE(json::parse(bmc.out).at("stats").at("explicit").is_null());
+}
+
 }  // namespace
 }  // namespace morphcheck::testing

@@ -118,6 +118,7 @@ TEST(SymbolicUndecided, WhatSpacerLeavesUndecidedIsSearchedByBmc) {
   def.properties = properties::bit(PropertyId::LockOnSender);
   def.strengthen = false;
   def.quick_bmc_depth = 0;  // no search before Spacer (the next test has it)
+  def.explicit_k = 0;       // nor the explicit engine's (tested below)
   def.spacer_seconds = 0.001;
   def.time_limit_seconds = 120;
   const SymbolicResult z = symbolic_check(m, def);
@@ -140,6 +141,7 @@ TEST(SymbolicUndecided, AShortViolationIsFoundBeforeSpacerRuns) {
     def.properties = properties::bit(PropertyId::LockOnSender);
     def.strengthen = false;
     def.quick_bmc_depth = depth;
+    def.explicit_k = 0;
     const SymbolicResult z = symbolic_check(m, def);
     EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Violated) << depth;
     EXPECT_EQ(z.z3.spacer_refuted + z.z3.spacer_unknown + z.z3.spacer_proved, depth == 12 ? 0 : 1) << depth;
@@ -147,6 +149,70 @@ TEST(SymbolicUndecided, AShortViolationIsFoundBeforeSpacerRuns) {
     EXPECT_EQ(z.z3.bmc_found, depth == 12 ? 1 : 0) << depth;
     ASSERT_TRUE(z.result.outcomes.at(0).trace.has_value()) << depth;
     EXPECT_EQ(z.result.outcomes.at(0).trace->length(), 9u) << depth;
+  }
+}
+
+TEST(SymbolicUndecided, TheExplicitSearchBeforeSpacerFindsWhatAShortBmcMisses) {
+  // The same violation with BMC before Spacer too short for it (4 steps):
+  // the explicit engine that follows finds it at K = 2 (K = 1 has none), 9
+  // steps, so Spacer is never asked. Given 10 states at each K it cannot,
+  // and Spacer refutes it.
+  const model::AbstractModel m(
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+  for (std::uint64_t states : {std::uint64_t{1000000}, std::uint64_t{10}}) {
+    SymbolicDef def;
+    def.properties = properties::bit(PropertyId::LockOnSender);
+    def.strengthen = false;
+    def.quick_bmc_depth = 4;
+    def.quick_explicit_states = states;
+    const SymbolicResult z = symbolic_check(m, def);
+    const bool found = states > 10;
+    EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Violated) << states;
+    EXPECT_EQ(z.z3.bmc_found, 0) << states;
+    EXPECT_EQ(z.z3.explicit_found, found ? 1 : 0) << states;
+    EXPECT_EQ(z.z3.explicit_k_max, found ? 2 : 1) << states;  // 10 states end the search at K = 1
+    EXPECT_EQ(z.z3.explicit_k_done, found ? 1 : 0) << states;
+    EXPECT_EQ(z.z3.spacer_refuted, found ? 0 : 1) << states;
+    EXPECT_EQ(z.trace_k, 2) << states;
+    ASSERT_TRUE(z.result.outcomes.at(0).trace.has_value()) << states;
+    EXPECT_EQ(z.result.outcomes.at(0).trace->length(), 9u) << states;
+  }
+}
+
+TEST(SymbolicUndecided, WhatSpacerAndBmcLeaveUndecidedIsSearchedExplicitlyLast) {
+  // No search before Spacer, Spacer given 2 ms, BMC after it 4 steps: only
+  // the explicit engine's last search finds the 9-step violation, and only
+  // when it reaches K = 2. Without it, or at K = 1 only, the property stays
+  // incomplete, never holds.
+  const model::AbstractModel m(
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+  for (int k : {3, 1, 0}) {
+    SymbolicDef def;
+    def.properties = properties::bit(PropertyId::LockOnSender);
+    def.strengthen = false;
+    def.quick_bmc_depth = 0;
+    def.quick_explicit_states = 0;
+    def.spacer_seconds = 0.001;
+    def.search_depth = 4;
+    def.time_limit_seconds = 120;
+    def.explicit_k = k;
+    const SymbolicResult z = symbolic_check(m, def);
+    ASSERT_EQ(z.z3.spacer_unknown, 1) << k;
+    EXPECT_EQ(z.z3.bmc_found, 0) << k;
+    EXPECT_EQ(z.z3.explicit_k_max, std::min(k, 2)) << k;  // K = 2 has the violation: K = 3 is not searched
+    EXPECT_EQ(z.z3.explicit_k_done, std::min(k, 1)) << k;
+    if (k >= 2) {
+      EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Violated);
+      EXPECT_EQ(z.z3.explicit_found, 1);
+      EXPECT_EQ(z.trace_k, 2);
+      ASSERT_TRUE(z.result.outcomes.at(0).trace.has_value());
+      EXPECT_EQ(z.result.outcomes.at(0).trace->length(), 9u);
+      EXPECT_EQ(z.result.incomplete_reason, "");
+    } else {
+      EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Incomplete) << k;
+      EXPECT_EQ(z.z3.explicit_found, 0) << k;
+      EXPECT_EQ(z.result.incomplete_reason, "Spacer stopped (time limit, or it gave up)") << k;
+    }
   }
 }
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "morphcheck/checker/check_def.hpp"
 #include "morphcheck/checker/result.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 
@@ -95,6 +96,18 @@ struct SymbolicDef {
   /// Before Spacer, BMC to this many steps (K = 1 .. kMaxFreeRobots) over
   /// the properties still open, within the time limit (0: none).
   int quick_bmc_depth = 12;
+  /// The explicit engine at K = 1 .. explicit_k, in that order (0: not),
+  /// searches for violations twice: after the BMC before Spacer, at most
+  /// quick_explicit_states states at each K, over what is still open; and
+  /// last over what Spacer and BMC left undecided, within the time limit in
+  /// all. A violation found is reported at the first K that has one, at its
+  /// shortest length there; a K searched without one decides nothing for
+  /// every K, so the property stays incomplete.
+  int explicit_k = 3;
+  std::uint64_t quick_explicit_states = 1000000;
+  /// That search's threads, memory limit and visited set; its properties,
+  /// time limit and stop are the engine's.
+  CheckDef explicit_search;
   /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
   const std::atomic<bool>* stop = nullptr;
 };
@@ -138,6 +151,14 @@ struct SymbolicStats {
   /// or after it stopped undecided).
   int bmc_found = 0;
   double bmc_seconds = 0;
+  // The explicit search of what Spacer and BMC left undecided: the largest
+  // K it ran at (0: not run) and the largest it searched to the end, its
+  // states and time, and the violations it found.
+  int explicit_k_max = 0;
+  int explicit_k_done = 0;
+  int explicit_found = 0;
+  std::uint64_t explicit_states = 0;
+  double explicit_seconds = 0;
 };
 
 struct SymbolicResult {
