@@ -13,8 +13,12 @@ every K, the other violated: a bug, never expected). Writes one JSON line
 per configuration to OUT (appending; configurations already in OUT are
 skipped, so a stopped sweep resumes) and prints the tables.
 
-  nice -n 19 bench/any_k_both.py MORPHCHECK OUT [LIMIT] [MAX_ROBOTS] [SHAPES]
+  nice -n 19 bench/any_k_both.py [--z3-only] MORPHCHECK OUT [LIMIT] [MAX_ROBOTS] [SHAPES]
   bench/any_k_both.py --table OUT        (the tables only)
+
+--z3-only: the Z3 engine only (for the findings' "which properties hold
+for every K" on shapes the capped model does not decide in the limit; no
+agreement is then checked, and the "any" column is "skipped").
 
 LIMIT: seconds per run, for both engines (Z3: per property; default 10);
 each run is also killed after a wall limit (12 x LIMIT + 60 s) and is then
@@ -58,7 +62,7 @@ def verdicts(doc, engine):
     return out
 
 
-def sweep(binary, out, limit, max_robots, shapes):
+def sweep(binary, out, limit, max_robots, shapes, z3_only=False):
     done = set()
     if os.path.exists(out):
         for line in open(out):
@@ -76,8 +80,11 @@ def sweep(binary, out, limit, max_robots, shapes):
                     common = [binary, "check", shape, "--strategy", strategy, "--variant", variant, "--world", "exclusive",
                               "--json", "-q"]
                     z3, z3_rc, z3_s = run(common + ["--engine", "z3", "--time-limit", str(limit)], 12 * limit + 60)
-                    anyk, any_rc, any_s = run(common + ["--free-robots", "any", "--time-limit", str(limit), "--max-memory",
-                                                        "2G"], 2 * limit + 60)
+                    if z3_only:
+                        anyk, any_rc, any_s = None, "skipped", 0.0
+                    else:
+                        anyk, any_rc, any_s = run(common + ["--free-robots", "any", "--time-limit", str(limit),
+                                                            "--max-memory", "2G"], 2 * limit + 60)
                     zv, av = verdicts(z3, "z3"), verdicts(anyk, "any")
                     robots = (z3 or anyk or {}).get("configuration", {}).get("robots")
                     line = {"shape": shape, "robots": robots, "variant": variant, "strategy": strategy, "limit": limit,
@@ -181,11 +188,15 @@ def main():
     if sys.argv[1] == "--table":
         tables(sys.argv[2])
         return
-    binary, out = sys.argv[1], sys.argv[2]
-    limit = float(sys.argv[3]) if len(sys.argv) > 3 else 10
-    max_robots = int(sys.argv[4]) if len(sys.argv) > 4 else 5
-    if len(sys.argv) > 5:
-        shapes = sys.argv[5].split(",")
+    args = sys.argv[1:]
+    z3_only = args[0] == "--z3-only"
+    if z3_only:
+        args = args[1:]
+    binary, out = args[0], args[1]
+    limit = float(args[2]) if len(args) > 2 else 10
+    max_robots = int(args[3]) if len(args) > 3 else 5
+    if len(args) > 4:
+        shapes = args[4].split(",")
     else:
         listing = subprocess.run([binary, "shapes", "-n", str(max_robots), "--list", "-q"], capture_output=True,
                                  text=True, check=True).stdout
@@ -193,7 +204,7 @@ def main():
         # Every embeddable shape of 2..MAX_ROBOTS robots (the seed alone recruits nobody), smallest first.
         shapes = [r[0] for r in rows if set(r[0]) <= set("BLR0") and r[1] == "1"]
         shapes.sort(key=lambda s: (s.count("0"), s))
-    sweep(binary, out, limit, max_robots, shapes)
+    sweep(binary, out, limit, max_robots, shapes, z3_only)
     tables(out)
 
 
