@@ -9,7 +9,9 @@ safety property the contradictions that must never happen:
   - a Z3 all-K violation at K = k <= 3 and the explicit engine holds at k.
 
 Incomplete, inconclusive and limited runs contradict nothing (they are counted).
-Writes one JSON line per configuration to OUT and prints a summary.
+Writes one JSON line per configuration to OUT (appending; configurations
+already in OUT are skipped, so a stopped run resumes) and prints a summary
+of this run's configurations.
 
   nice -n 19 bench/any_k_agreement.py MORPHCHECK OUT [LIMIT] [MAX_ROBOTS] [SHAPES]
 
@@ -52,9 +54,21 @@ def main():
                                  text=True, check=True).stdout
         shapes = [l.split("\t")[0] for l in listing.splitlines() if l.count("\t") == 4 and set(l.split("\t")[0]) <= set("BLR0")]
     counts = {"configurations": 0, "contradictions": 0}
+    done = set()
+    try:
+        for l in open(out):
+            try:
+                d = json.loads(l)
+                done.add((d["shape"], d["strategy"], d["variant"], d["world"], d["faults"]))
+            except (json.JSONDecodeError, KeyError):
+                pass
+    except FileNotFoundError:
+        pass
     with open(out, "a") as f:
         for shape, strategy, variant, world, faults in itertools.product(
                 shapes, ["single", "multiple"], ["paper", "hardened"], ["exclusive", "permissive"], ["none", "ir-loss"]):
+            if (shape, strategy, variant, world, faults) in done:
+                continue
             common = [binary, "check", shape, "--strategy", strategy, "--variant", variant, "--world", world,
                       "--faults", faults, "--json", "-q"]
             z3, z3_rc = run(common + ["--engine", "z3", "--time-limit", str(limit)], 12 * limit + 60)
