@@ -14,6 +14,7 @@ morphcheck_add_library(checker
     src/symbolic_encoding.cpp
     src/symbolic_rules.cpp
     src/symbolic_check.cpp
+    src/symbolic_counterexamples.cpp
     src/symbolic_invariant.cpp
     src/symbolic_seeds.cpp
     src/symbolic_strengthen.cpp
