@@ -102,10 +102,37 @@ TEST(SymbolicCli, ExplicitKNeedsTheAllKProof) {
 TEST(SymbolicCli, TheExplicitSearchIsReported) {
   // B0, paper, multiple entries: lock-on-sender and no-deadlock are
   // violated at K = 2 in 9 steps; BMC before Spacer finds both, so the
-  // explicit search is not run (null in the JSON) ...
+  // explicit search is not run (null in the JSON).
   const auto bmc = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple", "-q", "--json"});
   ASSERT_EQ(bmc.exit_code, 1) << bmc.err;
   EXPECT_TRUE(json::parse(bmc.out).at("stats").at("explicit").is_null());
+  // B0L0, the same: the deadlock is 15 steps long (the explicit engine's
+  // shortest at K = 2, 3 and 4; none at K = 1), beyond the 12 steps of BMC
+  // before Spacer, and the explicit search after it finds it at K = 2.
+  // Before that search, it was incomplete after Spacer's 10 s.
+  const std::vector<std::string> deadlock{"check", "B0L0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
+                                          "--property", "no-deadlock", "--time-limit", "10", "-q", "--json"};
+  const auto found = run_morphcheck(deadlock);
+  ASSERT_EQ(found.exit_code, 1) << found.err;
+  const json f = json::parse(found.out);
+  EXPECT_EQ(f.at("verdicts").at(0).at("verdict"), "violated");
+  EXPECT_EQ(f.at("verdicts").at(0).at("trace_length"), 15);
+  EXPECT_EQ(f.at("engine").at("trace_k"), 2);
+  EXPECT_EQ(f.at("stats").at("explicit").at("found"), 1);
+  EXPECT_EQ(f.at("stats").at("explicit").at("k_max"), 2);
+  EXPECT_EQ(f.at("stats").at("explicit").at("k_done"), 1);
+  EXPECT_EQ(f.at("stats").at("spacer").at("undecided"), 0);  // found before Spacer
+  // At K = 1 only (no deadlock there): searched to the end, nothing found,
+  // so after Spacer's 2 s and BMC's the property is incomplete, never holds.
+  std::vector<std::string> k1 = deadlock;
+  k1[11] = "2";
+  k1.insert(k1.end(), {"--explicit-k", "1"});
+  const auto open = run_morphcheck(k1);
+  ASSERT_EQ(open.exit_code, 3) << open.err;
+  const json o = json::parse(open.out);
+  EXPECT_EQ(o.at("verdicts").at(0).at("verdict"), "incomplete");
+  EXPECT_EQ(o.at("stats").at("explicit").at("found"), 0);
+  EXPECT_EQ(o.at("stats").at("explicit").at("k_done"), 1);
 }
 
 }  // namespace
