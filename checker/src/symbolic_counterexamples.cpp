@@ -190,7 +190,8 @@ std::map<int, BmcHit> search_explicitly(const model::AbstractModel& m, const Sym
     cd.properties = open;
     cd.stop = def.stop;
     cd.want_traces = true;
-    cd.max_states = max_states;
+    const std::uint64_t asked = def.explicit_search.max_states;  // --max-states (0: none)
+    cd.max_states = asked == 0 ? max_states : max_states == 0 ? asked : std::min(asked, max_states);
     if (def.time_limit_seconds > 0) {
       const double left = def.time_limit_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (left <= 0) break;

@@ -42,7 +42,8 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
 
 /// The explicit engine at K = 1 .. def.explicit_k on the properties in
 /// `open`, within def.time_limit_seconds in all and at most max_states
-/// states at each K (0: no limit): each violation it finds, as a path of
+/// states at each K (0: no limit; def.explicit_search.max_states, when
+/// set, bounds it too): each violation it finds, as a path of
 /// symbolic states at the first K that has one (the shortest there), for
 /// the replay like BMC's.
 std::map<int, BmcHit> search_explicitly(const model::AbstractModel& m, const SymbolicDef& def, PropertyMask open,

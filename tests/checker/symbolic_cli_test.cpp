@@ -133,6 +133,18 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   EXPECT_EQ(o.at("verdicts").at(0).at("verdict"), "incomplete");
   EXPECT_EQ(o.at("stats").at("explicit").at("found"), 0);
   EXPECT_EQ(o.at("stats").at("explicit").at("k_done"), 1);
+  // --max-states bounds it at each K: with 100, K = 1 (58 states) is
+  // searched to the end and K = 2 stops long before the deadlock (at depth
+  // 15, 1,070 states), so nothing is found.
+  std::vector<std::string> few = deadlock;
+  few[11] = "2";
+  few.insert(few.end(), {"--max-states", "100"});
+  const auto bounded = run_morphcheck(few);
+  ASSERT_EQ(bounded.exit_code, 3) << bounded.err;
+  const json b = json::parse(bounded.out);
+  EXPECT_EQ(b.at("stats").at("explicit").at("found"), 0);
+  EXPECT_EQ(b.at("stats").at("explicit").at("k_done"), 1);
+  EXPECT_EQ(b.at("stats").at("explicit").at("k_max"), 2);
 }
 
 }  // namespace

@@ -105,8 +105,8 @@ struct SymbolicDef {
   /// every K, so the property stays incomplete.
   int explicit_k = 3;
   std::uint64_t quick_explicit_states = 1000000;
-  /// That search's threads, memory limit and visited set; its properties,
-  /// time limit and stop are the engine's.
+  /// That search's threads, memory limit, visited set and state limit (at
+  /// each K); its properties, time limit and stop are the engine's.
   CheckDef explicit_search;
   /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
   const std::atomic<bool>* stop = nullptr;
