@@ -415,6 +415,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       if (c == z3::unknown) undecided |= PropertyMask{1} << p;
     }
     PropertyMask still_open = 0;  // undecided by Spacer, and no path found by BMC
+    PropertyMask traceless = 0;   // refuted by Spacer, and no path found by BMC
     if (refuted || undecided) {
       // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots,
       // at the smallest K that has one of that length. The properties
@@ -433,18 +434,25 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
           }
         } else if ((refuted >> p) & 1u) {
           verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
-          if (!found) {
-            r.incomplete_reason = fmt::format("violated for some K, but no counterexample with K <= {} within {} steps",
-                                              model::kMaxFreeRobots, def.search_depth);
-          }
+          if (!found) traceless |= PropertyMask{1} << p;
         }
       }
     }
-    // Last, the explicit engine again on what is still open, now with no
-    // bound on the states (the time limit still holds).
-    if (still_open && def.explicit_k > 0 && !(def.stop && def.stop->load())) {
-      search_explicitly_timed(still_open, 0);
-      for (const auto& [p, hit] : hits) still_open &= ~(PropertyMask{1} << p);
+    // Last, the explicit engine again on what is still open, and for a
+    // counterexample to what Spacer refuted, now with no bound on the
+    // states (the time limit still holds).
+    if ((still_open | traceless) && def.explicit_k > 0 && !(def.stop && def.stop->load())) {
+      search_explicitly_timed(still_open | traceless, 0);
+      for (const auto& [p, hit] : hits) {
+        still_open &= ~(PropertyMask{1} << p);
+        traceless &= ~(PropertyMask{1} << p);
+      }
+    }
+    if (traceless) {
+      r.incomplete_reason = fmt::format("violated for some K, but no counterexample with K <= {} within {} steps{}",
+                                        model::kMaxFreeRobots, def.search_depth,
+                                        def.explicit_k > 0 ? fmt::format(", nor by the explicit engine at K <= {}", def.explicit_k)
+                                                           : std::string());
     }
     if (still_open) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
   }

@@ -216,5 +216,36 @@ TEST(SymbolicUndecided, WhatSpacerAndBmcLeaveUndecidedIsSearchedExplicitlyLast) 
   }
 }
 
+TEST(SymbolicUndecided, WhatSpacerRefutesGetsItsCounterexampleFromTheExplicitSearch) {
+  // Spacer refutes lock-on-sender (no search before it); BMC after it, 4
+  // steps, finds no path for the 9-step violation. The explicit engine
+  // then gives it its counterexample (K = 2, 9 steps); without it the
+  // verdict is still violated (Spacer's), with no trace and the reason why.
+  const model::AbstractModel m(
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+  for (int k : {3, 0}) {
+    SymbolicDef def;
+    def.properties = properties::bit(PropertyId::LockOnSender);
+    def.strengthen = false;
+    def.quick_bmc_depth = 0;
+    def.quick_explicit_states = 0;
+    def.search_depth = 4;
+    def.explicit_k = k;
+    const SymbolicResult z = symbolic_check(m, def);
+    ASSERT_EQ(z.z3.spacer_refuted, 1) << k;
+    EXPECT_EQ(verdict(z, PropertyId::LockOnSender), Verdict::Violated) << k;
+    EXPECT_EQ(z.result.outcomes.at(0).trace.has_value(), k > 0) << k;
+    if (k > 0) {
+      EXPECT_EQ(z.result.outcomes.at(0).trace->length(), 9u);
+      EXPECT_EQ(z.trace_k, 2);
+      EXPECT_EQ(z.z3.explicit_found, 1);
+      EXPECT_EQ(z.result.incomplete_reason, "");
+    } else {
+      EXPECT_EQ(z.result.incomplete_reason,
+                "violated for some K, but no counterexample with K <= 8 within 4 steps");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace morphcheck::checker
