@@ -47,11 +47,8 @@ AnyKResult check_any_k(const model::Instance& base, const CheckDef& def, const A
   };
   auto run_concrete = [&](int k) -> const ConcreteRun& {
     auto run = std::make_unique<ConcreteRun>();
-    model::Instance inst = base;
-    inst.free_cap = 0;
-    inst.free_robots = k;
     run->k = k;
-    run->model = std::make_unique<model::AbstractModel>(inst);
+    run->model = std::make_unique<model::AbstractModel>(model::with_free_robots(base, k));
     run->system = std::make_unique<ProtocolSystem>(*run->model);
     run->result = breadth_first_search(*run->system, def_now());
     out.concrete.push_back(std::move(run));

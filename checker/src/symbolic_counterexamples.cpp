@@ -197,10 +197,7 @@ std::map<int, BmcHit> search_explicitly(const model::AbstractModel& m, const Sym
       if (left <= 0) break;
       cd.time_limit_seconds = left;
     }
-    model::Instance inst = m.instance();
-    inst.free_robots = k;
-    inst.free_cap = 0;
-    const model::AbstractModel mk(inst);
+    const model::AbstractModel mk(model::with_free_robots(m.instance(), k));
     const ProtocolSystem system(mk);
     const CheckResult run = breadth_first_search(system, cd);
     zs.explicit_k_max = k;

@@ -149,11 +149,8 @@ SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t 
   // knows (organism 2 at K = 2 ends at depth 110) within the share.
   const std::size_t width = std::max<std::size_t>(64, share / 256);
   for (int k = 1; k <= max_k && share > 0; ++k) {
-    model::Instance inst = m.instance();
-    inst.free_robots = k;
-    inst.free_cap = 0;  // exactly K robots: every state is a reachable one
     try {
-      const model::AbstractModel mk(inst);
+      const model::AbstractModel mk(model::with_free_robots(m.instance(), k));  // exactly K: every state is a reachable one
       const ProtocolSystem sys(mk);
       if (!explore(mk, sys, share, 0, out)) explore(mk, sys, share, width, out);
     } catch (const std::exception&) {

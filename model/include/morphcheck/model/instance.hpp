@@ -35,4 +35,12 @@ struct Instance {
   bool jostling = true;            // two robots aligning or docking at one face may stall each other
 };
 
+/// The same instance with exactly k free robots (no cap): the concrete K
+/// that the all-K engines check again or take seeds from.
+inline Instance with_free_robots(Instance inst, int k) {
+  inst.free_robots = k;
+  inst.free_cap = 0;
+  return inst;
+}
+
 }  // namespace morphcheck::model
