@@ -19,6 +19,7 @@ morphcheck_add_library(checker
     src/symbolic_seeds.cpp
     src/symbolic_strengthen.cpp
     src/any_k.cpp
+    src/combined_check.cpp
     src/symmetry.cpp
   PUBLIC morphcheck::model morphcheck::properties
   PRIVATE PkgConfig::XXHASH PkgConfig::Z3 Threads::Threads Boost::graph fmt::fmt)

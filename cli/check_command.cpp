@@ -25,6 +25,7 @@
 #include "liveness_options.hpp"
 #include "morphcheck/checker/any_k.hpp"
 #include "morphcheck/checker/bfs.hpp"
+#include "check_combined.hpp"
 #include "check_z3.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/symmetry.hpp"
@@ -142,8 +143,13 @@ int run_check(const CheckOptions& o) {
     throw InputError("--free-robots any is the explicit engine's answer for every K; --engine z3 gives its own "
                      "(without --depth it proves for every K): choose one");
   }
-  if (o.seed_states && (o.engine != "z3" || o.depth > 0)) {
-    throw InputError("--seed-states sets the seeds of --engine z3's proof for every K: it needs --engine z3 without --depth");
+  if (any_k && o.engine == "combined") {
+    throw InputError("--engine combined searches one K explicitly beside Z3's proof for every K: give -k N, not 'any'");
+  }
+  if (o.depth > 0 && o.engine != "z3") throw InputError("--depth is --engine z3's bounded model checking: it needs --engine z3");
+  if (o.seed_states && !((o.engine == "z3" && o.depth == 0) || o.engine == "combined")) {
+    throw InputError("--seed-states sets the seeds of the proof for every K: it needs --engine z3 without --depth, "
+                     "or --engine combined");
   }
   if (o.explicit_k && (o.engine != "z3" || o.depth > 0)) {
     throw InputError("--explicit-k sets how far --engine z3 searches explicitly what its proof for every K leaves "
@@ -156,7 +162,7 @@ int run_check(const CheckOptions& o) {
                        "(a reduced graph can drop the paths they are about): use --reduction none for those");
     }
     if (any_k) throw InputError("--reduction por is for a concrete K, not --free-robots any");
-    if (o.engine != "explicit") throw InputError("--reduction por is the explicit engine's: it cannot be used with --engine z3");
+    if (o.engine != "explicit") throw InputError(fmt::format("--reduction por is the explicit engine's: it cannot be used with --engine {}", o.engine));
     def.reduction = true;
   }
   if (o.reduction == "symmetry") {
@@ -166,7 +172,7 @@ int run_check(const CheckOptions& o) {
                        "quotient yet; use --reduction none for always-assemblable or eventually-assembled");
     }
     if (any_k) throw InputError("--reduction symmetry is for a concrete K, not --free-robots any");
-    if (o.engine != "explicit") throw InputError("--reduction symmetry is the explicit engine's: it cannot be used with --engine z3");
+    if (o.engine != "explicit") throw InputError(fmt::format("--reduction symmetry is the explicit engine's: it cannot be used with --engine {}", o.engine));
   }
   if (any_k && o.replay) throw InputError("--replay replays concrete counterexamples: it cannot be used with --free-robots any");
   if (any_k) {
@@ -212,15 +218,25 @@ int run_check(const CheckOptions& o) {
       z3.explicit_search = def;
       z3_run = run_z3(*model, def.properties, z3, liveness.any(), def.stop);
     }
+    // --engine combined (check_combined.hpp): the search at this K beside the proof for every K.
+    std::optional<CombinedRun> combined;
+    if (o.engine == "combined") {
+      Z3Options z3;
+      z3.time_limit = o.time_limit;
+      if (o.seed_states) z3.seed_states = *o.seed_states;
+      combined = run_combined(*model, def, z3, liveness.any());
+    }
     const checker::ProtocolSystem system(z3_run && z3_run->trace_model ? *z3_run->trace_model : *model);
     // --reduction symmetry: the mirror automorphism where the instance has one, else a full search and the reason.
     std::string symmetry_off;
     const auto symmetry = o.reduction == "symmetry" ? checker::mirror_symmetry(*model, symmetry_off) : nullptr;
     def.symmetry = symmetry.get();
-    const checker::CheckResult result = z3_run ? z3_run->result : checker::breadth_first_search(system, def);
+    const checker::CheckResult result = z3_run     ? z3_run->result
+                                        : combined ? combined->combined.result
+                                                   : checker::breadth_first_search(system, def);
     def.symmetry = nullptr;
     // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).
-    const std::optional<checker::LivenessResult> live = z3_run ? std::nullopt : run_liveness(system, def, liveness);
+    const std::optional<checker::LivenessResult> live = z3_run || combined ? std::nullopt : run_liveness(system, def, liveness);
     if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
     const reports::CheckContext ctx{shape.name, result.stats.threads, z3_run ? z3_stats_line(*z3_run) : std::string(),
                                     z3_run && z3_run->all_k ? "any" : ""};
@@ -228,6 +244,7 @@ int run_check(const CheckOptions& o) {
       json_docs.push_back(reports::check_to_json(system, result, ctx));
       if (live) json_docs.back() = reports::with_liveness_json(json_docs.back(), *live);
       if (z3_run) json_docs.back() = with_z3_json(json_docs.back(), *z3_run);
+      if (combined) json_docs.back() = with_combined_json(json_docs.back(), *combined);
       if (o.reduction == "symmetry") {
         nlohmann::ordered_json j = nlohmann::ordered_json::parse(json_docs.back());
         j["symmetry"] = {{"reduction", symmetry ? "mirror" : "none"},
@@ -237,6 +254,7 @@ int run_check(const CheckOptions& o) {
     } else {
       std::cout << reports::check_to_text(system, result, ctx);
       if (z3_run) std::cout << z3_run->note;
+      if (combined) std::cout << combined->note << z3_stats_line(combined->proof);
       if (o.reduction == "symmetry") {
         if (symmetry) {
           fmt::print("  symmetry reduction: mirror: states are counted up to the mirror image (one per orbit); "
@@ -361,8 +379,10 @@ void register_check_command(CLI::App& app) {
                   "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
                   "missing-turn-guard, lock-on-in-range")->capture_default_str();
   cmd->add_option("--engine", opts->engine,
-                  "explicit (breadth-first search at K), or z3: prove for every K >= 1 (Spacer), or with --depth "
-                  "bounded model checking at K")->check(CLI::IsMember({"explicit", "z3"}))->capture_default_str();
+                  "explicit (breadth-first search at K); z3: prove for every K >= 1 (Spacer), or with --depth "
+                  "bounded model checking at K; combined: the search at K beside z3's proof for every K, each "
+                  "dropping what the other decided (safety properties)")
+      ->check(CLI::IsMember({"explicit", "z3", "combined"}))->capture_default_str();
   cmd->add_option("--reduction", opts->reduction,
                   "none, or por: partial-order reduction of independent sites (safety properties only; counterexamples "
                   "may be longer than the shortest); symmetry: search up to the mirror image of a self-mirror shape "
@@ -371,7 +391,7 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--depth", opts->depth, "--engine z3: bounded model checking to this many steps")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--seed-states", opts->seed_states,
-                  fmt::format("--engine z3 without --depth: explicit states (at K = 1, 2, 3) whose facts filter the "
+                  fmt::format("--engine z3 without --depth, or combined: explicit states (at K = 1, 2, 3) whose facts filter the "
                               "invariant's candidates and lemmas before Z3 is asked; more take longer and memory but "
                               "leave Z3 fewer wrong lemmas to drop; 0: none [{}]",
                               checker::SymbolicDef{}.seed_states));

@@ -86,16 +86,12 @@ std::string z3_stats_line(const Z3Run& run) {
   return line + fmt::format("; {:.2f} s in all\n", run.result.stats.seconds);
 }
 
-std::string with_z3_json(const std::string& doc, const Z3Run& run) {
-  nlohmann::json j = nlohmann::json::parse(doc);
-  // Z3 stores no states: the explicit search's counters would be zeros, so
-  // the engine's own figures replace them (docs/checker.md, "The Z3 engine").
-  const checker::SymbolicStats& z = run.z3;
+nlohmann::json z3_stats_json(const checker::SymbolicStats& z, bool all_k, double seconds) {
   const bool bmc_run = z.bmc_k_max > 0;
-  j["stats"] = {{"seconds", run.result.stats.seconds},
+  return {{"seconds", seconds},
                 {"variables", z.variables},
                 {"commands", z.commands},
-                {"invariant", run.all_k ? nlohmann::json{{"inductive", z.invariant_inductive},
+                {"invariant", all_k ? nlohmann::json{{"inductive", z.invariant_inductive},
                                                          {"rounds", z.invariant_rounds},
                                                          {"seconds", z.invariant_seconds},
                                                          {"candidates", z.invariant_candidates},
@@ -115,7 +111,7 @@ std::string with_z3_json(const std::string& doc, const Z3Run& run) {
                                                                             {"queries", z.strengthen_queries},
                                                                             {"seconds", z.strengthen_seconds}}}}
                                         : nlohmann::json(nullptr)},
-                {"spacer", run.all_k ? nlohmann::json{{"proved", z.spacer_proved},
+                {"spacer", all_k ? nlohmann::json{{"proved", z.spacer_proved},
                                                       {"refuted", z.spacer_refuted},
                                                       {"undecided", z.spacer_unknown},
                                                       {"max_level", z.spacer_max_level},
@@ -133,6 +129,13 @@ std::string with_z3_json(const std::string& doc, const Z3Run& run) {
                                                                    {"states", z.explicit_states},
                                                                    {"seconds", z.explicit_seconds}}
                                                   : nlohmann::json(nullptr)}};
+}
+
+std::string with_z3_json(const std::string& doc, const Z3Run& run) {
+  nlohmann::json j = nlohmann::json::parse(doc);
+  // Z3 stores no states: the explicit search's counters would be zeros, so
+  // the engine's own figures replace them (docs/checker.md, "The Z3 engine").
+  j["stats"] = z3_stats_json(run.z3, run.all_k, run.result.stats.seconds);
   j["engine"] = {{"name", "z3"},
                  {"all_k", run.all_k},
                  {"bmc_depth", run.all_k ? nlohmann::json(nullptr) : nlohmann::json(run.depth)},

@@ -5,6 +5,8 @@
 #include <memory>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "morphcheck/checker/symbolic.hpp"
 
 namespace morphcheck::cli {
@@ -36,6 +38,8 @@ struct Z3Options {
 /// Throws InputError for what the engine cannot do (liveness, an unsupported instance).
 Z3Run run_z3(const model::AbstractModel& model, checker::PropertyMask properties, const Z3Options& options,
              bool liveness_requested, const std::atomic<bool>* stop);
+/// What Z3 did, as the JSON report's object (its "stats" with --engine z3).
+nlohmann::json z3_stats_json(const checker::SymbolicStats& z, bool all_k, double seconds);
 /// The check report's JSON with the engine's fields added.
 std::string with_z3_json(const std::string& doc, const Z3Run& run);
 

@@ -188,7 +188,26 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   std::atomic<std::uint64_t> expansions{0};
   auto last_progress = Clock::now();
 
+  auto settled_elsewhere = [&]() -> PropertyMask {
+    return def.settled_elsewhere != nullptr ? def.settled_elsewhere->load() & wanted : 0;
+  };
+  // Every property violated here (before this level) or settled by the
+  // other engine: nothing is left to decide, so the level in progress is
+  // abandoned (checked every chunk: a deep level takes seconds).
+  std::atomic<bool> nothing_open{false};
+  auto decided_everything = [&](PropertyMask violated_before) {
+    if (def.settled_elsewhere == nullptr || wanted == 0 || ((violated_before | settled_elsewhere()) & wanted) != wanted) {
+      return false;
+    }
+    nothing_open = true;
+    return true;
+  };
+
   for (;;) {
+    // What is still to decide at this level. A property another engine has
+    // settled is still checked: a counterexample to it here is a
+    // disagreement between the engines, which the caller reports.
+    const PropertyMask open = wanted & ~violated;
     const std::size_t frontier_states = frontier.size() / w;
     const std::size_t nchunks = (frontier_states + kChunkStates - 1) / kChunkStates;
     if (chunks.size() < nchunks) chunks.resize(nchunks);
@@ -205,8 +224,9 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       Expander& ex = *expanders[static_cast<std::size_t>(t)];
       for (;;) {
         const std::size_t c = next_chunk.fetch_add(1);
-        if (c >= nchunks || abort.load(std::memory_order_relaxed)) return;
+        if (c >= nchunks || abort.load(std::memory_order_relaxed) || nothing_open.load()) return;
         if (stop_requested()) { stop("interrupted"); return; }
+        if (decided_everything(violated)) return;
         const std::size_t estimate = chunk_estimate.load() + chunk_estimate.load() / 2;
         if (!budget.reserve(estimate)) { stop(kMemoryLimit); return; }
         ChunkOut& out = chunks[c];
@@ -224,15 +244,15 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         }
         out.hit_mask = 0;
         for (Hit& h : out.hits) h.key = ~std::uint64_t{0};
-        ChunkVisitor visitor(out, store, threads, wanted & ~violated);
+        ChunkVisitor visitor(out, store, threads, open);
         try {
           for (std::size_t i = c * kChunkStates; i < end; ++i) {
             visitor.start(i);
-            const Expansion e = def.reduction ? ex.expand_reduced(&frontier[i * w], visitor, wanted & ~violated, visited)
-                                              : ex.expand(&frontier[i * w], visitor, wanted & ~violated);
+            const Expansion e = def.reduction ? ex.expand_reduced(&frontier[i * w], visitor, open, visited)
+                                              : ex.expand(&frontier[i * w], visitor, open);
             if (e.reduced) reduced_expansions.fetch_add(1, std::memory_order_relaxed);
-            PropertyMask bad = e.state_violations & wanted & ~violated;
-            if (visitor.produced() == 0 && !e.final) bad |= deadlock & ~violated;
+            PropertyMask bad = e.state_violations & open;
+            if (visitor.produced() == 0 && !e.final) bad |= deadlock & open;
             while (bad) {
               const int p = std::countr_zero(bad);
               bad &= bad - 1;
@@ -269,12 +289,12 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       }
     });
     transitions += level_transitions.load();
-    if (abort) break;
+    if (abort || nothing_open) break;
 
     // Collect this level's first violations, in frontier order.
     for (int p = 0; p < kMaxProperties; ++p) {
       const PropertyMask b = PropertyMask{1} << p;
-      if (!(wanted & b) || (violated & b)) continue;
+      if (!(open & b)) continue;
       const Hit* best = nullptr;
       for (std::size_t c = 0; c < nchunks; ++c) {
         if ((chunks[c].hit_mask & b) && (!best || chunks[c].hits[static_cast<std::size_t>(p)].key < best->key)) {
@@ -289,7 +309,8 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       site.step_label = best->step_label;
       site.step_successor = best->step_successor;
     }
-    if (wanted != 0 && (violated & wanted) == wanted) break;
+    if (def.violations_found != nullptr) def.violations_found->fetch_or(violated);
+    if (wanted != 0 && ((violated | settled_elsewhere()) & wanted) == wanted) break;
 
     // The level is expanded: its states are no longer needed, and freeing
     // them before the visited set grows lowers the peak.
@@ -305,6 +326,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         if (shard_owner(j, threads) == t) next_by_shard[static_cast<std::size_t>(j)].clear();
       }
       for (std::size_t c = 0; c < nchunks; ++c) {
+        if (nothing_open.load() || decided_everything(violated)) return;
         const ChunkOut::Part& part = chunks[c].parts[static_cast<std::size_t>(t)];
         const std::size_t n = part.hashes.size();
         constexpr std::size_t kAhead = 8;
@@ -344,6 +366,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     // 4 KiB and a copy per doubling); the others are freed, so that their
     // memory goes back for the visited set rather than waiting for a level
     // as big.
+    if (nothing_open) break;
     std::size_t next_words = 0;
     for (const auto& part : next_by_shard) next_words += part.size();
     const std::size_t next_chunks = abort ? 0 : (next_words / w + kChunkStates - 1) / kChunkStates;

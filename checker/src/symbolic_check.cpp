@@ -8,6 +8,7 @@
 #include <bit>
 #include <chrono>
 #include <cstdlib>
+#include <mutex>
 #include <thread>
 
 #include "morphcheck/checker/protocol_system.hpp"
@@ -246,16 +247,32 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
   SymbolicEncoding enc(m);
   // An interrupt stops Z3 from outside: a watcher interrupts the context,
   // and the query in progress returns unknown (incomplete).
+  // The strengthening or Spacer query of a property another engine has
+  // decided meanwhile is interrupted the same way (busy_on: the property
+  // being worked on, -1 between them; the mutex keeps an interrupt from
+  // landing on the next one).
   std::atomic<bool> done{false};
   std::thread watcher;
-  if (def.stop) {
+  std::mutex busy_mutex;
+  int busy_on = -1;
+  auto decided_elsewhere = [&](int p) {
+    return def.decided_elsewhere != nullptr && ((def.decided_elsewhere->load() >> p) & 1u) != 0;
+  };
+  if (def.stop || def.decided_elsewhere) {
     watcher = std::thread([&] {
       while (!done.load()) {
-        if (def.stop->load()) enc.ctx().interrupt();  // again and again: every later query stops too
+        if (def.stop && def.stop->load()) enc.ctx().interrupt();  // again and again: every later query stops too
+        {
+          const std::lock_guard lock(busy_mutex);
+          if (busy_on >= 0 && decided_elsewhere(busy_on)) enc.ctx().interrupt();
+        }
         std::this_thread::sleep_for(std::chrono::milliseconds(50));
       }
     });
   }
+  auto publish_proof = [&](int p) {
+    if (def.proved_out != nullptr) def.proved_out->fetch_or(PropertyMask{1} << p);
+  };
   struct Join {
     std::atomic<bool>& done;
     std::thread& t;
@@ -317,7 +334,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     // strengthening: assumed by the later strengthenings.
     std::vector<z3::expr> proved;
     for (int p = 0; p < properties::kPropertyCount; ++p) {
-      if (!((wanted >> p) & 1u)) continue;
+      if (!((wanted >> p) & 1u) || decided_elsewhere(p)) continue;
       if (def.stop && def.stop->load()) {
         r.incomplete_reason = "interrupted";
         continue;
@@ -326,12 +343,14 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         // The invariant alone excludes every violation: proved, no Spacer needed.
         verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
         ++zs.proved_by_invariant;
+        publish_proof(p);
         continue;
       }
       if (dom.inductive && inductive_relative_to(enc, dom, static_cast<PropertyId>(p), def.time_limit_seconds)) {
         // Not excluded by the invariant alone, but inductive relative to it: proved, no Spacer needed.
         verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
         ++zs.proved_by_induction;
+        publish_proof(p);
         proved.push_back(!enc.state_bad(static_cast<PropertyId>(p)));
         continue;
       }
@@ -339,9 +358,17 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         // Lemmas from counterexamples to induction, checked by Z3 (symbolic_strengthen.cpp).
         const auto t = std::chrono::steady_clock::now();
         const PropertyId id = static_cast<PropertyId>(p);
+        {
+          const std::lock_guard lock(busy_mutex);
+          busy_on = p;
+        }
         const Strengthening st = strengthen(enc, dom, proved, id, enc.state_bad(id),
                                             is_step_property(id) ? enc.step_bad(id) : ctx_false(enc), seeds,
                                             def.strengthen_seconds > 0 ? def.strengthen_seconds : def.time_limit_seconds);
+        {
+          const std::lock_guard lock(busy_mutex);
+          busy_on = -1;
+        }
         zs.strengthen_seconds += since(t);
         zs.strengthen_ctis += st.ctis;
         zs.strengthen_lemmas_tried += st.lemmas_tried;
@@ -349,6 +376,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         if (st.proved) {
           verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
           ++zs.proved_by_strengthening;
+          publish_proof(p);
           zs.strengthen_lemmas_kept += static_cast<int>(st.kept.size());
           proved.push_back(!enc.state_bad(id));
           for (const z3::expr& l : st.kept) proved.push_back(l);
@@ -374,7 +402,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     // (def.quick_bmc_depth steps): the paper variant's violations on the
     // organisms are 9 steps long, found so in seconds, where Spacer spent
     // its whole time limit without deciding.
-    if (to_spacer && def.quick_bmc_depth > 0) {
+    if (to_spacer && def.counterexamples && def.quick_bmc_depth > 0) {
       for (auto& [p, hit] : search_all_k(def.quick_bmc_depth, to_spacer, def.time_limit_seconds)) {
         verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
         to_spacer &= ~(PropertyMask{1} << p);
@@ -395,28 +423,45 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       }
       zs.explicit_seconds += since(t);
     };
-    if (to_spacer && def.explicit_k > 0 && def.quick_explicit_states > 0) search_explicitly_timed(to_spacer, def.quick_explicit_states);
+    if (to_spacer && def.counterexamples && def.explicit_k > 0 && def.quick_explicit_states > 0) search_explicitly_timed(to_spacer, def.quick_explicit_states);
     for (int p = 0; p < properties::kPropertyCount; ++p) {
-      if (!((to_spacer >> p) & 1u)) continue;
+      if (!((to_spacer >> p) & 1u) || decided_elsewhere(p)) continue;
       if (def.stop && def.stop->load()) {
         r.incomplete_reason = "interrupted";
         continue;
       }
       const auto t = std::chrono::steady_clock::now();
+      {
+        const std::lock_guard lock(busy_mutex);
+        busy_on = p;
+      }
       const SpacerRun run = prove(enc, static_cast<PropertyId>(p), def.spacer_seconds > 0 ? def.spacer_seconds : def.time_limit_seconds, dom);
+      {
+        const std::lock_guard lock(busy_mutex);
+        busy_on = -1;
+      }
       zs.spacer_seconds += since(t);
       zs.spacer_max_level = std::max(zs.spacer_max_level, run.max_level);
       const z3::check_result c = run.answer;
       if (c == z3::unsat) ++zs.spacer_proved;
       if (c == z3::sat) ++zs.spacer_refuted;
       if (c == z3::unknown) ++zs.spacer_unknown;
-      if (c == z3::unsat) verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
+      if (c == z3::unsat) {
+        verdicts[static_cast<std::size_t>(p)] = Verdict::Holds;
+        publish_proof(p);
+      }
       if (c == z3::sat) refuted |= PropertyMask{1} << p;
       if (c == z3::unknown) undecided |= PropertyMask{1} << p;
     }
     PropertyMask still_open = 0;  // undecided by Spacer, and no path found by BMC
     PropertyMask traceless = 0;   // refuted by Spacer, and no path found by BMC
-    if (refuted || undecided) {
+    if (!def.counterexamples) {
+      // Refuted for some K, with no trace asked for; undecided stays incomplete.
+      for (int p = 0; p < properties::kPropertyCount; ++p) {
+        if ((refuted >> p) & 1u) verdicts[static_cast<std::size_t>(p)] = Verdict::Violated;
+      }
+      if (undecided) r.incomplete_reason = "Spacer stopped (time limit, or it gave up)";
+    } else if (refuted || undecided) {
       // A concrete counterexample: the shortest over K = 1 .. kMaxFreeRobots,
       // at the smallest K that has one of that length. The properties
       // Spacer left undecided are searched too, within the time limit in

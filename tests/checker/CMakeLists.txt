@@ -18,7 +18,7 @@ morphcheck_add_test(liveness_test
 # The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
 morphcheck_add_test(symbolic_test
   SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp symbolic_invariant_test.cpp symbolic_strengthen_test.cpp
-          symbolic_seeds_test.cpp
+          symbolic_seeds_test.cpp combined_test.cpp
   LIBS morphcheck::checker morphcheck::organisms fmt::fmt
   LABELS checker z3)
 # symbolic_seeds_test.cpp tests the seeds' packed table, internal to the checker.

@@ -6,6 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+#include <utility>
+#include <vector>
+
 #include "run_command.hpp"
 
 namespace morphcheck::testing {
@@ -79,7 +83,9 @@ TEST(SymbolicCli, SeedStatesNeedTheAllKProof) {
     const auto r = run_morphcheck(args);
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.out, "");
-    EXPECT_NE(r.err.find("--seed-states sets the seeds of --engine z3's proof for every K: it needs --engine z3 without --depth"),
+    EXPECT_NE(r.err.find(// The text names --engine combined since it takes seeds too.
+                         "--seed-states sets the seeds of the proof for every K: it needs --engine z3 without --depth, "
+                         "or --engine combined"),
               std::string::npos) << r.err;
   }
 }
@@ -145,6 +151,93 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   EXPECT_EQ(b.at("stats").at("explicit").at("found"), 0);
   EXPECT_EQ(b.at("stats").at("explicit").at("k_done"), 1);
   EXPECT_EQ(b.at("stats").at("explicit").at("k_max"), 2);
+}
+
+// --engine combined (docs/checker.md, "The combined engine"): the search at
+// K beside Z3's proof for every K; each verdict says which decided it.
+TEST(CombinedCli, SaysWhichEngineDecidedEachVerdict) {
+  const auto r = run_morphcheck({"check", "B0", "-k", "2", "--engine", "combined", "-q", "--json", "-j", "1"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = json::parse(r.out);
+  EXPECT_EQ(j.at("engine").at("name"), "combined");
+  EXPECT_EQ(j.at("engine").at("disagreements"), json::array());
+  EXPECT_EQ(j.at("configuration").at("free_robots"), 2);
+  for (const json& v : j.at("verdicts")) {
+    const std::string p = v.at("property");
+    if (p == "lock-on-sender" || p == "no-deadlock") {
+      EXPECT_EQ(v.at("verdict"), "violated") << p;
+      EXPECT_EQ(v.at("decided_by"), "explicit") << p;
+      EXPECT_EQ(v.at("trace_length"), 9) << p;
+    } else {
+      // B0 at K = 2 is small: the search finishes, and Z3 proves these too.
+      EXPECT_EQ(v.at("verdict"), "holds") << p;
+      EXPECT_TRUE(v.at("decided_by") == "both" || v.at("decided_by") == "explicit") << p << " " << v.dump();
+    }
+  }
+  EXPECT_TRUE(j.at("z3").contains("invariant"));
+}
+
+TEST(CombinedCli, AHoldsFromTheProofIsSaidSo) {
+  // 50 states stop the search; Z3's proofs for every K decide.
+  const auto r = run_morphcheck({"check", "B0", "-k", "3", "--variant", "hardened", "--engine", "combined",
+                                 "--max-states", "50", "-q", "-j", "1"});
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find(", K = 3, faults none\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  no-deadlock          holds\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("; holds by Z3's proof for every K (the search did not explore every state): no-double-docking, "
+                       "no-overlap, lock-on-sender, shape-correct, beacon-discipline, no-deadlock\n"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("\n  z3: "), std::string::npos) << r.out;
+}
+
+TEST(CombinedCli, RefusesWhatItCannotDo) {
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"check", "B0", "-k", "any", "--engine", "combined"},
+       "--engine combined searches one K explicitly beside Z3's proof for every K: give -k N, not 'any'"},
+      {{"check", "B0", "--engine", "combined", "--depth", "4"},
+       "--depth is --engine z3's bounded model checking: it needs --engine z3"},
+      {{"check", "B0", "--engine", "combined", "--reduction", "por"},
+       "--reduction por is the explicit engine's: it cannot be used with --engine combined"},
+      {{"check", "B0", "--engine", "combined", "--explicit-k", "2"}, "--explicit-k sets how far --engine z3"},
+      {{"check", "B0", "--engine", "combined", "--property", "eventually-assembled"},
+       "--engine combined decides the safety properties only"},
+      {{"check", "B0", "--engine", "combined", "--strategy", "single", "--variant", "paper", "--faults", "bus-loss"},
+       "--engine combined: --engine z3 does not encode single entry, paper variant, with bus-loss"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto r = run_morphcheck(args);
+    EXPECT_EQ(r.exit_code, 2) << args.back() << ": " << r.err;
+    EXPECT_EQ(r.out, "") << args.back();
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+  }
+}
+
+// The instance (organism 2, multiple entries, K = 4, IR loss): the
+// search alone has not finished in an hour; combined, every safety verdict.
+// About 40 s on two cores (docs/performance.md, "The combined engine").
+TEST(CombinedCli, Organism2WithFourCompetitorsAndIrLossIsDecided) {
+  const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss", "--engine", "combined", "-q",
+                                 "--json"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  const json j = json::parse(r.out);
+  std::map<std::string, std::string> verdicts, by;
+  std::map<std::string, json> lengths;
+  for (const json& v : j.at("verdicts")) {
+    verdicts[v.at("property")] = v.at("verdict");
+    by[v.at("property")] = v.at("decided_by").is_null() ? "null" : v.at("decided_by").get<std::string>();
+    lengths[v.at("property")] = v.at("trace_length");
+  }
+  for (const char* p : {"no-double-docking", "no-overlap", "shape-correct", "beacon-discipline"}) {
+    EXPECT_EQ(verdicts[p], "holds") << p;
+    EXPECT_EQ(by[p], "z3") << p;
+  }
+  EXPECT_EQ(verdicts["lock-on-sender"], "violated");
+  EXPECT_EQ(lengths["lock-on-sender"], 9);
+  EXPECT_EQ(verdicts["no-deadlock"], "violated");
+  EXPECT_EQ(lengths["no-deadlock"], 25);  // at K = 2 with IR loss the deadlock is shorter; this is K = 4's shortest
+  EXPECT_EQ(j.at("exhausted"), false);
+  EXPECT_EQ(j.at("incomplete_reason"), nullptr);
 }
 
 }  // namespace

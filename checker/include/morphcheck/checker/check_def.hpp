@@ -34,6 +34,14 @@ struct CheckDef {
   /// Set (e.g. by a signal handler) to stop the search like a limit:
   /// "interrupted". Read every chunk of states; may be null.
   const std::atomic<bool>* stop = nullptr;
+  /// Another engine running beside this search (combined.hpp): the
+  /// properties it has settled (read at every level: the search ends once
+  /// every property is settled there or violated here, and it still checks
+  /// the settled ones, so that a counterexample to one shows a
+  /// disagreement), and where this search publishes its violations as it
+  /// finds them. Either may be null.
+  const std::atomic<PropertyMask>* settled_elsewhere = nullptr;
+  std::atomic<PropertyMask>* violations_found = nullptr;
   int threads = 1;                             // 0: one per hardware thread
   bool want_traces = true;                     // reconstruct counterexamples
   StoreKind store = StoreKind::automatic;      // the visited set's layout (state_store.hpp)

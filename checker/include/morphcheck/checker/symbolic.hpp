@@ -104,12 +104,23 @@ struct SymbolicDef {
   /// shortest length there; a K searched without one decides nothing for
   /// every K, so the property stays incomplete.
   int explicit_k = 3;
+  /// false: none of the counterexample searches above (the BMC before and
+  /// after Spacer, the explicit ones) is run, and a property Spacer refutes
+  /// is violated for some K without a trace: the combined engine, whose
+  /// counterexamples come from its own search at one K.
+  bool counterexamples = true;
   std::uint64_t quick_explicit_states = 1000000;
   /// That search's threads, memory limit, visited set and state limit (at
   /// each K); its properties, time limit and stop are the engine's.
   CheckDef explicit_search;
   /// Set (e.g. by a signal handler) to stop Z3 like a limit: incomplete. May be null.
   const std::atomic<bool>* stop = nullptr;
+  /// Another engine running beside this one (combined.hpp): the properties
+  /// it has decided, skipped here (the Spacer query of one in progress is
+  /// interrupted; they end incomplete here), and where each property proved
+  /// for every K is published the moment it is. Either may be null.
+  const std::atomic<PropertyMask>* decided_elsewhere = nullptr;
+  std::atomic<PropertyMask>* proved_out = nullptr;
 };
 
 /// What Z3 did, for the report's statistics line: Z3 stores no states, so
