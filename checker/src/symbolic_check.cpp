@@ -310,7 +310,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     PropertyMask undecided = 0;  // Spacer stopped
     PropertyMask to_spacer = 0;  // not proved by the invariant, induction or strengthening
     const auto seeding = std::chrono::steady_clock::now();
-    const SeedStates seeds = def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states) : SeedStates{};
+    const SeedStates seeds = def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states, def.stop) : SeedStates{};
     zs.seed_seconds = since(seeding);
     zs.seed_k = def.seed_states > 0 ? def.seed_k : 0;
     const auto houdini = std::chrono::steady_clock::now();
@@ -319,7 +319,7 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     // 1's Houdini, about 60 s, stopped at --time-limit 60 and every
     // property lost it).
     const double houdini_seconds = def.time_limit_seconds * std::popcount(static_cast<unsigned>(wanted));
-    const DomainInvariant dom = find_domain_invariant(enc, houdini_seconds, seeds);
+    const DomainInvariant dom = find_domain_invariant(enc, houdini_seconds, seeds, def.stop);
     zs.invariant_seconds = since(houdini);
     zs.invariant_seeds = dom.seeds;
     zs.invariant_seeded_out = dom.seeded_out;

@@ -8,6 +8,7 @@
 
 #include <z3++.h>
 
+#include <atomic>
 #include <map>
 #include <string>
 #include <vector>
@@ -161,8 +162,10 @@ struct DomainInvariant {
 /// Houdini over those candidates, all rounds within `seconds` (0: no
 /// limit). Not inductive when Z3 gave up. Candidates false in one of
 /// `seeds` (reachable states) are dropped before the first query; each
-/// query is about one guarded command.
-DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const SeedStates& seeds = {});
+/// query is about one guarded command. `stop` (may be null), once set,
+/// ends the search: not inductive.
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const SeedStates& seeds = {},
+                                      const std::atomic<bool>* stop = nullptr);
 
 /// A lemma of the strengthening (symbolic_strengthen.cpp): "not (A and
 /// B)", each atom "site s has code k" or "at least l robots have code c",

@@ -89,7 +89,9 @@ bool DomainInvariant::code_unused(int c) const {
   return false;
 }
 
-DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const SeedStates& seeds) {
+DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, const SeedStates& seeds,
+                                      const std::atomic<bool>* stop) {
+  auto stopped = [&] { return stop != nullptr && stop->load(std::memory_order_relaxed); };
   z3::context& ctx = enc.ctx();
   const model::AbstractModel& m = enc.model();
   const Frame& x = enc.x();
@@ -128,7 +130,11 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, con
   inv.seeds = static_cast<int>(seeds.size());
   std::vector<std::size_t> alive(cands.size());
   for (std::size_t i = 0; i < alive.size(); ++i) alive[i] = i;
+  std::size_t seen = 0;
+  bool stopped_in_seeds = false;
   seeds.for_each([&](const SymbolicState& s) {
+    // Millions of seeds: a stop is noticed every 4096 of them.
+    if (stopped_in_seeds || ((++seen & 4095) == 0 && (stopped_in_seeds = stopped()))) return;
     std::erase_if(alive, [&](std::size_t i) {
       if (cands[i].holds(s)) return false;
       kept[i] = false;
@@ -169,6 +175,7 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, con
     none.candidates = static_cast<int>(cands.size());
     return none;
   };
+  if (stopped_in_seeds) return give_up();
   // "Some kept candidate breaks", renewed after every drop.
   z3::expr ask = ctx.bool_val(true);
   auto renew_ask = [&] {
@@ -196,6 +203,7 @@ DomainInvariant find_domain_invariant(SymbolicEncoding& enc, double seconds, con
         }
         assumptions.push_back(command[r]);
         assumptions.push_back(ask);
+        if (stopped()) return give_up();
         if (seconds > 0) {
           // One budget for every query.
           const double left = seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

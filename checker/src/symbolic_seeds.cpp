@@ -102,9 +102,9 @@ void thin(std::vector<std::uint64_t>& level, int words, std::size_t width) {
 
 /// Breadth first from the initial state, expanding at most `budget` states;
 /// with `width` > 0 each level is thinned to that many. Returns whether the
-/// whole state space was expanded.
+/// whole state space was expanded, or the stop was set (no retry then).
 bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::size_t budget, std::size_t width,
-             SeedStates& into) {
+             SeedStates& into, const std::atomic<bool>* stop) {
   const int words = sys.words();
   const auto w = static_cast<std::size_t>(words);
   auto ex = sys.make_expander();
@@ -121,6 +121,9 @@ bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::siz
     next.clear();
     for (std::size_t i = 0; i < level.size(); i += w) {
       if (budget == 0) return false;
+      // Checked every 4096 states: a load per state would cost nothing
+      // either, but the stop need not be quicker than that.
+      if ((budget & 4095) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) return true;
       --budget;
       mk.decode(&level[i], d);
       into.add(d, mk.free_slots());
@@ -139,7 +142,7 @@ bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::siz
 
 }  // namespace
 
-SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states) {
+SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states, const std::atomic<bool>* stop) {
   if (max_k <= 0) return {};
   // At most max_k robots, and one more where robots die (a newcomer joins
   // before the dead one's slot is freed).
@@ -148,11 +151,11 @@ SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t 
   // The beam's width: enough levels for the deepest assemblies the suite
   // knows (organism 2 at K = 2 ends at depth 110) within the share.
   const std::size_t width = std::max<std::size_t>(64, share / 256);
-  for (int k = 1; k <= max_k && share > 0; ++k) {
+  for (int k = 1; k <= max_k && share > 0 && !(stop != nullptr && stop->load()); ++k) {
     try {
       const model::AbstractModel mk(model::with_free_robots(m.instance(), k));  // exactly K: every state is a reachable one
       const ProtocolSystem sys(mk);
-      if (!explore(mk, sys, share, 0, out)) explore(mk, sys, share, width, out);
+      if (!explore(mk, sys, share, 0, out, stop)) explore(mk, sys, share, width, out, stop);
     } catch (const std::exception&) {
       // An instance this K cannot build, or a run the explicit model cannot
       // represent (ModelLimitation): the states collected so far are still reachable.

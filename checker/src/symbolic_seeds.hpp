@@ -5,6 +5,7 @@
 // says how they are chosen).
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -60,7 +61,10 @@ class SeedStates {
 };
 
 /// Reachable states of the explicit model at K = 1 .. max_k, an equal share
-/// of `max_states` expanded states per K, whole or as a beam.
-SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states);
+/// of `max_states` expanded states per K, whole or as a beam. `stop` (may be
+/// null), once set, ends the exploration with the states so far (all
+/// reachable, so still seeds).
+SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states,
+                          const std::atomic<bool>* stop = nullptr);
 
 }  // namespace morphcheck::checker

@@ -1,10 +1,15 @@
 // The Z3 engine's seeds, packed (checker/src/symbolic_seeds.hpp): a seed
 // is its sites' codes and its robots' codes; equal states are kept once,
-// and the dense form read back counts the robots per code.
+// and the dense form read back counts the robots per code. And how a stop
+// ends the seeds and Houdini.
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 #include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/organisms/resolve.hpp"
+#include "symbolic_encoding.hpp"
 #include "symbolic_seeds.hpp"
 
 namespace morphcheck::checker {
@@ -46,6 +51,27 @@ TEST(SeedStates, RefusesMoreRobotsThanItsWidth) {
   SeedStates seeds(1, 3, 1);
   EXPECT_THROW(seeds.add(decoded({0}, {1, 1}), 2), std::logic_error);
   EXPECT_TRUE(SeedStates().empty());
+}
+
+// A stop set before the seeds are explored, or before Houdini asks Z3,
+// ends them at once (the combined engine stops Z3 so when the search has
+// decided everything; Ctrl-C too): at most one stride of states, no query.
+TEST(SeedStates, AStopEndsTheSeedsAndHoudiniAtOnce) {
+  model::Instance inst;
+  inst.target = organisms::resolve_shape("organism2").tree;
+  inst.protocol = {model::Strategy::MultipleEntries, model::Variant::Paper, model::Mutation::None};
+  inst.free_robots = 1;
+  const model::AbstractModel m(std::move(inst));
+  const SeedStates all = explicit_seeds(m, 2, 100000);
+  const std::atomic<bool> stop{true};
+  const SeedStates few = explicit_seeds(m, 2, 100000, &stop);
+  EXPECT_GT(all.size(), 20000u);
+  EXPECT_LE(few.size(), 4096u);  // the stop is read every 4096 states
+
+  SymbolicEncoding enc(m);
+  const DomainInvariant stopped = find_domain_invariant(enc, 0, all, &stop);
+  EXPECT_FALSE(stopped.inductive);
+  EXPECT_EQ(stopped.queries, 0);
 }
 
 }  // namespace
