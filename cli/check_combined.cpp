@@ -62,6 +62,7 @@ CombinedRun run_combined(const model::AbstractModel& model, const checker::Check
     note += fmt::format("; holds by Z3's proof for every K (the search {}): {}",
                         r.exhausted ? "also finished" : "did not explore every state", fmt::join(by_z3, ", "));
   }
+  if (run.combined.proof_stopped_by_search) note += "; Z3 was stopped once the search had decided every property";
   note += "\n";
   for (const std::string& p : disagree) {
     // Not a verdict question (the counterexample is a run of this model) but
@@ -87,6 +88,7 @@ std::string with_combined_json(const std::string& doc, const CombinedRun& run) {
     if (outcomes[i].disagreement) disagreements.push_back(name_of(outcomes[i].property));
   }
   j["engine"] = {{"name", "combined"},
+                 {"proof_stopped_by_search", run.combined.proof_stopped_by_search},
                  {"proved_for_every_k", proved},
                  {"disagreements", disagreements}};
   j["z3"] = nlohmann::ordered_json::parse(z3_stats_json(run.proof.z3, true, run.proof.result.stats.seconds).dump());

@@ -6,6 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <map>
 #include <utility>
 #include <vector>
@@ -189,6 +192,23 @@ TEST(CombinedCli, AHoldsFromTheProofIsSaidSo) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("\n  z3: "), std::string::npos) << r.out;
+}
+
+// A counterexample of the combined engine is the explicit search's, at its
+// K: `trace` verifies it step by step against the model.
+TEST(CombinedCli, ItsTraceIsVerifiedByTheTraceCommand) {
+  const std::string file = (std::filesystem::temp_directory_path() /
+                            ("morphcheck_combined_" + std::to_string(::getpid()) + ".json")).string();
+  const auto r = run_morphcheck({"check", "B0L0", "-k", "2", "--engine", "combined", "-q", "-j", "1", "--trace", file});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  // Small: the search decides everything before Z3 does, and says so.
+  EXPECT_NE(r.out.find("; Z3 was stopped once the search had decided every property\n"), std::string::npos) << r.out;
+  const auto t = run_morphcheck({"trace", file});
+  std::filesystem::remove(file);
+  EXPECT_EQ(t.exit_code, 0) << t.err;
+  EXPECT_NE(t.out.find("verified: 9 steps of the model from its initial state, ending in a violation of lock-on-sender"),
+            std::string::npos)
+      << t.out;
 }
 
 TEST(CombinedCli, RefusesWhatItCannotDo) {

@@ -46,6 +46,9 @@ struct CombinedResult {
   /// empty when Z3 was stopped before it could assemble its result).
   SymbolicResult proof;
   std::vector<CombinedOutcome> outcomes;  // one per outcome of result, same order
+  /// Z3 was stopped because the search had decided every property (its
+  /// statistics then show how far it got, not what it could do).
+  bool proof_stopped_by_search = false;
 };
 
 /// Throws SymbolicUnsupported where the Z3 engine does not encode the instance.
