@@ -48,7 +48,8 @@ struct CheckRun {
   }
 };
 
-inline CheckRun run_check(const RunSpec& spec) {
+/// The instance a spec names (the model's half of it; the rest is the search's).
+inline model::Instance instance_for(const RunSpec& spec) {
   model::Instance inst;
   inst.target = organisms::resolve_shape(spec.shape).tree;
   inst.protocol = {spec.strategy, spec.variant, spec.mutation};
@@ -57,8 +58,12 @@ inline CheckRun run_check(const RunSpec& spec) {
   inst.jostling = spec.jostling;
   inst.world = spec.world;
   inst.stalled_keep_cell = spec.stalled_keep_cell;
+  return inst;
+}
+
+inline CheckRun run_check(const RunSpec& spec) {
   CheckRun run;
-  run.model = std::make_unique<model::AbstractModel>(std::move(inst));
+  run.model = std::make_unique<model::AbstractModel>(instance_for(spec));
   run.system = std::make_unique<checker::ProtocolSystem>(*run.model);
   checker::CheckDef def;
   def.properties = spec.properties;

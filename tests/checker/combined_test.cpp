@@ -19,13 +19,7 @@ using properties::PropertyId;
 using testing::RunSpec;
 
 std::unique_ptr<model::AbstractModel> model_for(const RunSpec& spec) {
-  model::Instance inst;
-  inst.target = organisms::resolve_shape(spec.shape).tree;
-  inst.protocol = {spec.strategy, spec.variant, spec.mutation};
-  inst.free_robots = spec.free_robots;
-  inst.faults = model::faults_for(inst.protocol, model::parse_faults(spec.faults));
-  inst.world = spec.world;
-  return std::make_unique<model::AbstractModel>(std::move(inst));
+  return std::make_unique<model::AbstractModel>(testing::instance_for(spec));
 }
 
 CombinedResult run_combined(const RunSpec& spec) {
