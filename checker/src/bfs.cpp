@@ -6,6 +6,7 @@
 #include <bit>
 #include <chrono>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -167,6 +168,8 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
 
   PropertyMask violated = 0;
   std::array<detail::ViolationSite, kMaxProperties> where;
+  // CheckDef::traces_as_found: counterexamples rebuilt at the level they were found.
+  std::array<std::optional<Counterexample>, kMaxProperties> early_traces;
   std::uint64_t transitions = 0;
   std::uint32_t depth = 0;
   std::vector<ChunkOut> chunks;
@@ -292,6 +295,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     if (abort || nothing_open) break;
 
     // Collect this level's first violations, in frontier order.
+    const PropertyMask violated_before = violated;
     for (int p = 0; p < kMaxProperties; ++p) {
       const PropertyMask b = PropertyMask{1} << p;
       if (!(open & b)) continue;
@@ -310,7 +314,22 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       site.step_successor = best->step_successor;
     }
     if (def.violations_found != nullptr) def.violations_found->fetch_or(violated);
-    if (wanted != 0 && ((violated | settled_elsewhere()) & wanted) == wanted) break;
+    const bool decided = wanted != 0 && ((violated | settled_elsewhere()) & wanted) == wanted;
+    if (!decided && def.want_traces && def.traces_as_found && violated != violated_before) {
+      // The search goes on: rebuild these counterexamples now, from levels
+      // 0..depth as they are, rather than at the end (the same traces).
+      std::vector<detail::ViolationSite> fresh;
+      std::vector<int> fresh_property;
+      for (PropertyMask m = violated & ~violated_before; m; m &= m - 1) {
+        fresh_property.push_back(std::countr_zero(m));
+        fresh.push_back(where[static_cast<std::size_t>(fresh_property.back())]);
+      }
+      auto traces = detail::rebuild_counterexamples(system, store, fresh, def.reduction);
+      for (std::size_t i = 0; i < traces.size(); ++i) {
+        early_traces[static_cast<std::size_t>(fresh_property[i])] = std::move(traces[i]);
+      }
+    }
+    if (decided) break;
 
     // The level is expanded: its states are no longer needed, and freeing
     // them before the visited set grows lowers the peak.
@@ -413,8 +432,12 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
     if (violated & b) {
       o.verdict = Verdict::Violated;
       o.depth = where[static_cast<std::size_t>(p)].depth;
-      sites.push_back(where[static_cast<std::size_t>(p)]);
-      site_property.push_back(static_cast<int>(result.outcomes.size()));
+      if (auto& early = early_traces[static_cast<std::size_t>(p)]) {
+        o.trace = std::move(early);
+      } else {
+        sites.push_back(where[static_cast<std::size_t>(p)]);
+        site_property.push_back(static_cast<int>(result.outcomes.size()));
+      }
     } else {
       // Holds only when nothing is left unexplored.
       o.verdict = result.exhausted ? Verdict::Holds : Verdict::Incomplete;

@@ -78,6 +78,9 @@ CombinedResult combined_check(const model::AbstractModel& m, const CombinedDef& 
   // Z3 works on one core: by default the search takes the others.
   if (search.threads == 0) search.threads = std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1);
   search.settled_elsewhere = &proved;
+  // The search is a hedge once its counterexamples are found, and Z3 ends
+  // it: their traces are rebuilt while Z3 still works, not after.
+  search.traces_as_found = true;
   search.violations_found = &violated;
   out.result = breadth_first_search(system, search);
   violated = violated.load() | [&] {

@@ -108,6 +108,34 @@ TEST(CombinedSearch, EndsOnceTheOtherEngineSettledTheRestAndStillChecksWhatItSet
   }
 }
 
+// A counterexample rebuilt at the level where it was found, while the
+// search goes on (traces_as_found, as the combined engine asks), is the
+// one rebuilt at the end: B0L0 at K = 2, lock-on-sender at depth 9 and the
+// deadlock at 15.
+TEST(CombinedSearch, TracesRebuiltAsFoundAreTheTracesRebuiltAtTheEnd) {
+  const auto m = model_for({.shape = "B0L0", .free_robots = 2});
+  const ProtocolSystem system(*m);
+  const CheckResult at_end = breadth_first_search(system, CheckDef{});
+  CheckDef def;
+  def.traces_as_found = true;
+  const CheckResult as_found = breadth_first_search(system, def);
+  ASSERT_EQ(at_end.outcomes.size(), as_found.outcomes.size());
+  int traces = 0;
+  for (std::size_t i = 0; i < at_end.outcomes.size(); ++i) {
+    const auto& a = at_end.outcomes[i];
+    const auto& b = as_found.outcomes[i];
+    EXPECT_EQ(a.verdict, b.verdict);
+    ASSERT_EQ(a.trace.has_value(), b.trace.has_value());
+    if (!a.trace) continue;
+    ++traces;
+    EXPECT_EQ(a.trace->states, b.trace->states) << a.property;
+    EXPECT_EQ(a.trace->labels, b.trace->labels) << a.property;
+  }
+  EXPECT_EQ(traces, 2);
+  EXPECT_EQ(at_end.outcomes[static_cast<std::size_t>(PropertyId::LockOnSender)].trace->length(), 9u);
+  EXPECT_EQ(at_end.outcomes[static_cast<std::size_t>(PropertyId::NoDeadlock)].trace->length(), 15u);
+}
+
 // On every pinned instance the full search finishes: the combined engine
 // gives its verdicts and its shortest counterexample lengths.
 TEST(Combined, AgreesWithTheFullSearch) {

@@ -235,7 +235,7 @@ TEST(CombinedCli, RefusesWhatItCannotDo) {
 
 // The instance (organism 2, multiple entries, K = 4, IR loss): the
 // search alone has not finished in an hour; combined, every safety verdict.
-// About 40 s on two cores (docs/performance.md, "The combined engine").
+// About 30 s on two cores (docs/performance.md, "The combined engine").
 TEST(CombinedCli, Organism2WithFourCompetitorsAndIrLossIsDecided) {
   const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss", "--engine", "combined", "-q",
                                  "--json"});

@@ -44,6 +44,10 @@ struct CheckDef {
   std::atomic<PropertyMask>* violations_found = nullptr;
   int threads = 1;                             // 0: one per hardware thread
   bool want_traces = true;                     // reconstruct counterexamples
+  /// Rebuild each counterexample at the end of the level where it was found
+  /// when the search goes on past it, instead of at the end: the same
+  /// traces, off the tail of a search that another engine ends (combined.hpp).
+  bool traces_as_found = false;
   StoreKind store = StoreKind::automatic;      // the visited set's layout (state_store.hpp)
   std::size_t plain_store_bytes = 0;           // automatic: plain tables' bytes before the change to
                                                // compact; 0: 1 GiB, or a quarter of max_memory_bytes
