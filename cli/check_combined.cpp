@@ -62,7 +62,7 @@ CombinedRun run_combined(const model::AbstractModel& model, const checker::Check
     note += fmt::format("; holds by Z3's proof for every K (the search {}): {}",
                         r.exhausted ? "also finished" : "did not explore every state", fmt::join(by_z3, ", "));
   }
-  if (run.combined.proof_stopped_by_search) note += "; Z3 was stopped once the search had decided every property";
+  if (run.combined.proof_stopped_by_search) note += "; Z3 was stopped once the search had explored every state";
   note += "\n";
   for (const std::string& p : disagree) {
     // Not a verdict question (the counterexample is a run of this model) but

@@ -100,7 +100,9 @@ CombinedResult combined_check(const model::AbstractModel& m, const CombinedDef& 
     return why == "time limit reached" || why == "interrupted";
   }();
   if (all_decided() || user_stop) stop_proof = true;
-  out.proof_stopped_by_search = all_decided() && !proof_done.load();
+  // Only a finished search decides a holds without Z3: only then was Z3 cut
+  // short of something it might have proved.
+  out.proof_stopped_by_search = out.result.exhausted && !proof_done.load();
   while (!proof_done.load()) {
     if (def.search.stop != nullptr && def.search.stop->load()) stop_proof = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -201,8 +201,8 @@ TEST(CombinedCli, ItsTraceIsVerifiedByTheTraceCommand) {
                             ("morphcheck_combined_" + std::to_string(::getpid()) + ".json")).string();
   const auto r = run_morphcheck({"check", "B0L0", "-k", "2", "--engine", "combined", "-q", "-j", "1", "--trace", file});
   EXPECT_EQ(r.exit_code, 1) << r.err;
-  // Small: the search decides everything before Z3 does, and says so.
-  EXPECT_NE(r.out.find("; Z3 was stopped once the search had decided every property\n"), std::string::npos) << r.out;
+  // Small: the search explores every state before Z3 is done, and says so.
+  EXPECT_NE(r.out.find("; Z3 was stopped once the search had explored every state\n"), std::string::npos) << r.out;
   const auto t = run_morphcheck({"trace", file});
   std::filesystem::remove(file);
   EXPECT_EQ(t.exit_code, 0) << t.err;
@@ -258,6 +258,7 @@ TEST(CombinedCli, Organism2WithFourCompetitorsAndIrLossIsDecided) {
   EXPECT_EQ(lengths["no-deadlock"], 25);  // at K = 2 with IR loss the deadlock is shorter; this is K = 4's shortest
   EXPECT_EQ(j.at("exhausted"), false);
   EXPECT_EQ(j.at("incomplete_reason"), nullptr);
+  EXPECT_EQ(j.at("engine").at("proof_stopped_by_search"), false);  // Z3 finished: it decided the four
 }
 
 }  // namespace

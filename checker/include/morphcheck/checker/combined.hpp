@@ -46,8 +46,9 @@ struct CombinedResult {
   /// empty when Z3 was stopped before it could assemble its result).
   SymbolicResult proof;
   std::vector<CombinedOutcome> outcomes;  // one per outcome of result, same order
-  /// Z3 was stopped because the search had decided every property (its
-  /// statistics then show how far it got, not what it could do).
+  /// Z3 was stopped because the search had explored every state and so
+  /// decided every property (Z3's statistics then show how far it got, not
+  /// what it could prove).
   bool proof_stopped_by_search = false;
 };
 
