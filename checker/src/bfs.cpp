@@ -194,14 +194,16 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   auto settled_elsewhere = [&]() -> PropertyMask {
     return def.settled_elsewhere != nullptr ? def.settled_elsewhere->load() & wanted : 0;
   };
-  // Every property violated here (before this level) or settled by the
-  // other engine: nothing is left to decide, so the level in progress is
-  // abandoned (checked every chunk: a deep level takes seconds).
+  // Every property violated here or settled by the other engine.
+  auto all_decided = [&](PropertyMask violated_here) {
+    return wanted != 0 && ((violated_here | settled_elsewhere()) & wanted) == wanted;
+  };
+  // Checked every chunk too, since the other engine may settle the rest in
+  // the middle of a level (a deep one takes seconds): the level in progress
+  // is then abandoned.
   std::atomic<bool> nothing_open{false};
   auto decided_everything = [&](PropertyMask violated_before) {
-    if (def.settled_elsewhere == nullptr || wanted == 0 || ((violated_before | settled_elsewhere()) & wanted) != wanted) {
-      return false;
-    }
+    if (def.settled_elsewhere == nullptr || !all_decided(violated_before)) return false;
     nothing_open = true;
     return true;
   };
@@ -314,7 +316,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
       site.step_successor = best->step_successor;
     }
     if (def.violations_found != nullptr) def.violations_found->fetch_or(violated);
-    const bool decided = wanted != 0 && ((violated | settled_elsewhere()) & wanted) == wanted;
+    const bool decided = all_decided(violated);
     if (!decided && def.want_traces && def.traces_as_found && violated != violated_before) {
       // The search goes on: rebuild these counterexamples now, from levels
       // 0..depth as they are, rather than at the end (the same traces).
@@ -379,13 +381,13 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
         }
       }
     });
+    if (nothing_open) break;
     // The successor buffers of as many chunks as the next level has are kept
     // (their memory, still accounted, is what those chunks will fill again:
     // freeing and growing them anew for every level cost a page fault per
     // 4 KiB and a copy per doubling); the others are freed, so that their
     // memory goes back for the visited set rather than waiting for a level
     // as big.
-    if (nothing_open) break;
     std::size_t next_words = 0;
     for (const auto& part : next_by_shard) next_words += part.size();
     const std::size_t next_chunks = abort ? 0 : (next_words / w + kChunkStates - 1) / kChunkStates;

@@ -40,6 +40,7 @@ CombinedResult combined_check(const model::AbstractModel& m, const CombinedDef& 
   // An instance Z3 does not encode is refused before anything runs
   // (SymbolicUnsupported), not after the search has spent its time.
   { const SymbolicModel encodable(m); }
+  const auto start = std::chrono::steady_clock::now();
   const ProtocolSystem system(m);
   std::atomic<PropertyMask> proved{0};     // by Z3, for every K
   std::atomic<PropertyMask> violated{0};   // by the search, at this K
@@ -82,29 +83,19 @@ CombinedResult combined_check(const model::AbstractModel& m, const CombinedDef& 
   // it: their traces are rebuilt while Z3 still works, not after.
   search.traces_as_found = true;
   search.violations_found = &violated;
-  out.result = breadth_first_search(system, search);
-  violated = violated.load() | [&] {
-    PropertyMask v = 0;
-    for (const PropertyOutcome& o : out.result.outcomes) {
-      if (o.verdict == Verdict::Violated) v |= PropertyMask{1} << o.property;
-    }
-    return v;
-  }();
+  out.result = breadth_first_search(system, search);  // its violations are in `violated` by now
 
-  // Z3 is still needed only where the search left a property open and did
-  // not stop on the time limit or an interrupt (those end the whole run).
+  // Z3 is still needed only where the search left a property open; the
+  // run's time limit and an interrupt end it too.
   const PropertyMask wanted = def.search.properties & system.properties();
-  auto all_decided = [&] { return out.result.exhausted || ((violated.load() | proved.load()) & wanted) == wanted; };
-  const bool user_stop = [&] {
-    const std::string& why = out.result.incomplete_reason;
-    return why == "time limit reached" || why == "interrupted";
-  }();
-  if (all_decided() || user_stop) stop_proof = true;
+  if (out.result.exhausted || ((violated.load() | proved.load()) & wanted) == wanted) stop_proof = true;
   // Only a finished search decides a holds without Z3: only then was Z3 cut
   // short of something it might have proved.
   out.proof_stopped_by_search = out.result.exhausted && !proof_done.load();
+  const double limit = def.search.time_limit_seconds;
   while (!proof_done.load()) {
-    if (def.search.stop != nullptr && def.search.stop->load()) stop_proof = true;
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if ((def.search.stop != nullptr && def.search.stop->load()) || (limit > 0 && seconds >= limit)) stop_proof = true;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   prover.join();

@@ -270,6 +270,10 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
       }
     });
   }
+  auto set_busy_on = [&](int p) {
+    const std::lock_guard lock(busy_mutex);
+    busy_on = p;
+  };
   auto publish_proof = [&](int p) {
     if (def.proved_out != nullptr) def.proved_out->fetch_or(PropertyMask{1} << p);
   };
@@ -358,17 +362,11 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         // Lemmas from counterexamples to induction, checked by Z3 (symbolic_strengthen.cpp).
         const auto t = std::chrono::steady_clock::now();
         const PropertyId id = static_cast<PropertyId>(p);
-        {
-          const std::lock_guard lock(busy_mutex);
-          busy_on = p;
-        }
+        set_busy_on(p);
         const Strengthening st = strengthen(enc, dom, proved, id, enc.state_bad(id),
                                             is_step_property(id) ? enc.step_bad(id) : ctx_false(enc), seeds,
                                             def.strengthen_seconds > 0 ? def.strengthen_seconds : def.time_limit_seconds);
-        {
-          const std::lock_guard lock(busy_mutex);
-          busy_on = -1;
-        }
+        set_busy_on(-1);
         zs.strengthen_seconds += since(t);
         zs.strengthen_ctis += st.ctis;
         zs.strengthen_lemmas_tried += st.lemmas_tried;
@@ -431,15 +429,9 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
         continue;
       }
       const auto t = std::chrono::steady_clock::now();
-      {
-        const std::lock_guard lock(busy_mutex);
-        busy_on = p;
-      }
+      set_busy_on(p);
       const SpacerRun run = prove(enc, static_cast<PropertyId>(p), def.spacer_seconds > 0 ? def.spacer_seconds : def.time_limit_seconds, dom);
-      {
-        const std::lock_guard lock(busy_mutex);
-        busy_on = -1;
-      }
+      set_busy_on(-1);
       zs.spacer_seconds += since(t);
       zs.spacer_max_level = std::max(zs.spacer_max_level, run.max_level);
       const z3::check_result c = run.answer;
