@@ -358,8 +358,8 @@ void register_check_command(CLI::App& app) {
   cmd->add_option("--max-memory", opts->max_memory, "Stop (incomplete) beyond this much memory, e.g. 512M, 4G")
       ->check(size_value("--max-memory"));
   cmd->add_option("--store", opts->store,
-                  "Visited set: compact (quotiented; longer states tree-compressed), plain (whole states), "
-                  "auto (one-word states plain until the tables reach 1 GiB or a quarter of --max-memory, "
+                  "Visited set: compact (quotiented; states of more than 70 bits tree-compressed), plain (whole states), "
+                  "auto (states of up to 70 bits plain until the tables reach 1 GiB or a quarter of --max-memory, "
                   "then compact shard by shard; longer states plain)")
       ->check(CLI::IsMember({"auto", "compact", "plain"}))->capture_default_str();
   cmd->add_option("--time-limit", opts->time_limit, "Stop (incomplete) after this many seconds; 0 = no limit")

@@ -156,7 +156,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
                                   : def.max_memory_bytes == 0
                                       ? StateStore::kDefaultPlainBytes
                                       : std::min(StateStore::kDefaultPlainBytes, def.max_memory_bytes / 4);
-  StateStore store(words, def.store, system.state_bits(), plain_bytes);
+  StateStore store(words, def.store, word_bits_of(system), plain_bytes);
   budget.add(store.bytes());
   std::vector<std::uint64_t> frontier(w);
   system.initial_state(frontier.data());

@@ -1,5 +1,7 @@
 #include "morphcheck/checker/state_store.hpp"
 
+#include "morphcheck/checker/transition_system.hpp"
+
 #include <xxhash.h>
 
 #include <algorithm>
@@ -8,12 +10,14 @@
 
 #include "compact_table.hpp"
 #include "leaf_table.hpp"
+#include "state_key.hpp"
 
 namespace morphcheck::checker {
 
 using detail::BitMixer;
 using detail::CompactTable;
 using detail::LeafTable;
+using detail::StateKey;
 
 namespace {
 constexpr std::size_t kInitialCapacity = 64;
@@ -57,48 +61,37 @@ namespace {
 int left_words(int words) { return words / 2; }
 int right_words(int words) { return words - words / 2; }
 
+// What the store is told of a state's bits: 63 a word unless said.
+std::vector<int> usable_bits(int words, std::vector<int> word_bits) {
+  if (word_bits.empty()) word_bits.assign(static_cast<std::size_t>(words), 63);
+  if (word_bits.size() != static_cast<std::size_t>(words)) throw std::logic_error("StateStore: one width per word");
+  for (int& b : word_bits) b = std::clamp(b, 1, 63);
+  return word_bits;
+}
 }  // namespace
 
-namespace {
-
-// One-word compact states: the mix of the state's key_bits bits, at the top
-// of the word (so shard_of reads its top bits), and what remains below the
-// shard bits: the value the shard's table keeps.
-std::uint64_t one_word_mix(const BitMixer& mixer, std::uint64_t state) {
-  if (state > mixer.mask()) throw std::logic_error("a state has bits set beyond the width its system declared");
-  return mixer.mix(state) << (64 - mixer.bits());
+std::vector<int> word_bits_of(const TransitionSystem& system) {
+  std::vector<int> bits;
+  for (int i = 0; i < system.words(); ++i) bits.push_back(system.word_bits(i));
+  return bits;
 }
 
-const BitMixer& mixer_for(int bits) {
-  // One mixer per width, built once (the widths are few: 8..63).
-  static const std::vector<BitMixer> mixers = [] {
-    std::vector<BitMixer> m;
-    for (int b = 8; b <= 64; ++b) m.emplace_back(b);
-    return m;
-  }();
-  return mixers[static_cast<std::size_t>(bits - 8)];
-}
-
-}  // namespace
-
-StateStore::StateStore(int words, StoreKind kind, int state_bits, std::size_t plain_bytes_limit)
-    : words_(words),
-      kind_(kind != StoreKind::automatic ? kind : words == 1 ? StoreKind::automatic : StoreKind::plain),
-      key_bits_(63),
-      plain_shard_limit_(plain_bytes_limit / kShards),
-      shards_(kShards) {
+StateStore::StateStore(int words, StoreKind kind, std::vector<int> word_bits, std::size_t plain_bytes_limit)
+    : words_(words), kind_(kind), plain_shard_limit_(plain_bytes_limit / kShards), shards_(kShards) {
   if (words < 1) throw std::logic_error("StateStore: a state has at least one word");
-  // One-word states are keyed by the bijective mix in both layouts, so that
-  // a shard can change layout without moving to another shard.
-  const bool one_word_keyed = words_ == 1 && kind_ != StoreKind::plain;
-  if (one_word_keyed && state_bits > 0) key_bits_ = std::clamp(state_bits, 8, 63);
-  if (one_word_keyed) mixer_ = &mixer_for(key_bits_);
+  static_assert(StateKey::kShardBits == kShardBits);
+  const std::vector<int> bits = usable_bits(words, std::move(word_bits));
+  // A short state is keyed by the bijective mix in both layouts, so that a
+  // shard can change layout without moving to another shard.
+  const bool short_state = StateKey::bits_for(bits) > 0;
+  if (kind_ == StoreKind::automatic && !short_state) kind_ = StoreKind::plain;
+  if (short_state && kind_ != StoreKind::plain) key_ = std::make_unique<const StateKey>(bits);
   for (Shard& s : shards_) {
     if (kind_ != StoreKind::compact) {
       s.capacity = kInitialCapacity;
       s.slots.assign(s.capacity * static_cast<std::size_t>(words_), 0);
-    } else if (words_ == 1) {
-      s.table.emplace(key_bits_ - kShardBits);
+    } else if (key_) {
+      s.table.emplace(key_->rest_bits());
     } else {
       s.left.emplace(left_words(words_));
       s.right.emplace(right_words(words_));
@@ -116,17 +109,17 @@ std::uint64_t StateStore::hash(const std::uint64_t* state, int words) {
   return XXH3_64bits(state, sizeof(std::uint64_t) * static_cast<std::size_t>(words));
 }
 
-
 std::uint64_t StateStore::key_hash(const std::uint64_t* state) const {
-  if (mixer_ != nullptr) return one_word_mix(*mixer_, *state);
+  if (key_) return key_->hash(key_->of(state));
   return hash(state, words_);
 }
 
-namespace {
-
-std::uint64_t one_word_rest(std::uint64_t key_hash, int key_bits) {
-  return (key_hash << StateStore::kShardBits) >> (64 - (key_bits - StateStore::kShardBits));
+std::uint64_t StateStore::compact_value(std::uint64_t key_hash, const std::uint64_t* state) const {
+  // A key of at most 64 bits is all in its hash; a longer one is mixed again.
+  return key_->rest_in_hash() ? key_->rest_from_hash(key_hash) : key_->rest(key_->of(state));
 }
+
+namespace {
 
 std::uint64_t pair_key(std::uint32_t left, std::uint32_t right, int left_bits) {
   return static_cast<std::uint64_t>(left) | (static_cast<std::uint64_t>(right) << left_bits);
@@ -251,8 +244,8 @@ std::size_t switched_capacity(std::size_t count) { return std::max(CompactTable:
 // ---- automatic: plain, then compact -----------------------------------------
 
 bool StateStore::switches_at_growth(const Shard& s) const {
-  return kind_ == StoreKind::automatic && words_ == 1 &&
-         plain_grown(s.capacity, true) * sizeof(std::uint64_t) > plain_shard_limit_;
+  return kind_ == StoreKind::automatic &&
+         plain_grown(s.capacity, true) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t) > plain_shard_limit_;
 }
 
 void StateStore::switch_to_compact(Shard& s) const {
@@ -260,12 +253,17 @@ void StateStore::switch_to_compact(Shard& s) const {
   // run (nothing to shift).
   std::vector<std::uint64_t> rests;
   rests.reserve(s.count);
+  const auto w = static_cast<std::size_t>(words_);
+  std::vector<std::uint64_t> state(w);
   for (std::size_t i = 0; i < s.capacity; ++i) {
-    const std::uint64_t v = s.slots[i];
-    if ((v & kMarker) != 0) rests.push_back(one_word_rest(one_word_mix(*mixer_, v & ~kMarker), key_bits_));
+    const std::uint64_t* slot = &s.slots[i * w];
+    if ((slot[w - 1] & kMarker) == 0) continue;
+    std::copy(slot, slot + w, state.begin());
+    state[w - 1] &= ~kMarker;
+    rests.push_back(key_->rest(key_->of(state.data())));
   }
   std::sort(rests.begin(), rests.end());
-  CompactTable table(key_bits_ - kShardBits, switched_capacity(s.count));
+  CompactTable table(key_->rest_bits(), switched_capacity(s.count));
   for (std::uint64_t v : rests) table.insert(v);
   s.table.emplace(std::move(table));
   std::vector<std::uint64_t>().swap(s.slots);
@@ -278,7 +276,7 @@ void StateStore::switch_to_compact(Shard& s) const {
 bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* state) {
   Shard& s = shards_[static_cast<std::size_t>(shard)];
   if (s.table) {
-    if (words_ == 1) return s.table->insert(one_word_rest(hash, key_bits_));
+    if (key_) return s.table->insert(compact_value(hash, state));
     if (tree_needs_growth(s)) tree_grow(s);
     const int lw = left_words(words_);
     const std::uint32_t l = s.left->intern(state, LeafTable::hash(state, static_cast<std::size_t>(lw)));
@@ -288,7 +286,7 @@ bool StateStore::insert(int shard, std::uint64_t hash, const std::uint64_t* stat
   if (plain_full(s.count, s.capacity)) {
     if (switches_at_growth(s)) {
       switch_to_compact(s);
-      return s.table->insert(one_word_rest(hash, key_bits_));
+      return s.table->insert(compact_value(hash, state));
     }
     plain_grow(s, words_, plain_grown(s.capacity, kind_ == StoreKind::automatic),
                [this](const std::uint64_t* p) { return key_hash(p); });
@@ -312,8 +310,8 @@ void StateStore::prefetch(int shard, std::uint64_t hash, const std::uint64_t* st
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
   if (!s.table) {
     __builtin_prefetch(&s.slots[plain_slot(s, hash) * static_cast<std::size_t>(words_)]);
-  } else if (words_ == 1) {
-    s.table->prefetch(one_word_rest(hash, key_bits_));
+  } else if (key_) {
+    s.table->prefetch(compact_value(hash, state));
   } else {
     // The pair's slot depends on the ids: only the halves' index slots are known.
     const int lw = left_words(words_);
@@ -335,8 +333,8 @@ std::int64_t StateStore::find(const std::uint64_t* state) const {
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
   if (s.table) {
     std::int64_t at = -1;
-    if (words_ == 1) {
-      at = s.table->find(one_word_rest(h, key_bits_));
+    if (key_) {
+      at = s.table->find(compact_value(h, state));
     } else {
       const int lw = left_words(words_);
       const std::int64_t l = s.left->find(state, LeafTable::hash(state, static_cast<std::size_t>(lw)));
@@ -383,7 +381,7 @@ std::size_t StateStore::bytes() const {
 std::size_t StateStore::shard_bytes(int shard) const {
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
   if (!s.table) return s.slots.capacity() * sizeof(std::uint64_t);
-  if (words_ == 1) return s.table->bytes();
+  if (key_) return s.table->bytes();
   return s.table->bytes() + s.left->bytes() + s.right->bytes();
 }
 
@@ -391,10 +389,10 @@ std::size_t StateStore::growth_bytes(int shard) const {
   const Shard& s = shards_[static_cast<std::size_t>(shard)];
   if (!s.table) {
     if (!plain_full(s.count, s.capacity)) return 0;
-    if (switches_at_growth(s)) return CompactTable::bytes_for(key_bits_ - kShardBits, switched_capacity(s.count));
+    if (switches_at_growth(s)) return CompactTable::bytes_for(key_->rest_bits(), switched_capacity(s.count));
     return plain_grown(s.capacity, kind_ == StoreKind::automatic) * static_cast<std::size_t>(words_) * sizeof(std::uint64_t);
   }
-  if (words_ == 1) return s.table->full() ? s.table->grown_bytes() : 0;
+  if (key_) return s.table->full() ? s.table->grown_bytes() : 0;
   return tree_needs_growth(s) ? tree_grown_bytes(s) : 0;
 }
 

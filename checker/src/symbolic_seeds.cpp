@@ -108,7 +108,7 @@ bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::siz
   const int words = sys.words();
   const auto w = static_cast<std::size_t>(words);
   auto ex = sys.make_expander();
-  StateStore seen(words, StoreKind::automatic, sys.state_bits());
+  StateStore seen(words, StoreKind::automatic, word_bits_of(sys));
   auto insert = [&](const std::uint64_t* s) {
     const std::uint64_t h = seen.key_hash(s);
     return seen.insert(StateStore::shard_of(h), h, s);

@@ -52,7 +52,7 @@ class QuotientSystem final : public TransitionSystem {
     if (inner.words() > kMaxWords) throw std::length_error("symmetry reduction: state too wide");
   }
   int words() const override { return inner_.words(); }
-  int state_bits() const override { return inner_.state_bits(); }
+  int word_bits(int word) const override { return inner_.word_bits(word); }
   void initial_state(std::uint64_t* out) const override {
     std::array<std::uint64_t, kMaxWords> s{};
     inner_.initial_state(s.data());

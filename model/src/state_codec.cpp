@@ -9,6 +9,7 @@ Field StateCodec::add(std::uint64_t max_value) {
   const int width = max_value == 0 ? 0 : static_cast<int>(std::bit_width(max_value));
   // The last word's top bit belongs to the engine, so a word holds 63 bits.
   if (next_bit_ + width > 63) {
+    if (words_ < kMaxWords) word_bits_[static_cast<std::size_t>(words_ - 1)] = next_bit_;
     ++words_;
     next_bit_ = 0;
   }

@@ -16,6 +16,7 @@
 #include "check_fixture.hpp"
 #include "compact_table.hpp"
 #include "morphcheck/checker/bfs.hpp"
+#include "state_key.hpp"
 #include "morphcheck/checker/state_store.hpp"
 
 namespace morphcheck::testing {
@@ -25,6 +26,8 @@ using checker::StateStore;
 using checker::StoreKind;
 using checker::detail::BitMixer;
 using checker::detail::CompactTable;
+using checker::detail::StateKey;
+using checker::detail::U128;
 
 struct VecHash {
   std::size_t operator()(const std::vector<std::uint64_t>& v) const {
@@ -143,15 +146,17 @@ TEST(CompactTable, SameRemaindersInDifferentHomesAreDifferentValues) {
   EXPECT_EQ(t.size(), 64u);
 }
 
+std::uint64_t low_bits(int n) { return (std::uint64_t{1} << n) - 1; }
+
 // A store against the oracle, with the memory accounting's promise checked
 // on every insert.
 // `stash_slack`: bytes the compact stash (values colliding past the
 // displacement's reach, which a growth may place again) can move a shard's
 // size from what growth_bytes predicted; 0 for inputs that do not collide.
 // Returns how many shards ended in the compact layout.
-int check_store(StoreKind kind, int words, int state_bits, const std::vector<std::vector<std::uint64_t>>& states,
+int check_store(StoreKind kind, int words, const std::vector<int>& word_bits, const std::vector<std::vector<std::uint64_t>>& states,
                 std::size_t stash_slack = 0, std::size_t plain_bytes = StateStore::kDefaultPlainBytes) {
-  StateStore store(words, kind, state_bits, plain_bytes);
+  StateStore store(words, kind, word_bits, plain_bytes);
   Oracle oracle;
   std::vector<int> per_shard(StateStore::kShards, 0);
   for (const auto& s : states) {
@@ -187,10 +192,9 @@ int check_store(StoreKind kind, int words, int state_bits, const std::vector<std
   }
   // States never inserted are not found.
   std::mt19937_64 rng(99);
-  const std::uint64_t mask = state_bits > 0 && words == 1 ? (std::uint64_t{1} << state_bits) - 1 : ~std::uint64_t{0} >> 1;
   for (int i = 0; i < 2000; ++i) {
     std::vector<std::uint64_t> s(static_cast<std::size_t>(words));
-    for (auto& w : s) w = rng() & mask;
+    for (std::size_t k = 0; k < s.size(); ++k) s[k] = rng() & (k < word_bits.size() ? low_bits(word_bits[k]) : low_bits(63));
     if (!oracle.count(s)) {
       EXPECT_EQ(store.find(s.data()), -1);
     }
@@ -217,7 +221,7 @@ TEST(StateStore, CompactOneWordMatchesTheOracle) {
   for (int bits : {8, 20, 40, 63}) {
     SCOPED_TRACE(bits);
     const std::uint64_t mask = (std::uint64_t{1} << bits) - 1;
-    check_store(StoreKind::compact, 1, bits, random_states(1, mask, 60000, 0, static_cast<std::uint64_t>(bits)));
+    check_store(StoreKind::compact, 1, {bits}, random_states(1, mask, 60000, 0, static_cast<std::uint64_t>(bits)));
   }
 }
 
@@ -240,11 +244,11 @@ std::vector<std::vector<std::uint64_t>> colliding_states() {
 }
 
 TEST(StateStore, CompactOneWordStatesChosenToCollideInEveryShard) {
-  check_store(StoreKind::compact, 1, kCollidingBits, colliding_states(), 200 * 32);
+  check_store(StoreKind::compact, 1, {kCollidingBits}, colliding_states(), 200 * 32);
 }
 
 TEST(StateStore, CompactOneWordRefusesBitsBeyondTheDeclaredWidth) {
-  StateStore store(1, StoreKind::compact, 10);
+  StateStore store(1, StoreKind::compact, {10});
   const std::uint64_t s = std::uint64_t{1} << 12;
   EXPECT_THROW(store.key_hash(&s), std::logic_error);
 }
@@ -254,15 +258,133 @@ TEST(StateStore, CompactMultiWordMatchesTheOracle) {
   for (int words : {2, 3, 4}) {
     SCOPED_TRACE(words);
     // halves drawn from a small pool (ids widen a few times) and all distinct (ids widen to 16 bits and more)
-    check_store(StoreKind::compact, words, 0, random_states(words, mask, 11000, 300, 5 + static_cast<std::uint64_t>(words)));
-    check_store(StoreKind::compact, words, 0, random_states(words, mask, 11000, 0, 50 + static_cast<std::uint64_t>(words)));
+    check_store(StoreKind::compact, words, {}, random_states(words, mask, 11000, 300, 5 + static_cast<std::uint64_t>(words)));
+    check_store(StoreKind::compact, words, {}, random_states(words, mask, 11000, 0, 50 + static_cast<std::uint64_t>(words)));
   }
+}
+
+// Two-word states with at most 70 usable bits are short: keyed and stored
+// in one compact table, no tree. Widths: the wide mix (70 = 63 + 7, 67),
+// and two words that pack into one 64-bit key (60 = 40 + 20).
+const std::vector<std::vector<int>> kShortTwoWordWidths = {{63, 7}, {60, 7}, {40, 20}};
+
+std::vector<std::vector<std::uint64_t>> random_short_states(const std::vector<int>& word_bits, int n, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::vector<std::vector<std::uint64_t>> out;
+  for (int i = 0; i < n; ++i) {
+    std::vector<std::uint64_t> s;
+    for (int b : word_bits) s.push_back(rng() & low_bits(b));
+    out.push_back(std::move(s));
+  }
+  for (int i = 0; i < n / 4; ++i) out.push_back(out[rng() % out.size()]);
+  return out;
+}
+
+TEST(StateKey, WidthsThatHaveAKey) {
+  EXPECT_EQ(StateKey::bits_for({5}), 8);  // BitMixer's least width
+  EXPECT_EQ(StateKey::bits_for({63}), 63);
+  EXPECT_EQ(StateKey::bits_for({40, 20}), 60);
+  EXPECT_EQ(StateKey::bits_for({63, 7}), 70);
+  EXPECT_EQ(StateKey::bits_for({63, 8}), 0);       // 71 bits: tree compression
+  EXPECT_EQ(StateKey::bits_for({10, 10, 10}), 0);  // three words: hashed
+  EXPECT_THROW(StateKey({63, 8}), std::logic_error);
+}
+
+TEST(StateKey, MixIsABijectionThatSpreadsEveryInputBitIntoTheShard) {
+  for (const std::vector<int>& wb : std::vector<std::vector<int>>{{20}, {63}, {40, 20}, {60, 4}, {63, 1}, {60, 7}, {63, 7}}) {
+    const StateKey key(wb);
+    SCOPED_TRACE(key.bits());
+    std::mt19937_64 rng(static_cast<std::uint64_t>(key.bits()));
+    const U128 top = static_cast<U128>(1) << key.bits();
+    std::set<std::pair<std::uint64_t, std::uint64_t>> mixed;
+    std::vector<U128> values;
+    for (int i = 0; i < 5000; ++i) {
+      const U128 v = ((static_cast<U128>(rng()) << 64) | rng()) & (top - 1);
+      values.push_back(v);
+      const U128 m = key.mix(v);
+      ASSERT_LT(m, top);
+      ASSERT_TRUE(key.unmix(m) == v);
+      mixed.emplace(static_cast<std::uint64_t>(m >> 64), static_cast<std::uint64_t>(m));
+      std::uint64_t state[2] = {0, 0};
+      key.unpack(v, state);
+      ASSERT_TRUE(key.pack(state) == v);
+    }
+    std::set<std::pair<std::uint64_t, std::uint64_t>> distinct;
+    for (U128 v : values) distinct.emplace(static_cast<std::uint64_t>(v >> 64), static_cast<std::uint64_t>(v));
+    EXPECT_EQ(mixed.size(), distinct.size());
+    // Flipping any one input bit moves the shard (the hash's top 6 bits) of
+    // nearly every value: 63 in 64 for an ideal mix.
+    for (int bit = 0; bit < key.bits(); ++bit) {
+      int moved = 0;
+      for (int i = 0; i < 400; ++i) {
+        const U128 v = values[static_cast<std::size_t>(i)];
+        const std::uint64_t a = key.hash(key.mix(v));
+        const std::uint64_t b = key.hash(key.mix(v ^ (static_cast<U128>(1) << bit)));
+        moved += StateStore::shard_of(a) != StateStore::shard_of(b) ? 1 : 0;
+      }
+      EXPECT_GT(moved, 340) << "input bit " << bit << " hardly reaches the shard";
+    }
+  }
+}
+
+TEST(StateKey, RefusesBitsBeyondEachWordsWidth) {
+  const StateKey key({63, 7});
+  const std::uint64_t in_range[2] = {low_bits(63), low_bits(7)};
+  EXPECT_NO_THROW(key.pack(in_range));
+  const std::uint64_t second_too_wide[2] = {0, std::uint64_t{1} << 7};
+  EXPECT_THROW(key.pack(second_too_wide), std::logic_error);
+  const StateKey narrow({40, 20});
+  const std::uint64_t first_too_wide[2] = {std::uint64_t{1} << 40, 0};
+  EXPECT_THROW(narrow.pack(first_too_wide), std::logic_error);
+}
+
+TEST(StateStore, CompactShortTwoWordMatchesTheOracle) {
+  for (const auto& wb : kShortTwoWordWidths) {
+    SCOPED_TRACE(StateKey::bits_for(wb));
+    EXPECT_EQ(StateStore(2, StoreKind::compact, wb).kind(), StoreKind::compact);
+    check_store(StoreKind::compact, 2, wb, random_short_states(wb, 60000, static_cast<std::uint64_t>(wb[1])));
+  }
+}
+
+// Seventy-bit states chosen, through the inverse of the wide mix, to
+// collide in every shard: runs of one home with consecutive remainders, and
+// equal remainders in different homes; each twice.
+std::vector<std::vector<std::uint64_t>> colliding_wide_states() {
+  const StateKey key({63, 7});
+  std::vector<std::vector<std::uint64_t>> states;
+  auto add = [&](U128 mixed) {
+    std::vector<std::uint64_t> s(2);
+    key.unpack(key.unmix(mixed), s.data());
+    states.push_back(std::move(s));
+  };
+  for (std::uint64_t shard = 0; shard < 64; ++shard) {
+    const U128 top = static_cast<U128>(shard) << 64;
+    for (std::uint64_t i = 0; i < 100; ++i) add(top | ((std::uint64_t{7} << 40) + i));
+    for (std::uint64_t home = 0; home < 100; ++home) add(top | (static_cast<U128>(home) << 57) | 11);
+  }
+  const auto first = states;
+  states.insert(states.end(), first.begin(), first.end());
+  return states;
+}
+
+TEST(StateStore, CompactShortTwoWordStatesChosenToCollideInEveryShard) {
+  check_store(StoreKind::compact, 2, {63, 7}, colliding_wide_states(), 200 * 32);
+  EXPECT_EQ(check_store(StoreKind::automatic, 2, {63, 7}, colliding_wide_states(), 200 * 32, StateStore::kShards * 1024),
+            StateStore::kShards);
+}
+
+TEST(StateStore, AutomaticShortTwoWordChangesEachShardToCompactAtItsShare) {
+  // 16 KiB a shard: a plain shard of two-word states doubles up to 1024
+  // slots and changes at its 769th state.
+  const auto states = random_short_states({63, 7}, 60000, 70);
+  EXPECT_EQ(check_store(StoreKind::automatic, 2, {63, 7}, states, 0, StateStore::kShards * 16384), StateStore::kShards);
+  EXPECT_EQ(check_store(StoreKind::automatic, 2, {63, 7}, states), 0);
 }
 
 TEST(StateStore, PlainMatchesTheOracle) {
   const std::uint64_t mask = ~std::uint64_t{0} >> 1;
-  check_store(StoreKind::plain, 1, 0, random_states(1, mask, 30000, 0, 1));
-  check_store(StoreKind::plain, 2, 0, random_states(2, mask, 30000, 200, 2));
+  check_store(StoreKind::plain, 1, {}, random_states(1, mask, 30000, 0, 1));
+  check_store(StoreKind::plain, 2, {}, random_states(2, mask, 30000, 200, 2));
 }
 
 // A two-word system: a walk over a grid of (x, y) with x in word 0 and y in
@@ -356,14 +478,44 @@ TEST(StateStore, ProtocolInstanceSameWithEitherLayout) {
   EXPECT_LT(compact.result.stats.bytes_per_state, plain.result.stats.bytes_per_state);
 }
 
+// Organism 2 with four free robots: 70 bits in two words, the widest short
+// state (the wide mix). The first levels, cut at a level's end, give the
+// same counts in every layout, compact in less than half the plain bytes.
+TEST(StateStore, ProtocolInstanceOfSeventyBitsSameInEveryLayout) {
+  RunSpec spec{.shape = "organism2", .free_robots = 4, .faults = "ir-loss", .max_states = 100000};
+  const model::AbstractModel m(instance_for(spec));
+  ASSERT_EQ(m.words(), 2);
+  ASSERT_EQ(m.word_bits(0) + m.word_bits(1), 70);
+  std::vector<CheckRun> runs;
+  for (StoreKind kind : {StoreKind::plain, StoreKind::compact, StoreKind::automatic}) {
+    spec.store = kind;
+    spec.plain_store_bytes = StateStore::kShards * 32768;  // automatic: changes at about 1,540 states a shard
+    runs.push_back(run_check(spec));
+  }
+  for (const CheckRun& r : runs) {
+    EXPECT_EQ(r.result.stats.states, runs[0].result.stats.states);
+    EXPECT_EQ(r.result.stats.transitions, runs[0].result.stats.transitions);
+    EXPECT_EQ(r.result.stats.depth, runs[0].result.stats.depth);
+    ASSERT_EQ(r.result.outcomes.size(), runs[0].result.outcomes.size());
+    for (std::size_t i = 0; i < r.result.outcomes.size(); ++i) {
+      EXPECT_EQ(r.result.outcomes[i].verdict, runs[0].result.outcomes[i].verdict);
+    }
+  }
+  EXPECT_GT(runs[0].result.stats.bytes_per_state, 16.0);
+  EXPECT_LT(runs[1].result.stats.bytes_per_state, runs[0].result.stats.bytes_per_state / 2);
+  EXPECT_LT(runs[2].result.stats.bytes_per_state, runs[0].result.stats.bytes_per_state);
+}
+
 }  // namespace
 }  // namespace morphcheck::testing
 
 namespace morphcheck::testing {
 namespace {
-TEST(StateStore, AutomaticIsPlainThenCompactForOneWordAndPlainForLonger) {
+TEST(StateStore, AutomaticIsPlainThenCompactForShortStatesAndPlainForLonger) {
   EXPECT_EQ(StateStore(1).kind(), StoreKind::automatic);
   EXPECT_EQ(StateStore(2).kind(), StoreKind::plain);
+  EXPECT_EQ(StateStore(2, StoreKind::automatic, {63, 7}).kind(), StoreKind::automatic);
+  EXPECT_EQ(StateStore(2, StoreKind::automatic, {63, 8}).kind(), StoreKind::plain);
   EXPECT_EQ(StateStore(2, StoreKind::compact).kind(), StoreKind::compact);
   EXPECT_EQ(StateStore(1, StoreKind::plain).kind(), StoreKind::plain);
   EXPECT_EQ(StateStore(1).compact_shards(), 0);
@@ -377,18 +529,18 @@ TEST(StateStore, AutomaticOneWordChangesEachShardToCompactAtItsShareAndMatchesTh
   // growth_bytes like any growth.
   const std::uint64_t mask = (std::uint64_t{1} << 40) - 1;
   const auto states = random_states(1, mask, 60000, 0, 77);
-  EXPECT_EQ(check_store(StoreKind::automatic, 1, 40, states, 0, StateStore::kShards * 8192), StateStore::kShards);
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, {40}, states, 0, StateStore::kShards * 8192), StateStore::kShards);
   // Under the default share the same states stay plain.
-  EXPECT_EQ(check_store(StoreKind::automatic, 1, 40, states), 0);
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, {40}, states), 0);
   // At about 766 states a shard, some shards have changed and others not yet.
   const std::vector<std::vector<std::uint64_t>> first(states.begin(), states.begin() + 49000);
-  const int changed = check_store(StoreKind::automatic, 1, 40, first, 0, StateStore::kShards * 8192);
+  const int changed = check_store(StoreKind::automatic, 1, {40}, first, 0, StateStore::kShards * 8192);
   EXPECT_GT(changed, 0);
   EXPECT_LT(changed, StateStore::kShards);
 }
 
 TEST(StateStore, AutomaticOneWordStatesChosenToCollideAcrossTheChange) {
-  EXPECT_EQ(check_store(StoreKind::automatic, 1, kCollidingBits, colliding_states(), 200 * 32, StateStore::kShards * 1024),
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, {kCollidingBits}, colliding_states(), 200 * 32, StateStore::kShards * 1024),
             StateStore::kShards);
 }
 

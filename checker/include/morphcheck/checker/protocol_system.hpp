@@ -14,7 +14,7 @@ class ProtocolSystem final : public TransitionSystem {
   explicit ProtocolSystem(const model::AbstractModel& model);
 
   int words() const override { return model_.words(); }
-  int state_bits() const override { return model_.bits_used(); }
+  int word_bits(int word) const override { return model_.word_bits(word); }
   void initial_state(std::uint64_t* out) const override { model_.initial_state(out); }
   std::unique_ptr<Expander> make_expander() const override;
   PropertyMask properties() const override { return properties::kAllSafety; }

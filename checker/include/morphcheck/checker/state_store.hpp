@@ -4,30 +4,33 @@
 //
 // Two layouts (docs/checker.md, "Visited set"), and the default that uses
 // both:
-// - compact: a one-word state is mixed by a bijection; the
-//   top bits of the mix choose the shard and the home slot, and only the
-//   rest is kept, bit-packed (quotienting). A longer state is split in two
-//   halves, each interned per shard as a dense id, and the pair of ids is
-//   stored the same way (tree compression).
+// - compact: a short state (one word, or two of at most 70 usable bits) is
+//   mixed by a bijection; the top bits of the mix choose the shard and the
+//   home slot, and only the rest is kept, bit-packed (quotienting). A longer
+//   state is split in two halves, each interned per shard as a dense id,
+//   and the pair of ids is stored the same way (tree compression).
 // - plain: each slot holds the state's words, with the top bit of the last
 //   word set as the "in use" marker.
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace morphcheck::checker {
 
 namespace detail {
-class BitMixer;
+class StateKey;
 }
 
-/// automatic: one-word states start plain (the faster layout) and a shard
+/// automatic: short states start plain (the faster layout) and a shard
 /// changes to compact when its plain table would grow past its share of
 /// `plain_bytes_limit` (memory matters only once the set is large); longer
 /// states are plain (the compact layout's tree compression is 2.3 times
 /// slower: docs/performance.md).
 enum class StoreKind { automatic, compact, plain };
+
+class TransitionSystem;
 
 class StateStore {
  public:
@@ -38,17 +41,18 @@ class StateStore {
   /// together, before their shards change to compact.
   static constexpr std::size_t kDefaultPlainBytes = std::size_t{1} << 30;
 
-  /// `state_bits`: how many low bits of a one-word state can be set (0: 63);
-  /// the compact layout stores fewer bits when there are fewer.
+  /// `word_bits`: how many low bits of each word can be set (empty: 63
+  /// each); the compact layout stores fewer bits when there are fewer, and
+  /// a two-word state of at most 70 bits is short (one probe, no tree).
   /// `plain_bytes_limit`: see StoreKind::automatic.
-  explicit StateStore(int words, StoreKind kind = StoreKind::automatic, int state_bits = 0,
+  explicit StateStore(int words, StoreKind kind = StoreKind::automatic, std::vector<int> word_bits = {},
                       std::size_t plain_bytes_limit = kDefaultPlainBytes);
   ~StateStore();
   StateStore(const StateStore&) = delete;
   StateStore& operator=(const StateStore&) = delete;
 
   int words() const { return words_; }
-  /// The layout asked for, resolved: automatic only for one-word states.
+  /// The layout asked for, resolved: automatic only for short states.
   StoreKind kind() const { return kind_; }
   /// How many shards are in the compact layout now.
   int compact_shards() const;
@@ -83,15 +87,19 @@ class StateStore {
   struct Shard;
   /// automatic: the shard's next plain growth would pass its share.
   bool switches_at_growth(const Shard& s) const;
-  /// automatic: moves a plain one-word shard's states into a compact table.
+  /// automatic: moves a plain shard's states into a compact table.
   void switch_to_compact(Shard& s) const;
+  /// A short state's value in its shard's compact table.
+  std::uint64_t compact_value(std::uint64_t key_hash, const std::uint64_t* state) const;
 
   int words_;
   StoreKind kind_;
-  int key_bits_;  // one-word, compact or automatic: the width of the mixed state
   std::size_t plain_shard_limit_;  // automatic: bytes a plain shard may grow to
-  const detail::BitMixer* mixer_ = nullptr;  // one-word, compact or automatic: the mix of that width
+  std::unique_ptr<const detail::StateKey> key_;  // short states, compact or automatic
   std::vector<Shard> shards_;
 };
+
+/// What a system says of its states' usable bits, word by word (StateStore's `word_bits`).
+std::vector<int> word_bits_of(const TransitionSystem& system);
 
 }  // namespace morphcheck::checker

@@ -56,9 +56,9 @@ class TransitionSystem {
   virtual ~TransitionSystem() = default;
   /// Words per state; the top bit of the last word is always 0.
   virtual int words() const = 0;
-  /// How many low bits of a one-word state can be set (the visited set
-  /// stores no more); 63 unless the system knows better.
-  virtual int state_bits() const { return 63; }
+  /// How many low bits of word `word` of a state can be set (the visited
+  /// set stores no more); 63 unless the system knows better.
+  virtual int word_bits(int /*word*/) const { return 63; }
   virtual void initial_state(std::uint64_t* out) const = 0;
   virtual std::unique_ptr<Expander> make_expander() const = 0;
   /// The properties this system can decide.

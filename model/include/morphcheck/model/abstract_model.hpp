@@ -103,6 +103,8 @@ class AbstractModel {
 
   int words() const { return codec_.words(); }
   int bits_used() const { return codec_.bits_used(); }
+  /// The low bits of state word `word` that can be set.
+  int word_bits(int word) const { return codec_.word_bits(word); }
   void initial_state(std::uint64_t* out) const;
   void decode(const std::uint64_t* words, Decoded& out) const;
 

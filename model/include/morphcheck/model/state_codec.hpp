@@ -36,6 +36,8 @@ class StateCodec {
   /// Words in use; throws std::length_error beyond kMaxWords.
   int words() const { return words_; }
   int bits_used() const { return bits_used_; }
+  /// The low bits of word `word` that fields take.
+  int word_bits(int word) const { return word + 1 < words_ ? word_bits_[static_cast<std::size_t>(word)] : next_bit_; }
 
   static std::uint64_t get(const std::uint64_t* w, Field f) { return (w[f.word] >> f.shift) & f.mask; }
   static void set(std::uint64_t* w, Field f, std::uint64_t v) {
@@ -59,6 +61,7 @@ class StateCodec {
  private:
   int words_ = 1;
   int next_bit_ = 0;  // in the current word
+  std::array<int, kMaxWords> word_bits_{};  // the words before the current one: bits their fields take
   int bits_used_ = 0;
 };
 
