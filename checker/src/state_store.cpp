@@ -366,6 +366,8 @@ std::size_t StateStore::size() const {
   return n;
 }
 
+int StateStore::key_bits() const { return key_ ? key_->bits() : 0; }
+
 int StateStore::compact_shards() const {
   int n = 0;
   for (const Shard& s : shards_) n += s.table ? 1 : 0;

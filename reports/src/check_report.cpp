@@ -106,6 +106,13 @@ std::string check_to_json(const checker::ProtocolSystem& system, const checker::
              {"bytes_per_state", s.bytes_per_state},
              {"peak_memory_bytes", s.peak_memory_bytes},
              {"state_words", s.state_words}}}};
+  // The visited set's layout at the end (docs/checker.md, "Visited set"):
+  // only for a search that stored states.
+  if (s.shards > 0) {
+    doc["stats"]["store"] = {{"key_bits", s.key_bits == 0 ? json(nullptr) : json(s.key_bits)},
+                             {"compact_shards", s.compact_shards},
+                             {"shards", s.shards}};
+  }
   // Partial-order reduction (docs/checker.md): counterexamples are real
   // runs, not always the shortest.
   doc["reduction"] = s.reduction ? "por" : "none";

@@ -118,6 +118,31 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(doc["stats"]["states"], 15);  // the 12 fault-free states and 3 with the message lost
 }
 
+// stats.store says how the visited set kept the states: organism 2 with
+// four free robots has 70-bit states (two words), short enough for a key,
+// so --store compact keeps them in one compact table per shard; plain
+// hashes them (no key); auto below its 1 GiB share stays plain.
+TEST(CheckCli, JsonSaysHowTheVisitedSetKeptTheStates) {
+  auto store_of = [](const char* store) {
+    const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss", "--max-states", "20000", "-j",
+                                   "1", "--json", "-q", "--store", store});
+    EXPECT_EQ(r.exit_code, 1) << r.err;  // lock-on-sender violated in 9 steps, before the limit
+    const json doc = json::parse(r.out);
+    EXPECT_EQ(doc["stats"]["state_words"], 2);
+    return doc["stats"]["store"];
+  };
+  const json compact = store_of("compact");
+  EXPECT_EQ(compact["key_bits"], 70);
+  EXPECT_EQ(compact["compact_shards"], 64);
+  EXPECT_EQ(compact["shards"], 64);
+  const json plain = store_of("plain");
+  EXPECT_TRUE(plain["key_bits"].is_null());
+  EXPECT_EQ(plain["compact_shards"], 0);
+  const json automatic = store_of("auto");
+  EXPECT_EQ(automatic["key_bits"], 70);
+  EXPECT_EQ(automatic["compact_shards"], 0);
+}
+
 TEST(CheckCli, TraceFileIsWrittenAndPrinted) {
   const auto file = temp_path("trace.json");
   const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "-q", "--trace", file.string()});

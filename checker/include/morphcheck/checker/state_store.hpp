@@ -56,6 +56,8 @@ class StateStore {
   StoreKind kind() const { return kind_; }
   /// How many shards are in the compact layout now.
   int compact_shards() const;
+  /// The bits a short state's key has (0: the state is not short).
+  int key_bits() const;
   /// A general-purpose hash of a state (XXH3).
   static std::uint64_t hash(const std::uint64_t* state, int words);
   /// The hash insert and prefetch take: its top bits are the shard.
