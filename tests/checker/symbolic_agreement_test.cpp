@@ -7,7 +7,9 @@
 //
 // ctest runs a sample drawn with a fixed seed. The whole matrix (71 shapes x
 // 16 configurations) runs with MORPHCHECK_Z3_AGREEMENT=full, a slice with
-// robots:N (shapes of at most N robots) or shapes:B0,BB00 (those shapes):
+// robots:N (shapes of at most N robots) or shapes:B0,BB00 (those shapes; an
+// entry may narrow its shape's configurations by their fields in order,
+// B0L0R0/multiple/hardened):
 //   MORPHCHECK_Z3_AGREEMENT=full build/default/tests/checker/symbolic_test --gtest_filter='SymbolicAgreement.Sample*'
 // printing one line per configuration.
 
@@ -113,6 +115,18 @@ std::string compare(const Config& c) {
   return "";
 }
 
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> out(1);
+  for (char ch : text) {
+    if (ch == sep) {
+      out.emplace_back();
+    } else {
+      out.back() += ch;
+    }
+  }
+  return out;
+}
+
 TEST(SymbolicAgreement, SampleOfTheMatrix) {
   const std::vector<Config> all = matrix();
   ASSERT_EQ(all.size(), 71u * 16u);
@@ -131,9 +145,23 @@ TEST(SymbolicAgreement, SampleOfTheMatrix) {
       if (organisms::parse_sequence(c.sequence).size() <= n) chosen.push_back(c);
     }
   } else if (slice.rfind("shapes:", 0) == 0) {
-    const std::string list = "," + slice.substr(7) + ",";
+    const std::vector<std::string> entries = split(slice.substr(7), ',');
+    std::vector<int> matched(entries.size(), 0);
     for (const Config& c : all) {
-      if (list.find("," + c.sequence + ",") != std::string::npos) chosen.push_back(c);
+      const std::vector<std::string> fields = split(name(c), ' ');
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        const std::vector<std::string> want = split(entries[e], '/');
+        bool match = want.size() <= fields.size();
+        for (std::size_t i = 0; match && i < want.size(); ++i) match = want[i] == fields[i];
+        if (match) {
+          ++matched[e];
+          chosen.push_back(c);
+          break;
+        }
+      }
+    }
+    for (std::size_t e = 0; e < entries.size(); ++e) {
+      EXPECT_GT(matched[e], 0) << "MORPHCHECK_Z3_AGREEMENT: '" << entries[e] << "' names no configuration of the matrix";
     }
   } else if (full) {
     FAIL() << "MORPHCHECK_Z3_AGREEMENT: expected full, robots:N or shapes:SEQ,SEQ, got '" << slice << "'";
