@@ -422,9 +422,7 @@ CheckResult breadth_first_search(const TransitionSystem& system, const CheckDef&
   result.stats.full_expansions = expansions.load() - reduced_expansions.load();
   result.stats.depth = depth;
   result.stats.bytes_per_state = static_cast<double>(store.bytes()) / static_cast<double>(std::max<std::size_t>(1, store.size()));
-  result.stats.key_bits = store.key_bits();
-  result.stats.compact_shards = store.compact_shards();
-  result.stats.shards = StateStore::kShards;
+  result.stats.store = Stats::Store{store.key_bits(), store.compact_shards(), StateStore::kShards};
   result.stats.peak_memory_bytes = std::max(budget.peak(), store.bytes());
 
   std::vector<detail::ViolationSite> sites;

@@ -41,8 +41,7 @@ class StateKey {
         first_(word_bits.empty() ? 0 : word_bits[0]),
         second_(word_bits.size() < 2 ? 0 : word_bits[1]),
         words_(static_cast<int>(word_bits.size())),
-        narrow_(std::min(bits_, 64)),
-        wide_(64) {
+        mixer_(std::min(bits_, 64)) {
     if (bits_ == 0) throw std::logic_error("StateKey: the state has no key (too wide)");
     for (int b : word_bits) {
       if (b < 1 || b > 63) throw std::logic_error("StateKey: a word's usable bits out of range");
@@ -72,26 +71,26 @@ class StateKey {
   /// (above 64) with the top of that mix; mix the top 64 bits. Every input
   /// bit then reaches the top 64, which choose shard and home.
   U128 mix(U128 v) const {
-    if (bits_ <= 64) return narrow_.mix(static_cast<std::uint64_t>(v));
+    if (bits_ <= 64) return mixer_.mix(static_cast<std::uint64_t>(v));
     const int h = bits_ - 64;
-    std::uint64_t lo = wide_.mix(static_cast<std::uint64_t>(v));
+    std::uint64_t lo = mixer_.mix(static_cast<std::uint64_t>(v));
     std::uint64_t hi = static_cast<std::uint64_t>(v >> 64) ^ (lo >> (64 - h));
     const std::uint64_t low_keep = lo & ((std::uint64_t{1} << h) - 1);
-    const std::uint64_t top = wide_.mix((hi << (64 - h)) | (lo >> h));
+    const std::uint64_t top = mixer_.mix((hi << (64 - h)) | (lo >> h));
     lo = (top << h) | low_keep;
     hi = top >> (64 - h);
     return (static_cast<U128>(hi) << 64) | lo;
   }
   U128 unmix(U128 v) const {
-    if (bits_ <= 64) return narrow_.unmix(static_cast<std::uint64_t>(v));
+    if (bits_ <= 64) return mixer_.unmix(static_cast<std::uint64_t>(v));
     const int h = bits_ - 64;
     std::uint64_t lo = static_cast<std::uint64_t>(v);
     std::uint64_t hi = static_cast<std::uint64_t>(v >> 64);
     const std::uint64_t low_keep = lo & ((std::uint64_t{1} << h) - 1);
-    const std::uint64_t top = wide_.unmix((hi << (64 - h)) | (lo >> h));
+    const std::uint64_t top = mixer_.unmix((hi << (64 - h)) | (lo >> h));
     lo = (top << h) | low_keep;
     hi = (top >> (64 - h)) ^ (lo >> (64 - h));
-    lo = wide_.unmix(lo);
+    lo = mixer_.unmix(lo);
     return (static_cast<U128>(hi) << 64) | lo;
   }
 
@@ -118,8 +117,7 @@ class StateKey {
   int first_;   // word 0's usable bits (1..63)
   int second_;  // word 1's, or 0
   int words_;
-  BitMixer narrow_;
-  BitMixer wide_;
+  BitMixer mixer_;  // on min(bits, 64): the whole key, or a wide key's low and top 64 bits
 };
 
 }  // namespace morphcheck::checker::detail

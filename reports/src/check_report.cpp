@@ -108,10 +108,10 @@ std::string check_to_json(const checker::ProtocolSystem& system, const checker::
              {"state_words", s.state_words}}}};
   // The visited set's layout at the end (docs/checker.md, "Visited set"):
   // only for a search that stored states.
-  if (s.shards > 0) {
-    doc["stats"]["store"] = {{"key_bits", s.key_bits == 0 ? json(nullptr) : json(s.key_bits)},
-                             {"compact_shards", s.compact_shards},
-                             {"shards", s.shards}};
+  if (s.store) {
+    doc["stats"]["store"] = {{"key_bits", s.store->key_bits == 0 ? json(nullptr) : json(s.store->key_bits)},
+                             {"compact_shards", s.store->compact_shards},
+                             {"shards", s.store->shards}};
   }
   // Partial-order reduction (docs/checker.md): counterexamples are real
   // runs, not always the shortest.

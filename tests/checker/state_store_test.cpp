@@ -225,26 +225,32 @@ TEST(StateStore, CompactOneWordMatchesTheOracle) {
   }
 }
 
-// One-word states of 50 bits chosen, through the inverse mix, to collide:
-// for each shard, runs of states whose mixed rest is consecutive (one home,
-// different remainders), and states whose rests differ only in their home
-// bits (equal remainders); each twice.
-constexpr int kCollidingBits = 50;
-std::vector<std::vector<std::uint64_t>> colliding_states() {
-  const BitMixer mix(kCollidingBits);
+// States chosen, through the inverse of the store's mix (StateKey), to
+// collide: for each shard, runs of states whose mixed rest is consecutive
+// (one home, different remainders), and states whose rests differ only in
+// their home bits, 7 below the top (equal remainders); each twice.
+std::vector<std::vector<std::uint64_t>> colliding_states(const std::vector<int>& word_bits) {
+  const StateKey key(word_bits);
+  const int rest = key.rest_bits();
   std::vector<std::vector<std::uint64_t>> states;
+  auto add = [&](U128 mixed) {
+    std::vector<std::uint64_t> state(word_bits.size());
+    key.unpack(key.unmix(mixed), state.data());
+    states.push_back(std::move(state));
+  };
   for (std::uint64_t shard = 0; shard < 64; ++shard) {
-    const std::uint64_t top = shard << (kCollidingBits - 6);
-    for (std::uint64_t i = 0; i < 100; ++i) states.push_back({mix.unmix(top | ((std::uint64_t{7} << 30) + i))});
-    for (std::uint64_t home = 0; home < 100; ++home) states.push_back({mix.unmix(top | (home << 37) | 11)});
+    const U128 top = static_cast<U128>(shard) << rest;
+    for (std::uint64_t i = 0; i < 100; ++i) add(top | ((static_cast<U128>(7) << (rest - 14)) + i));
+    for (std::uint64_t home = 0; home < 100; ++home) add(top | (static_cast<U128>(home) << (rest - 7)) | 11);
   }
   const auto first = states;
   states.insert(states.end(), first.begin(), first.end());
   return states;
 }
+constexpr int kCollidingBits = 50;
 
 TEST(StateStore, CompactOneWordStatesChosenToCollideInEveryShard) {
-  check_store(StoreKind::compact, 1, {kCollidingBits}, colliding_states(), 200 * 32);
+  check_store(StoreKind::compact, 1, {kCollidingBits}, colliding_states({kCollidingBits}), 200 * 32);
 }
 
 TEST(StateStore, CompactOneWordRefusesBitsBeyondTheDeclaredWidth) {
@@ -346,30 +352,9 @@ TEST(StateStore, CompactShortTwoWordMatchesTheOracle) {
   }
 }
 
-// Seventy-bit states chosen, through the inverse of the wide mix, to
-// collide in every shard: runs of one home with consecutive remainders, and
-// equal remainders in different homes; each twice.
-std::vector<std::vector<std::uint64_t>> colliding_wide_states() {
-  const StateKey key({63, 7});
-  std::vector<std::vector<std::uint64_t>> states;
-  auto add = [&](U128 mixed) {
-    std::vector<std::uint64_t> s(2);
-    key.unpack(key.unmix(mixed), s.data());
-    states.push_back(std::move(s));
-  };
-  for (std::uint64_t shard = 0; shard < 64; ++shard) {
-    const U128 top = static_cast<U128>(shard) << 64;
-    for (std::uint64_t i = 0; i < 100; ++i) add(top | ((std::uint64_t{7} << 40) + i));
-    for (std::uint64_t home = 0; home < 100; ++home) add(top | (static_cast<U128>(home) << 57) | 11);
-  }
-  const auto first = states;
-  states.insert(states.end(), first.begin(), first.end());
-  return states;
-}
-
 TEST(StateStore, CompactShortTwoWordStatesChosenToCollideInEveryShard) {
-  check_store(StoreKind::compact, 2, {63, 7}, colliding_wide_states(), 200 * 32);
-  EXPECT_EQ(check_store(StoreKind::automatic, 2, {63, 7}, colliding_wide_states(), 200 * 32, StateStore::kShards * 1024),
+  check_store(StoreKind::compact, 2, {63, 7}, colliding_states({63, 7}), 200 * 32);
+  EXPECT_EQ(check_store(StoreKind::automatic, 2, {63, 7}, colliding_states({63, 7}), 200 * 32, StateStore::kShards * 1024),
             StateStore::kShards);
 }
 
@@ -540,7 +525,7 @@ TEST(StateStore, AutomaticOneWordChangesEachShardToCompactAtItsShareAndMatchesTh
 }
 
 TEST(StateStore, AutomaticOneWordStatesChosenToCollideAcrossTheChange) {
-  EXPECT_EQ(check_store(StoreKind::automatic, 1, {kCollidingBits}, colliding_states(), 200 * 32, StateStore::kShards * 1024),
+  EXPECT_EQ(check_store(StoreKind::automatic, 1, {kCollidingBits}, colliding_states({kCollidingBits}), 200 * 32, StateStore::kShards * 1024),
             StateStore::kShards);
 }
 

@@ -47,12 +47,15 @@ struct Stats {
   std::size_t peak_memory_bytes = 0; // visited set plus queues, at the largest
   int threads = 1;
   int state_words = 1;
-  // The visited set (state_store.hpp), at the end: the bits its key keeps
-  // of a short state (0: a longer state, hashed), and how many of its
-  // shards were in the compact layout (of StateStore::kShards).
-  int key_bits = 0;
-  int compact_shards = 0;
-  int shards = 0;
+  /// The visited set (state_store.hpp) at the end of a search that stored
+  /// states: the bits its key keeps of a short state (0: hashed), and how
+  /// many of its shards were in the compact layout.
+  struct Store {
+    int key_bits = 0;
+    int compact_shards = 0;
+    int shards = 0;
+  };
+  std::optional<Store> store;
   bool reduction = false;                // partial-order reduction was on
   std::uint64_t reduced_expansions = 0;  // states expanded with an ample set only
   std::uint64_t full_expansions = 0;     // states expanded with every successor
