@@ -96,6 +96,12 @@ class StateKey {
 
   /// The mixed key of a state.
   U128 of(const std::uint64_t* state) const { return mix(pack(state)); }
+  /// hash(of(state)) for a one-word key, without the 128-bit detour: the
+  /// search computes it for every successor.
+  std::uint64_t hash_of_word(std::uint64_t word) const {
+    if ((word >> first_) != 0) throw std::logic_error("a state has bits set beyond the width its system declared");
+    return mixer_.mix(word) << (64 - bits_);
+  }
   /// Its top 64 bits, left-aligned (a shorter key is shifted up): the top
   /// kShardBits choose the shard, the next ones the plain slot.
   std::uint64_t hash(U128 key) const {

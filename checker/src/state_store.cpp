@@ -26,7 +26,9 @@ constexpr std::size_t kInitialCapacity = 64;
 // doubling: its plain tables are the small ones (a shard changes to compact
 // before its share is passed), where moving each state fewer times is worth
 // more than the memory (load 3/8 to 3/4).
-constexpr double kMaxLoad = 0.75;
+// (in integers: the test runs before every insert)
+constexpr std::size_t kMaxLoadNum = 3;
+constexpr std::size_t kMaxLoadDen = 4;
 // Tree compression: ids start this wide, and widen by kWiden bits at a time
 // (each widening rebuilds the shard's pair table; two bits at a time keeps
 // the rebuilds few and wastes at most a bit or so per id).
@@ -34,9 +36,7 @@ constexpr int kInitialIdBits = 6;
 constexpr int kWiden = 2;
 constexpr int kMaxIdBits = 32;
 
-bool plain_full(std::size_t count, std::size_t capacity) {
-  return static_cast<double>(count + 1) > kMaxLoad * static_cast<double>(capacity);
-}
+bool plain_full(std::size_t count, std::size_t capacity) { return (count + 1) * kMaxLoadDen > kMaxLoadNum * capacity; }
 std::size_t plain_grown(std::size_t capacity, bool doubling) { return doubling ? 2 * capacity : capacity + capacity / 2; }
 }  // namespace
 
@@ -110,7 +110,7 @@ std::uint64_t StateStore::hash(const std::uint64_t* state, int words) {
 }
 
 std::uint64_t StateStore::key_hash(const std::uint64_t* state) const {
-  if (key_) return key_->hash(key_->of(state));
+  if (key_) return words_ == 1 ? key_->hash_of_word(state[0]) : key_->hash(key_->of(state));
   return hash(state, words_);
 }
 

@@ -344,6 +344,24 @@ TEST(StateKey, RefusesBitsBeyondEachWordsWidth) {
   EXPECT_THROW(narrow.pack(first_too_wide), std::logic_error);
 }
 
+TEST(StateKey, OneWordHashIsTheGeneralPathsHash) {
+  // The search's shortcut for one-word keys (hash_of_word) must file every
+  // state where the general path (hash(of(state))) does, including the
+  // narrow widths BitMixer widens to 8 bits, and refuse the same stray bits.
+  for (int width : {3, 8, 20, 56, 61, 63}) {
+    const StateKey key({width});
+    SCOPED_TRACE(width);
+    std::mt19937_64 rng(static_cast<std::uint64_t>(width));
+    for (int i = 0; i < 2000; ++i) {
+      const std::uint64_t word = rng() & low_bits(width);
+      ASSERT_EQ(key.hash_of_word(word), key.hash(key.of(&word)));
+    }
+    const std::uint64_t stray = std::uint64_t{1} << width;
+    EXPECT_THROW(key.hash_of_word(stray), std::logic_error);
+    EXPECT_THROW(key.of(&stray), std::logic_error);
+  }
+}
+
 TEST(StateStore, CompactShortTwoWordMatchesTheOracle) {
   for (const auto& wb : kShortTwoWordWidths) {
     SCOPED_TRACE(StateKey::bits_for(wb));
