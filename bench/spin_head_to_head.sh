@@ -11,7 +11,8 @@
 # instances are the ones the engines differ on (organism 1 and 2, both
 # strategies, K = 2 and 3, IR loss). tables: the earlier export tabulated
 # from our own search (small instances only: its pan grows with the state
-# graph).
+# graph). SPIN_INSTANCES=bench: instead of those, the instances of
+# bench/checker_bench.cpp (organism 2, both worlds), exported from the rules.
 #
 # MORPHCHECK should be the release build (build/release/cli/morphcheck),
 # run at -j 2. SPIN runs with its best settings for a one-process safety
@@ -34,11 +35,19 @@ NCORE=${SPIN_NCORE:-1}
 COMPRESSION=${SPIN_COMPRESSION:-COLLAPSE}
 MEMLIM=${SPIN_MEMLIM:-6000}
 mkdir -p "$OUT"
-TABLE="$OUT/spin_head_to_head_$FROM${SPIN_NCORE:+_ncore$SPIN_NCORE}${SPIN_COMPRESSION:+_$SPIN_COMPRESSION}.md"
+TABLE="$OUT/spin_head_to_head_$FROM${SPIN_INSTANCES:+_$SPIN_INSTANCES}${SPIN_NCORE:+_ncore$SPIN_NCORE}${SPIN_COMPRESSION:+_$SPIN_COMPRESSION}.md"
 NICE="nice -n 10"
 
 # name | shape and options (as for check and export) | pan's -w
-if [ "$FROM" = rules ]; then
+if [ "${SPIN_INSTANCES:-}" = bench ]; then
+  INSTANCES=(
+    "organism 2, single, K = 3, IR loss, permissive|organism2 --strategy single -k 3 --faults ir-loss --world permissive|22"
+    "organism 2, multiple, K = 3, IR loss, permissive|organism2 --strategy multiple -k 3 --faults ir-loss --world permissive|26"
+    "organism 2, multiple, K = 2, permissive|organism2 --strategy multiple -k 2 --world permissive|22"
+    "organism 2, single, K = 3, IR loss|organism2 --strategy single -k 3 --faults ir-loss|22"
+    "organism 2, multiple, K = 2|organism2 --strategy multiple -k 2|24"
+  )
+elif [ "$FROM" = rules ]; then
   INSTANCES=(
     "organism 1, single, K = 2, IR loss|organism1 --strategy single -k 2 --faults ir-loss|22"
     "organism 1, multiple, K = 2, IR loss|organism1 --strategy multiple -k 2 --faults ir-loss|22"
