@@ -32,6 +32,7 @@ Evaluator::Evaluator(const model::AbstractModel& model) : m_(model) {
     cells_can_clash_ = cells_can_clash_ || same_cell_[c] != 0 || ((on_socket_ >> c) & 1u);
     all_data_correct_ = all_data_correct_ && node_data_correct_[c];
   }
+  build_site_tables();
 }
 
 namespace {
@@ -157,13 +158,66 @@ bool Evaluator::beacon_error(const Decoded& d, std::uint64_t open, std::string* 
   return false;
 }
 
+namespace {
+constexpr std::uint8_t kBeaconOff = 0;
+constexpr std::uint8_t kBeaconWrong = 1;
+constexpr std::uint8_t kBeaconOn = 2;
+}  // namespace
+
+void Evaluator::build_site_tables() {
+  // Each entry is shape_error's and beacon_error's test of one site, as
+  // they make it, for every code that site's field can hold.
+  const organisms::Tree& t = m_.instance().target;
+  const std::size_t sites = m_.sites().size();
+  site_codes_ = static_cast<std::size_t>(m_.site_codes());
+  shape_error_at_.assign(sites * site_codes_, 0);
+  beacon_at_.assign(sites * site_codes_, kBeaconOff);
+  for (std::size_t s = 0; s < sites; ++s) {
+    const NodeId child = m_.sites()[s].child;
+    // shape_error's second test is of the node docked at this site.
+    bool data_wrong = false;
+    for (NodeId c = 1; c < t.size() && !all_data_correct_; ++c) {
+      if (m_.site_of_node(c) == static_cast<int>(s) && !node_data_correct_[c]) data_wrong = true;
+    }
+    for (std::size_t code = 0; code < site_codes_; ++code) {
+      const model::SiteState& st = m_.site_record(static_cast<int>(code));
+      const bool filled = st.face.status == FaceStatus::Filled;
+      const bool stray = filled && st.child != ChildPhase::Phantom && child == organisms::kNoNode;
+      shape_error_at_[s * site_codes_ + code] = stray || (data_wrong && st.child == ChildPhase::Informed);
+      if (st.face.beacon) beacon_at_[s * site_codes_ + code] = filled || child == organisms::kNoNode ? kBeaconWrong : kBeaconOn;
+    }
+  }
+}
+
+bool Evaluator::shape_error_by_table(const Decoded& d) const {
+  const std::uint8_t* row = shape_error_at_.data();
+  for (std::size_t s = 0; s < m_.sites().size(); ++s, row += site_codes_) {
+    if (row[d.site_code[s]]) return true;
+  }
+  return false;
+}
+
+bool Evaluator::beacon_error_by_table(const Decoded& d, std::uint64_t open) const {
+  const bool single = m_.protocol().strategy == model::Strategy::SingleEntry;
+  const std::uint8_t* row = beacon_at_.data();
+  for (std::size_t s = 0; s < m_.sites().size(); ++s, row += site_codes_) {
+    const std::uint8_t b = row[d.site_code[s]];
+    if (b == kBeaconOff) continue;
+    if (b == kBeaconWrong || !((open >> s) & 1u)) return true;
+    // Single entry: whose turn it is needs the organism's count (rare: a
+    // beacon is on at one site at a time there).
+    if (single) return beacon_error(d, open, nullptr);
+  }
+  return false;
+}
+
 PropertyMask Evaluator::state_violations(const Decoded& d, std::uint64_t open, PropertyMask only) const {
   PropertyMask mask = 0;
   auto wanted = [&](PropertyId p) { return (only & bit(p)) != 0; };
   if (wanted(PropertyId::NoDoubleDocking) && double_docking(d, nullptr)) mask |= bit(PropertyId::NoDoubleDocking);
   if (wanted(PropertyId::NoOverlap) && overlap(d, nullptr)) mask |= bit(PropertyId::NoOverlap);
-  if (wanted(PropertyId::ShapeCorrect) && shape_error(d, nullptr)) mask |= bit(PropertyId::ShapeCorrect);
-  if (wanted(PropertyId::BeaconDiscipline) && beacon_error(d, open, nullptr)) mask |= bit(PropertyId::BeaconDiscipline);
+  if (wanted(PropertyId::ShapeCorrect) && shape_error_by_table(d)) mask |= bit(PropertyId::ShapeCorrect);
+  if (wanted(PropertyId::BeaconDiscipline) && beacon_error_by_table(d, open)) mask |= bit(PropertyId::BeaconDiscipline);
   return mask;
 }
 
