@@ -52,12 +52,8 @@ class StateKey {
 
   /// The state's bits as one number below 2^bits (word 1's above word 0's).
   U128 pack(const std::uint64_t* state) const {
-    if ((state[0] >> first_) != 0) throw std::logic_error("a state has bits set beyond the width its system declared");
-    U128 v = state[0];
-    if (words_ == 2) {
-      if ((state[1] >> second_) != 0) throw std::logic_error("a state has bits set beyond the width its system declared");
-      v |= static_cast<U128>(state[1]) << first_;
-    }
+    U128 v = within(state[0], first_);
+    if (words_ == 2) v |= static_cast<U128>(within(state[1], second_)) << first_;
     return v;
   }
   /// pack's inverse.
@@ -98,10 +94,7 @@ class StateKey {
   U128 of(const std::uint64_t* state) const { return mix(pack(state)); }
   /// hash(of(state)) for a one-word key, without the 128-bit detour: the
   /// search computes it for every successor.
-  std::uint64_t hash_of_word(std::uint64_t word) const {
-    if ((word >> first_) != 0) throw std::logic_error("a state has bits set beyond the width its system declared");
-    return mixer_.mix(word) << (64 - bits_);
-  }
+  std::uint64_t hash_of_word(std::uint64_t word) const { return mixer_.mix(within(word, first_)) << (64 - bits_); }
   /// Its top 64 bits, left-aligned (a shorter key is shifted up): the top
   /// kShardBits choose the shard, the next ones the plain slot.
   std::uint64_t hash(U128 key) const {
@@ -119,6 +112,12 @@ class StateKey {
   }
 
  private:
+  // The word, refused if it has bits set at or above `width`.
+  static std::uint64_t within(std::uint64_t word, int width) {
+    if ((word >> width) != 0) throw std::logic_error("a state has bits set beyond the width its system declared");
+    return word;
+  }
+
   int bits_;
   int first_;   // word 0's usable bits (1..63)
   int second_;  // word 1's, or 0

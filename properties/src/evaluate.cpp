@@ -172,18 +172,18 @@ void Evaluator::build_site_tables() {
   site_codes_ = static_cast<std::size_t>(m_.site_codes());
   shape_error_at_.assign(sites * site_codes_, 0);
   beacon_at_.assign(sites * site_codes_, kBeaconOff);
+  // shape_error's second test, of the node docked at a site: is its data wrong?
+  std::vector<bool> data_wrong(sites, false);
+  for (NodeId c = 1; c < t.size(); ++c) {
+    if (const int s = m_.site_of_node(c); s >= 0 && !node_data_correct_[c]) data_wrong[static_cast<std::size_t>(s)] = true;
+  }
   for (std::size_t s = 0; s < sites; ++s) {
     const NodeId child = m_.sites()[s].child;
-    // shape_error's second test is of the node docked at this site.
-    bool data_wrong = false;
-    for (NodeId c = 1; c < t.size() && !all_data_correct_; ++c) {
-      if (m_.site_of_node(c) == static_cast<int>(s) && !node_data_correct_[c]) data_wrong = true;
-    }
     for (std::size_t code = 0; code < site_codes_; ++code) {
       const model::SiteState& st = m_.site_record(static_cast<int>(code));
       const bool filled = st.face.status == FaceStatus::Filled;
       const bool stray = filled && st.child != ChildPhase::Phantom && child == organisms::kNoNode;
-      shape_error_at_[s * site_codes_ + code] = stray || (data_wrong && st.child == ChildPhase::Informed);
+      shape_error_at_[s * site_codes_ + code] = stray || (data_wrong[s] && st.child == ChildPhase::Informed);
       if (st.face.beacon) beacon_at_[s * site_codes_ + code] = filled || child == organisms::kNoNode ? kBeaconWrong : kBeaconOn;
     }
   }

@@ -5,13 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include <deque>
-#include <set>
+#include <string>
 #include <vector>
 
 #include "check_fixture.hpp"
 #include "model_steps.hpp"
-#include "morphcheck/model/model_limitation.hpp"
 
 namespace morphcheck::testing {
 namespace {
@@ -31,16 +29,11 @@ Count compare_everywhere(const RunSpec& spec) {
   const model::AbstractModel model(instance_for(spec));
   const checker::ProtocolSystem system(model);
   const properties::Evaluator& eval = system.evaluator();
-  auto ex = system.make_expander();
-  std::vector<std::uint64_t> init(static_cast<std::size_t>(system.words()));
-  system.initial_state(init.data());
-  std::set<std::vector<std::uint64_t>> seen{init};
-  std::deque<std::vector<std::uint64_t>> queue{init};
   Count n;
   model::Decoded d;
-  while (!queue.empty()) {
-    const std::vector<std::uint64_t> state = std::move(queue.front());
-    queue.pop_front();
+  // A mutant can lead where the abstract model stops (the search then ends
+  // incomplete); such a state is still compared.
+  n.beyond_the_model = checker::test::for_each_reachable(system, [&](const std::vector<std::uint64_t>& state) {
     ++n.states;
     model.decode(state.data(), d);
     const std::uint64_t open = model.open_sites(d);
@@ -51,18 +44,7 @@ Count compare_everywhere(const RunSpec& spec) {
       EXPECT_EQ(table, !why.empty()) << properties::info(p).name << " in state " << n.states << ": " << why;
       if (table) ++(p == PropertyId::ShapeCorrect ? n.shape_errors : n.beacon_errors);
     }
-    std::vector<checker::test::Step> steps;
-    try {
-      steps = checker::test::successors_of(system, *ex, state);
-    } catch (const model::ModelLimitation&) {
-      // A mutant can lead where the abstract model stops (the search then
-      // ends incomplete); the state itself was compared above.
-      ++n.beyond_the_model;
-    }
-    for (auto& [next, label] : steps) {
-      if (seen.insert(next).second) queue.push_back(std::move(next));
-    }
-  }
+  });
   return n;
 }
 

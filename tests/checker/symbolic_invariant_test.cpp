@@ -7,9 +7,9 @@
 
 #include <fmt/format.h>
 
-#include <deque>
 #include <set>
 
+#include "model_steps.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/symbolic.hpp"
 #include "morphcheck/organisms/resolve.hpp"
@@ -38,30 +38,10 @@ model::Instance instance(const Config& c, int k) {
 /// Every reachable state of the explicit model (small instances only).
 std::vector<SymbolicState> reachable(const model::AbstractModel& m) {
   const ProtocolSystem sys(m);
-  auto ex = sys.make_expander();
-  struct Collect final : SuccessorVisitor {
-    int words;
-    std::vector<std::vector<std::uint64_t>> out;
-    explicit Collect(int w) : words(w) {}
-    void operator()(const std::uint64_t* s, std::uint64_t, PropertyMask) override { out.emplace_back(s, s + words); }
-  };
-  std::set<std::vector<std::uint64_t>> seen;
-  std::deque<std::vector<std::uint64_t>> queue;
-  std::vector<std::uint64_t> init(static_cast<std::size_t>(sys.words()));
-  sys.initial_state(init.data());
-  seen.insert(init);
-  queue.push_back(init);
   std::vector<SymbolicState> out;
-  while (!queue.empty()) {
-    const std::vector<std::uint64_t> s = queue.front();
-    queue.pop_front();
-    out.push_back(symbolic_state(m, s.data()));
-    Collect c(sys.words());
-    ex->expand(s.data(), c);
-    for (auto& t : c.out) {
-      if (seen.insert(t).second) queue.push_back(std::move(t));
-    }
-  }
+  const std::size_t refused =
+      test::for_each_reachable(sys, [&](const std::vector<std::uint64_t>& s) { out.push_back(symbolic_state(m, s.data())); });
+  EXPECT_EQ(refused, 0u) << "the model refused to expand some states";
   return out;
 }
 
