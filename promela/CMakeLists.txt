@@ -2,6 +2,7 @@ morphcheck_add_library(promela
   SOURCES
     src/tabulate.cpp
     src/emit.cpp
+    src/comment_text.cpp
     src/trail.cpp
     src/trail_walk.cpp
     src/rules_emit.cpp

@@ -23,7 +23,7 @@ ImportedTrail import_rules_trail(const checker::ProtocolSystem& system, const nl
                                  properties::PropertyMask properties) {
   const model::AbstractModel& m = system.model();
   const properties::PropertyMask safety = properties & ~properties::bit(properties::PropertyId::NoDeadlock);
-  if (map.value("version", 0) != kRulesMapFormatVersion) {
+  if (!(map.contains("version") && map.at("version") == kRulesMapFormatVersion)) {
     throw ExportError(fmt::format("not a morphcheck-promela-rules-map version {} file", kRulesMapFormatVersion));
   }
   checker::SymbolicRules r;

@@ -25,7 +25,7 @@ ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::str
     throw ExportError(fmt::format("the map is not JSON: {}", e.what()));
   }
   if (map.value("format", "") == "morphcheck-promela-rules-map") return detail::import_rules_trail(system, map, spin_output, properties);
-  if (map.value("format", "") != "morphcheck-promela-map" || map.value("version", 0) != kMapFormatVersion) {
+  if (map.value("format", "") != "morphcheck-promela-map" || !(map.contains("version") && map.at("version") == kMapFormatVersion)) {
     throw ExportError(fmt::format("not a morphcheck-promela-map version {} file", kMapFormatVersion));
   }
   const nlohmann::json& entries = map.at("entries");
@@ -36,7 +36,12 @@ ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::str
                                 const std::vector<detail::TrailCandidate>& successors) {
     if (id >= entries.size()) throw ExportError(fmt::format("line {}: step MC {} is not in the map ({} entries)", line_no, id, entries.size()));
     const nlohmann::json& entry = entries[id];
-    const int s = entry.at("site").get<int>();
+    // Read whole (get<int> wraps): a site the model does not have is no entry of its map.
+    const nlohmann::json& site = entry.at("site");
+    if (!site.is_number_unsigned() || site.get<std::uint64_t>() >= m.sites().size()) {
+      throw ExportError(fmt::format("step MC {}: its site {} is not one of the model's {} sites", id, site.dump(), m.sites().size()));
+    }
+    const int s = static_cast<int>(site.get<std::uint64_t>());
     const Values key = entry.at("key").get<Values>();
     const Values effect = entry.at("effect").get<Values>();
     if (fp.key(d, s) != key) {

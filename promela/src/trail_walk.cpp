@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <charconv>
 #include <regex>
 #include <sstream>
 
@@ -42,7 +43,13 @@ ImportedTrail walk_trail(const checker::ProtocolSystem& system, const std::strin
     ++line_no;
     std::smatch match;
     if (!std::regex_search(line, match, kStep)) continue;
-    const std::size_t id = std::stoul(match[1].str());
+    // Digits of any length: one that does not fit is no step of any map.
+    const std::string digits = match[1].str();
+    std::size_t id = 0;
+    if (const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id); ec != std::errc{}) {
+      throw ExportError(fmt::format("line {}: step MC {} is not in the map (no step has so large a number)", line_no,
+                                    digits.size() > 40 ? digits.substr(0, 40) + "..." : digits));
+    }
     m.decode(state.data(), d);
     const std::uint64_t open = m.open_sites(d);
     collect.out.clear();

@@ -107,5 +107,47 @@ TEST(ExportCli, FromIsRulesOrTables) {
   EXPECT_NE(out.find("--from"), std::string::npos) << out;
 }
 
+// Issue 27, item 1: a shape's path that ends the header comment must not
+// reach pan as code, whichever way the model is exported.
+TEST(ExportCli, APathCannotEndTheHeaderCommentAndBecomeCode) {
+  if (const std::string missing = spin_missing(); !missing.empty()) GTEST_SKIP() << missing;
+  TempDir dir;
+  const std::string payload = "x*/ c_code { __attribute__((constructor)) static void p(void){system(\"touch PWNED\");} } ";
+  const fs::path shape_dir = dir.path / payload;
+  fs::create_directories(shape_dir);
+  const fs::path shape = shape_dir / "*.shape";
+  std::ofstream(shape) << "morphcheck-shape 1\nname: i\nsequence: B0\n";
+  for (const std::string from : {"rules", "tables"}) {
+    std::string out;
+    const fs::path pml = dir.path / ("i-" + from + ".pml");
+    ASSERT_EQ(run_shell(kBin + " export --from " + from + " --promela '" + pml.string() + "' '" + shape.string() + "'", out), 0)
+        << out;
+    const std::string model = read(pml);
+    // The header comment ends only where the generator ends it: after the properties line.
+    const std::size_t end = model.find("*/");
+    ASSERT_NE(end, std::string::npos);
+    EXPECT_NE(model.rfind("   properties:", end), std::string::npos) << model.substr(0, end + 2);
+    EXPECT_NE(model.find("x\\x2a\\x2f c_code {"), std::string::npos) << model.substr(0, end + 2);
+    const SpinResult spin = run_spin(model);
+    EXPECT_FALSE(fs::exists(spin.dir / "PWNED")) << from;
+  }
+}
+
+// Issue 27, item 14: a step number of any length is bad input, not an internal failure.
+TEST(ExportCli, AHundredDigitStepIsBadInput) {
+  TempDir dir;
+  std::string out;
+  const fs::path pml = dir.path / "b0.pml";
+  ASSERT_EQ(run_shell(kBin + " export B0 -k 1 --promela '" + pml.string() + "'", out), 0) << out;
+  std::ofstream(dir.path / "spin.out") << "      MC " << std::string(100, '9') << "\n";
+  const fs::path trace = dir.path / "t.json";
+  EXPECT_EQ(run_shell(kBin + " import-trail '" + pml.string() + ".map.json' '" + (dir.path / "spin.out").string() +
+                          "' --trace '" + trace.string() + "'",
+                      out),
+            2);
+  EXPECT_NE(out.find("line 1: step MC " + std::string(40, '9') + "... is not in the map"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(trace));
+}
+
 }  // namespace
 }  // namespace morphcheck::testing
