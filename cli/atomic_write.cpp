@@ -18,7 +18,7 @@ namespace morphcheck::cli {
 namespace {
 
 [[noreturn]] void fail(const std::filesystem::path& path, const std::string& reason) {
-  throw std::runtime_error(fmt::format("cannot write {}: {}", escape_text(path.string()), reason));
+  throw OutputError(fmt::format("cannot write {}: {}", escape_text(path.string()), reason));
 }
 
 /// Writes everything, retrying short writes and EINTR; false with errno set on failure.
@@ -37,6 +37,14 @@ bool write_all(int fd, std::string_view content) {
   return true;
 }
 
+/// The path names the file open as descriptor fd (the same device and inode).
+bool is_descriptor(const std::filesystem::path& path, int fd) {
+  struct stat named {};
+  struct stat open {};
+  return ::stat(path.c_str(), &named) == 0 && ::fstat(fd, &open) == 0 && named.st_dev == open.st_dev &&
+         named.st_ino == open.st_ino;
+}
+
 mode_t current_umask() {
   const mode_t mask = ::umask(0);
   ::umask(mask);
@@ -52,6 +60,17 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     return;
   }
   if (path.empty()) fail(path, "empty file name");
+  // A path that is this process's standard output or error (/dev/stdout
+  // when stdout is redirected to a file, /proc/self/fd/1) is written
+  // through that descriptor: renaming over it would replace the link, or
+  // the file the shell opened, and the redirection would get nothing.
+  for (const int fd : {STDOUT_FILENO, STDERR_FILENO}) {
+    if (is_descriptor(path, fd)) {
+      if (fd == STDOUT_FILENO) std::fflush(stdout);
+      if (!write_all(fd, content)) fail(path, std::strerror(errno));
+      return;
+    }
+  }
 
   // An existing target that is not a regular file is written in place.
   struct stat target {};

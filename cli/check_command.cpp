@@ -37,7 +37,9 @@
 #include "morphcheck/reports/liveness_report.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "replay_option.hpp"
+#include "run_watchdog.hpp"
 #include "size_option.hpp"
 
 namespace morphcheck::cli {
@@ -131,7 +133,11 @@ int run_check(const CheckOptions& o) {
 
   // Ctrl-C stops the search like a limit (interrupt.hpp).
   const InterruptGuard interrupt;
-  def.stop = InterruptGuard::flag();
+  // The limits of the whole run, for every engine (run_watchdog.hpp); with no
+  // --max-memory, most of the memory available now, so no run is killed.
+  const RunWatchdog watchdog(InterruptGuard::flag(), o.time_limit,
+                             def.max_memory_bytes != 0 ? def.max_memory_bytes : default_memory_limit());
+  def.stop = watchdog.flag();
   const bool any_k = !parse_free_robots(o.free_robots).has_value();
   if (!o.order_file.empty() && (strategies.size() != 1 || strategies.front() != model::Strategy::SingleEntry)) {
     throw InputError("--order sets the single-entry strategy's assembly order: it needs --strategy single");
@@ -139,6 +145,7 @@ int run_check(const CheckOptions& o) {
   // A trace records no order, so `trace` could not check it against its model.
   if (!o.order_file.empty() && !o.trace_file.empty()) throw InputError("--trace cannot record an --order (use --print-trace)");
   if (!any_k && (o.cap != 0 || o.max_k != 0)) throw InputError("--cap and --max-k need --free-robots any");
+  refuse_overlapping_paths({{"SHAPE", o.shape}, {"--order", o.order_file}}, {{"--trace", o.trace_file}});
   if (any_k && o.engine == "z3") {
     throw InputError("--free-robots any is the explicit engine's answer for every K; --engine z3 gives its own "
                      "(without --depth it proves for every K): choose one");
@@ -231,12 +238,14 @@ int run_check(const CheckOptions& o) {
     std::string symmetry_off;
     const auto symmetry = o.reduction == "symmetry" ? checker::mirror_symmetry(*model, symmetry_off) : nullptr;
     def.symmetry = symmetry.get();
-    const checker::CheckResult result = z3_run     ? z3_run->result
+    checker::CheckResult result = z3_run     ? z3_run->result
                                         : combined ? combined->combined.result
                                                    : checker::breadth_first_search(system, def);
     def.symmetry = nullptr;
     // Liveness: one more exploration, into a stored graph (checker/liveness.hpp).
-    const std::optional<checker::LivenessResult> live = z3_run || combined ? std::nullopt : run_liveness(system, def, liveness);
+    std::optional<checker::LivenessResult> live = z3_run || combined ? std::nullopt : run_liveness(system, def, liveness);
+    watchdog.name_stop(result.incomplete_reason);
+    if (live) watchdog.name_stop(live->incomplete_reason);
     if (!o.quiet && tty && result.stats.seconds >= def.progress_interval_seconds) fmt::print(stderr, "\n");
     const reports::CheckContext ctx{shape.name, result.stats.threads, z3_run ? z3_stats_line(*z3_run) : std::string(),
                                     z3_run && z3_run->all_k ? "any" : ""};
@@ -338,11 +347,12 @@ void register_check_command(CLI::App& app) {
                   "With --free-robots any: a violation of the capped model is checked again at K = C..N (default C + 1)")
       ->check(CLI::Range(1, model::kMaxFreeRobots));
   cmd->add_option("--faults", opts->faults,
-                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death")->capture_default_str();
+                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death")->capture_default_str()
+      ->check(comma_list());
   cmd->add_option("--property", opts->properties,
                   "Comma-separated: all, no-double-docking, no-overlap, lock-on-sender, shape-correct, beacon-discipline, "
                   "no-deadlock; liveness: always-assemblable, eventually-assembled")
-      ->capture_default_str();
+      ->capture_default_str()->check(comma_list());
   cmd->add_option("--threads,-j", opts->threads, "Worker threads; 0 = one per core")
       ->check(CLI::Range(0, 64))->capture_default_str();
   cmd->add_flag("--json", opts->json, "Print one JSON object (an array with --strategy both)");

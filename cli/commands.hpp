@@ -20,7 +20,8 @@ namespace morphcheck::cli {
 /// Exit codes shared by every command.
 inline constexpr int kExitSuccess = 0;
 inline constexpr int kExitFailure = 1;     // an I/O failure or an internal error
-inline constexpr int kExitBadInput = 2;    // bad arguments, shape, file or sequence; message on stderr
+inline constexpr int kExitBadInput = 2;    // bad arguments, shape, file or sequence, an unwritable output; message on stderr
+inline constexpr int kExitIncomplete = 3;  // a limit or a signal stopped the work before everything was decided
 
 /// Bad input found by a command itself (e.g. options that do not fit
 /// together). main() prints it on stderr and exits with kExitBadInput.

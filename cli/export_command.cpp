@@ -26,6 +26,7 @@
 #include "morphcheck/reports/trace.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 
 namespace morphcheck::cli {
 
@@ -89,6 +90,8 @@ std::string instance_text(const ExportOptions& o) {
 }
 
 int run_export(const ExportOptions& o) {
+  const std::string map_file = o.map_file.empty() ? o.promela_file + ".map.json" : o.map_file;
+  refuse_overlapping_paths({{"SHAPE", o.shape}}, {{"--promela", o.promela_file}, {"--map", map_file}});
   const Built b = build(o);
   promela::ExportDef def;
   def.properties = b.properties;
@@ -103,7 +106,6 @@ int run_export(const ExportOptions& o) {
   } catch (const model::ModelLimitation& e) {
     throw InputError(fmt::format("cannot export {}: {}", o.shape, e.what()));
   }
-  const std::string map_file = o.map_file.empty() ? o.promela_file + ".map.json" : o.map_file;
   try {
     write_file_atomically(o.promela_file, out.promela);
     if (map_file != "-") write_file_atomically(map_file, out.map_json);
@@ -128,6 +130,7 @@ struct ImportOptions {
 };
 
 int run_import(const ImportOptions& o) {
+  refuse_overlapping_paths({{"MAP", o.map_file}, {"SPIN_OUTPUT", o.spin_output}}, {{"--trace", o.trace_file}});
   const std::string map_text = read_input_file(o.map_file, "map file", std::size_t{1} << 30);
   const std::string spin_text = read_input_file(o.spin_output, "SPIN output");
   nlohmann::json map;
@@ -143,7 +146,12 @@ int run_import(const ImportOptions& o) {
     eo.strategy = j.at("strategy").get<std::string>();
     eo.instance.variant = j.at("variant").get<std::string>();
     eo.instance.mutant = j.at("mutant").get<std::string>();
-    eo.instance.free_robots = j.at("free_robots").get<int>();
+    const nlohmann::json& k = j.at("free_robots");
+    // Read whole: get<int> would take 4294967297 as 1.
+    if (!k.is_number_unsigned() || k.get<std::uint64_t>() < 1 || k.get<std::uint64_t>() > 64) {
+      throw InputError(fmt::format("{}: options/free_robots: expected a whole number from 1 to 64, got {}", o.map_file, k.dump()));
+    }
+    eo.instance.free_robots = static_cast<int>(k.get<std::uint64_t>());
     eo.instance.faults = j.at("faults").get<std::string>();
     eo.properties = j.at("properties").get<std::string>();
     eo.instance.world = j.at("world").get<std::string>();

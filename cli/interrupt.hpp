@@ -1,16 +1,19 @@
 #pragma once
-// SIGINT and SIGTERM during a check: the first one asks the search to stop
-// like a limit (verdicts incomplete, statistics and traces still printed);
-// the handler is installed with SA_RESETHAND, so a second signal gets the
-// default action and ends the process at once.
+// SIGINT and SIGTERM during a check, sweep or simulation: the first one
+// asks the work to stop like a limit (verdicts incomplete, statistics,
+// reports and traces still written); a second one gets the default action
+// and ends the process at once. The signals are blocked in every thread and
+// taken by one watcher thread, so no library's handler can swallow them.
 
 #include <atomic>
+#include <memory>
 
 namespace morphcheck::cli {
 
 class InterruptGuard {
  public:
-  /// Installs the handlers; the previous ones come back on destruction.
+  /// Blocks the signals in the calling thread (and so in the threads it
+  /// starts) and starts the watcher; the old mask comes back on destruction.
   InterruptGuard();
   ~InterruptGuard();
   InterruptGuard(const InterruptGuard&) = delete;
@@ -18,6 +21,10 @@ class InterruptGuard {
 
   /// Set once a signal arrived (for CheckDef::stop).
   static const std::atomic<bool>* flag();
+
+ private:
+  struct Watcher;
+  std::unique_ptr<Watcher> watcher_;
 };
 
 }  // namespace morphcheck::cli

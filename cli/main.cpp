@@ -1,6 +1,7 @@
 // morphcheck: a model checker for the recruitment protocols of
 // self-assembling swarm robots. This file only wires the subcommands and
-// turns errors into the documented exit codes (commands.hpp).
+// turns errors into the documented exit codes (commands.hpp), a failed
+// write of standard output included.
 
 #include <fmt/format.h>
 
@@ -10,10 +11,12 @@
 #include <utility>
 #include <vector>
 
+#include "atomic_write.hpp"
 #include "commands.hpp"
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/organisms/sequence.hpp"
 #include "morphcheck/organisms/shape_file.hpp"
+#include "standard_streams.hpp"
 #include "text_escape.hpp"
 
 namespace morphcheck::cli {
@@ -45,7 +48,9 @@ int exit_code() { return g_exit_code; }
 
 }  // namespace morphcheck::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int run_command_line(int argc, char** argv) {
   using namespace morphcheck;
   CLI::App app{"morphcheck: checks the recruitment protocols of self-assembling swarm robots (SYMBRION)"};
   app.require_subcommand(1);
@@ -76,6 +81,9 @@ int main(int argc, char** argv) {
   } catch (const organisms::ShapeNotFound& e) {
     fmt::print(stderr, "morphcheck: error: {}\n", cli::escape_text(e.what(), true));
     return cli::kExitBadInput;
+  } catch (const cli::OutputError& e) {
+    fmt::print(stderr, "morphcheck: error: {}\n", cli::escape_text(e.what(), true));
+    return cli::kExitBadInput;
   } catch (const cli::InputError& e) {
     fmt::print(stderr, "morphcheck: error: {}\n", cli::escape_text(e.what(), true));
     return cli::kExitBadInput;
@@ -84,4 +92,16 @@ int main(int argc, char** argv) {
     return cli::kExitFailure;
   }
   return cli::exit_code();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  morphcheck::cli::reserve_standard_descriptors();
+  const int code = run_command_line(argc, argv);
+  if (const std::string why = morphcheck::cli::standard_output_error(); !why.empty()) {
+    fmt::print(stderr, "morphcheck: error: cannot write standard output: {}\n", why);
+    return morphcheck::cli::kExitBadInput;
+  }
+  return code;
 }

@@ -4,12 +4,14 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
 
 #include "atomic_write.hpp"
+#include "bounded_read.hpp"
 #include "commands.hpp"
+#include "option_checks.hpp"
+#include "output_paths.hpp"
+#include "text_escape.hpp"
 #include "morphcheck/reports/junit_report.hpp"
 #include "morphcheck/reports/sweep_report.hpp"
 
@@ -25,14 +27,14 @@ struct MergeOptions {
 };
 
 int run_merge(const MergeOptions& o) {
+  std::vector<NamedPath> inputs;
+  for (const auto& f : o.files) inputs.push_back({"FILE", f});
+  refuse_overlapping_paths(inputs, {{"--junit", o.junit_file}, {"--markdown", o.markdown_file}});
   std::vector<reports::SweepReport> shards;
   for (const auto& f : o.files) {
-    std::ifstream in(f);
-    if (!in) throw InputError(fmt::format("cannot read {}", f));
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::string text = read_input_file(f, "sweep report");
     try {
-      shards.push_back(reports::sweep_from_json(text.str(), f));
+      shards.push_back(reports::sweep_from_json(text, f));
     } catch (const reports::SweepFormatError& e) {
       throw InputError(e.what());
     }
@@ -43,7 +45,8 @@ int run_merge(const MergeOptions& o) {
   } catch (const reports::SweepFormatError& e) {
     throw InputError(e.what());
   }
-  std::cout << (o.text ? reports::sweep_to_text(merged) : reports::sweep_to_json(merged));
+  // The text repeats reasons and paths read from the shards: escaped for the terminal.
+  std::cout << (o.text ? escape_text(reports::sweep_to_text(merged), true) : reports::sweep_to_json(merged));
   if (!o.junit_file.empty()) write_file_atomically(o.junit_file, reports::sweep_to_junit(merged));
   if (!o.markdown_file.empty()) write_file_atomically(o.markdown_file, reports::sweep_to_markdown(merged));
   return reports::exit_code_for(merged);
@@ -57,8 +60,8 @@ void register_merge_command(CLI::App& app) {
   cmd->footer("Exit status as for sweep: 0, 1 violated, 3 incomplete, 2 bad input (shards missing or mixed).");
   cmd->add_option("files", opts->files, "The shards' morphcheck-sweep JSON files")->required();
   cmd->add_flag("--text", opts->text, "Print the summary table instead of the merged JSON");
-  cmd->add_option("--junit", opts->junit_file, "Write JUnit XML of the merged sweep");
-  cmd->add_option("--markdown", opts->markdown_file, "Write a markdown summary of the merged sweep");
+  cmd->add_option("--junit", opts->junit_file, "Write JUnit XML of the merged sweep")->check(non_empty());
+  cmd->add_option("--markdown", opts->markdown_file, "Write a markdown summary of the merged sweep")->check(non_empty());
   cmd->callback([opts] { set_exit_code(run_merge(*opts)); });
 }
 

@@ -11,16 +11,31 @@
 
 namespace morphcheck::cli {
 
+namespace {
+
+bool digits_only_text(std::string_view text) {
+  bool digits = !text.empty();
+  for (char c : text) digits = digits && c >= '0' && c <= '9';
+  return digits;
+}
+
+}  // namespace
+
+std::optional<std::uint64_t> whole_number(std::string_view text) {
+  if (!digits_only_text(text)) return std::nullopt;
+  std::uint64_t value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc{} || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
 CLI::Validator unsigned_integer(std::uint64_t min, std::uint64_t max) {
   return CLI::Validator(
       [min, max](std::string& text) -> std::string {
         const std::string expected = fmt::format("expected a whole number from {} to {}", min, max);
-        bool digits = !text.empty();
-        for (char c : text) digits = digits && c >= '0' && c <= '9';
-        if (!digits) return fmt::format("'{}' is not a number: {}", escape_text(text), expected);
-        std::uint64_t value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (ec != std::errc{} || end != text.data() + text.size() || value < min || value > max) {
+        if (!digits_only_text(text)) return fmt::format("'{}' is not a number: {}", escape_text(text), expected);
+        const auto value = whole_number(text);
+        if (!value || *value < min || *value > max) {
           return fmt::format("'{}' is out of range: {}", escape_text(text), expected);
         }
         return {};
@@ -31,22 +46,20 @@ CLI::Validator unsigned_integer(std::uint64_t min, std::uint64_t max) {
 CLI::Validator digits_only(const std::string& expected) {
   return CLI::Validator(
       [expected](std::string& text) -> std::string {
-        bool digits = !text.empty();
-        for (char c : text) digits = digits && c >= '0' && c <= '9';
-        return digits ? std::string{} : fmt::format("'{}' is not a number: expected {}", escape_text(text), expected);
+        return digits_only_text(text) ? std::string{} : fmt::format("'{}' is not a number: expected {}", escape_text(text), expected);
       },
       "UINT");
 }
 
-CLI::Validator seconds(double max) {
+CLI::Validator seconds(double max, double min) {
   return CLI::Validator(
-      [max](std::string& text) -> std::string {
-        const std::string expected = fmt::format("expected a number of seconds from 0 to {:.0f}", max);
+      [max, min](std::string& text) -> std::string {
+        const std::string expected = fmt::format("expected a number of seconds from {:.0f} to {:.0f}", min, max);
         double value = 0;
         const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
         // from_chars reads "nan" and "inf"; neither is a limit.
         if (text.empty() || ec != std::errc{} || end != text.data() + text.size() || !std::isfinite(value) ||
-            value < 0 || value > max) {
+            value < min || value > max) {
           return fmt::format("'{}' is not a time limit: {}", escape_text(text), expected);
         }
         return {};

@@ -19,6 +19,7 @@
 #include "bounded_read.hpp"
 #include "commands.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "replay_scenario.hpp"
 #include "text_escape.hpp"
 #include "morphcheck/reports/trace.hpp"
@@ -40,6 +41,7 @@ struct ReplayOptions {
 };
 
 int run_replay(const ReplayOptions& o) {
+  refuse_overlapping_paths({{"FILE", o.file}}, {{"--animate", o.animate}});
   const std::string text = read_input_file(o.file, "trace file");
   reports::Trace trace;
   try {
@@ -66,12 +68,13 @@ int run_replay(const ReplayOptions& o) {
   if (recorder) {
     recorder->set_marks(replay_animation_marks(r, scenario));
     try {
-      recorder->write_html(o.animate, fmt::format("morphcheck replay {} seed {}", o.file, o.seed));
+      write_file_atomically(o.animate, recorder->html(fmt::format("morphcheck replay {} seed {}", o.file, o.seed)));
     } catch (const std::runtime_error& e) {
       throw InputError(e.what());
     }
   }
-  std::cout << (o.json ? replay_json(r, scenario, o.seed, o.file) : replay_text(r, scenario));
+  // The text repeats fields of the trace file (events, robot names): escaped for the terminal.
+  std::cout << (o.json ? replay_json(r, scenario, o.seed, o.file) : escape_text(replay_text(r, scenario), true));
   switch (r.outcome) {
     case sim::ReplayOutcome::reproduced: return kExitSuccess;
     case sim::ReplayOutcome::not_reproduced: return kExitNotReproduced;
@@ -87,12 +90,14 @@ void register_replay_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand(
       "replay", "Replay a counterexample trace with the real controller in Box2D: reproduced or not, and why");
   cmd->add_option("file", options->file, "A trace written by `morphcheck check --trace`")->required();
-  cmd->add_option("--seed", options->seed, "The simulation's seed (noise, random walks)")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "The simulation's seed (noise, random walks)")->capture_default_str()
+      ->check(unsigned_integer(0, UINT64_MAX));
   cmd->add_option("--animate", options->animate,
-                  "Write a self-contained HTML page that plays the replay, the trace's steps marked on its slider");
+                  "Write a self-contained HTML page that plays the replay, the trace's steps marked on its slider")
+      ->check(non_empty());
   cmd->add_flag("--json", options->json, "Print one JSON object (format morphcheck-replay)");
   cmd->add_option("--time-limit", options->time_limit_s, "Simulated seconds before the replay gives up (exit 3)")
-      ->check(CLI::Range(1.0, 1e6))
+      ->check(seconds(1e6, 1))
       ->capture_default_str();
   cmd->footer(
       "Exit status: 0 reproduced, 1 not reproduced (the report names the step where the run diverged and the world "

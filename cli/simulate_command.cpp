@@ -19,6 +19,8 @@
 
 #include "atomic_write.hpp"
 #include "commands.hpp"
+#include "interrupt.hpp"
+#include "option_checks.hpp"
 #include "progress.hpp"
 #include "simulate_shapes.hpp"
 #include "morphcheck/model/faults.hpp"
@@ -164,6 +166,9 @@ void run(const SimulateOptions& o) {
   std::vector<std::string> svg_files;
   const auto wall_start = std::chrono::steady_clock::now();
   std::size_t printed = 0;
+  // A signal ends the run where it is: what was simulated is still reported (exit 3).
+  const InterruptGuard interrupt;
+  bool interrupted = false;
   do {
     if (recorder) recorder->capture(world);
     while (next_svg < svg_times.size() && world.time_s() + 1e-9 >= svg_times[next_svg]) {
@@ -176,7 +181,8 @@ void run(const SimulateOptions& o) {
       if (!o.json) std::cout << event_text(experiment.events()[printed], experiment, shapes) << '\n' << std::flush;
     }
     if (world.steps() % 10 == 0) progress.update(static_cast<std::uint64_t>(world.time_s()));
-  } while (experiment.step());
+    interrupted = InterruptGuard::flag()->load();
+  } while (!interrupted && experiment.step());
   for (; printed < experiment.events().size(); ++printed) {
     if (!o.json) std::cout << event_text(experiment.events()[printed], experiment, shapes) << '\n';
   }
@@ -184,7 +190,7 @@ void run(const SimulateOptions& o) {
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (recorder) {
     try {
-      recorder->write_html(o.animate, fmt::format("morphcheck simulate {} {} seed {}", o.shape, o.strategy, o.seed));
+      write_file_atomically(o.animate, recorder->html(fmt::format("morphcheck simulate {} {} seed {}", o.shape, o.strategy, o.seed)));
     } catch (const std::runtime_error& e) {
       throw InputError(e.what());
     }
@@ -236,6 +242,7 @@ void run(const SimulateOptions& o) {
     out["simulated_s"] = world.time_s();
     out["trajectory_hash"] = fmt::format("{:016x}", world.trajectory_hash());
     out["svg"] = svg_files;
+    out["interrupted"] = interrupted;
     std::cout << out.dump(2) << '\n';
   } else {
     std::cout << "summary\n";
@@ -263,7 +270,9 @@ void run(const SimulateOptions& o) {
                              totals.children_lost ? fmt::format(", by T_u: {}", totals.children_lost) : std::string());
     std::cout << fmt::format("  simulated {:.1f} s in {:.2f} s of wall time ({:.0f}x real time)\n", world.time_s(), wall_s,
                              wall_s > 0 ? world.time_s() / wall_s : 0.0);
+    if (interrupted) std::cout << fmt::format("  interrupted at {:.1f} s: the run is incomplete\n", world.time_s());
   }
+  if (interrupted) set_exit_code(kExitIncomplete);
 }
 
 }  // namespace
@@ -280,16 +289,19 @@ void register_simulate_command(CLI::App& app) {
   cmd->add_option("--variant", options->variant, "paper or hardened")->capture_default_str();
   cmd->add_option("--mutant", options->mutant, "A planted bug in the protocol core (as check --mutant)")->capture_default_str();
   cmd->add_option("--robots", options->robots, "Robots in the arena")->check(CLI::Range(1, 1000))->capture_default_str();
-  cmd->add_option("--seed", options->seed, "Random seed: the same seed gives the same run")->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Random seed: the same seed gives the same run")->capture_default_str()
+      ->check(unsigned_integer(0, UINT64_MAX));
   cmd->add_option("--cycles", options->cycles, "Assemble and disassemble this many times")
       ->check(CLI::Range(1, 100))->capture_default_str();
   cmd->add_option("--time-limit", options->time_limit_s, "Simulated seconds at most, over all cycles")
-      ->check(CLI::Range(1.0, 1e6))->capture_default_str();
-  cmd->add_option("--faults", options->faults, "Fault words as for check (rates: docs/simulation.md)")->capture_default_str();
+      ->check(seconds(1e6, 1))->capture_default_str();
+  cmd->add_option("--faults", options->faults, "Fault words as for check (rates: docs/simulation.md)")->capture_default_str()
+      ->check(comma_list());
   cmd->add_flag("--json", options->json, "Print one JSON object (format morphcheck-simulation) instead of text");
-  cmd->add_option("--svg-at", options->svg_at, "Write SVG snapshots at these simulated times (seconds, comma-separated)");
-  cmd->add_option("--svg-prefix", options->svg_prefix, "Snapshot files are PREFIX-T.svg")->capture_default_str();
-  cmd->add_option("--animate", options->animate, "Write a self-contained HTML page that plays the run");
+  cmd->add_option("--svg-at", options->svg_at, "Write SVG snapshots at these simulated times (seconds, comma-separated)")
+      ->check(comma_list());
+  cmd->add_option("--svg-prefix", options->svg_prefix, "Snapshot files are PREFIX-T.svg")->capture_default_str()->check(non_empty());
+  cmd->add_option("--animate", options->animate, "Write a self-contained HTML page that plays the run")->check(non_empty());
   cmd->callback([options] { run(*options); });
 }
 

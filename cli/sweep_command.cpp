@@ -27,8 +27,12 @@
 #include <vector>
 
 #include "atomic_write.hpp"
+#include "bounded_read.hpp"
+#include "interrupt.hpp"
 #include "commands.hpp"
 #include "instance_options.hpp"
+#include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "morphcheck/checker/sweep.hpp"
 #include "morphcheck/model/abstract_model.hpp"
 #include "morphcheck/organisms/enumerate.hpp"
@@ -38,6 +42,7 @@
 #include "size_option.hpp"
 #include "sweep_case.hpp"
 #include "sweep_mirror.hpp"
+#include "text_escape.hpp"
 
 namespace morphcheck::cli {
 
@@ -76,32 +81,43 @@ std::vector<std::string> split(const std::string& list) {
   return out;
 }
 
+/// Far more shards than shapes in any sweep (12 robots: about 10^6 trees).
+constexpr std::uint64_t kMaxShards = std::uint64_t{1} << 32;
+
 struct ShapeEntry {
   std::string sequence;
   organisms::Tree tree;
 };
 
-std::vector<ShapeEntry> shape_list(const SweepOptions& o) {
+/// The shapes of a --shapes file, one per line: at least one, each once
+/// (the same shape twice would be checked twice and counted twice).
+std::vector<ShapeEntry> shapes_from_file(const std::string& file) {
   std::vector<ShapeEntry> shapes;
-  if (!o.shapes_file.empty()) {
-    std::ifstream in(o.shapes_file);
-    if (!in) throw InputError(fmt::format("--shapes: cannot read {}", o.shapes_file));
-    std::string line;
-    for (int number = 1; std::getline(in, line); ++number) {
-      const auto hash = line.find('#');
-      if (hash != std::string::npos) line.erase(hash);
-      const auto b = line.find_first_not_of(" \t\r");
-      if (b == std::string::npos) continue;
-      line = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
-      try {
-        organisms::Shape s = organisms::resolve_shape(line);
-        shapes.push_back({s.tree.sequence(), std::move(s.tree)});
-      } catch (const std::exception& e) {
-        throw InputError(fmt::format("{}:{}: {}", o.shapes_file, number, e.what()));
-      }
+  std::map<std::string, int> line_of;  // sequence -> the line that named it first
+  std::istringstream in(read_input_file(file, "shapes file"));
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    const auto b = line.find_first_not_of(" \t\r");
+    if (b == std::string::npos) continue;
+    line = line.substr(b, line.find_last_not_of(" \t\r") - b + 1);
+    try {
+      organisms::Shape s = organisms::resolve_shape(line);
+      const auto [it, fresh] = line_of.emplace(s.tree.sequence(), number);
+      if (!fresh) throw InputError(fmt::format("the same shape as line {}", it->second));
+      shapes.push_back({s.tree.sequence(), std::move(s.tree)});
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("{}:{}: {}", file, number, e.what()));
     }
-    return shapes;
   }
+  if (shapes.empty()) throw InputError(fmt::format("{}: no shape in the file (one SHAPE per line, # comments)", file));
+  return shapes;
+}
+
+std::vector<ShapeEntry> shape_list(const SweepOptions& o) {
+  if (!o.shapes_file.empty()) return shapes_from_file(o.shapes_file);
+  std::vector<ShapeEntry> shapes;
   for (std::size_t n = 1; n <= o.max_robots; ++n) {
     organisms::for_each_tree(n, [&](const organisms::Tree& t, std::string_view seq) {
       shapes.push_back({std::string(seq), t});
@@ -144,16 +160,13 @@ std::vector<checker::SweepConfig> config_matrix(const SweepOptions& o) {
 std::pair<std::size_t, std::size_t> parse_shard(const std::string& text) {
   if (text.empty()) return {0, 1};
   const auto slash = text.find('/');
-  std::size_t i = 0, n = 0;
-  try {
-    if (slash == std::string::npos) throw std::invalid_argument("no slash");
-    i = std::stoul(text.substr(0, slash));
-    n = std::stoul(text.substr(slash + 1));
-  } catch (const std::exception&) {
-    throw InputError(fmt::format("--shard '{}': expected I/N, e.g. 2/4", text));
+  const auto i = slash == std::string::npos ? std::nullopt : whole_number(text.substr(0, slash));
+  const auto n = slash == std::string::npos ? std::nullopt : whole_number(text.substr(slash + 1));
+  if (!i || !n) throw InputError(fmt::format("--shard '{}': expected I/N, e.g. 2/4", text));
+  if (*n < 1 || *n > kMaxShards || *i < 1 || *i > *n) {
+    throw InputError(fmt::format("--shard '{}': expected 1 <= I <= N <= {}", text, kMaxShards));
   }
-  if (n < 1 || i < 1 || i > n) throw InputError(fmt::format("--shard '{}': I must be in 1..N", text));
-  return {i - 1, n};
+  return {static_cast<std::size_t>(*i - 1), static_cast<std::size_t>(*n)};
 }
 
 /// shapes done, shapes/s, time left; on stderr, only where a person watches.
@@ -199,8 +212,17 @@ void keep_freed_memory() {
 #endif
 }
 
+void make_traces_dir(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir)) {
+    throw OutputError(fmt::format("--traces: cannot make the folder {}: {}", dir, error ? error.message() : "not a directory"));
+  }
+}
+
 int run_sweep(const SweepOptions& o) {
   if (o.shapes_file.empty() == (o.max_robots == 0)) throw InputError("give exactly one of --max-robots N and --shapes FILE");
+  refuse_overlapping_paths({{"--shapes", o.shapes_file}}, {{"--junit", o.junit_file}, {"--markdown", o.markdown_file}});
   keep_freed_memory();
   const auto start = std::chrono::steady_clock::now();
   const std::vector<ShapeEntry> shapes = shape_list(o);
@@ -214,6 +236,7 @@ int run_sweep(const SweepOptions& o) {
   report.shard_index = shard;
   report.shard_count = shards;
   report.jobs = std::max(1, o.jobs);
+  report.build = "morphcheck " MORPHCHECK_VERSION;
 
   SweepCaseDef sd;
   sd.liveness = split_liveness(o.properties, o.fairness);
@@ -226,7 +249,11 @@ int run_sweep(const SweepOptions& o) {
   sd.symmetry = !o.no_symmetry;
   ReplayTally replays;
   if (o.replay) sd.replays = &replays;
-  if (!o.traces_dir.empty()) std::filesystem::create_directories(o.traces_dir);
+  if (!o.traces_dir.empty()) make_traces_dir(o.traces_dir);
+  // A signal stops the running searches like a limit; the cases not yet
+  // searched stop at once, incomplete: the report still covers them all.
+  const InterruptGuard interrupt;
+  sd.def.stop = InterruptGuard::flag();
 
   const std::vector<std::size_t> mine = checker::shard_of(shapes.size(), shard, shards);
   const std::size_t per_shape = report.matrix.configs.size();
@@ -321,7 +348,7 @@ int run_sweep(const SweepOptions& o) {
   } else if (o.json) {
     std::cout << reports::sweep_to_json(report);
   } else {
-    std::cout << reports::sweep_to_text(report);
+    std::cout << escape_text(reports::sweep_to_text(report), true);  // the --shapes path is the user's
     if (o.replay) std::cout << replays.summary();
   }
   if (!o.junit_file.empty()) write_file_atomically(o.junit_file, reports::sweep_to_junit(report));
@@ -339,30 +366,32 @@ void register_sweep_command(CLI::App& app) {
       "1 a property is violated or a case cannot be modelled, 3 a limit stopped a search, 2 bad input.\n"
       "See docs/ci.md.");
   cmd->add_option("--max-robots,-n", opts->max_robots, "Every shape of 1..N robots")->check(CLI::Range(1, 12));
-  cmd->add_option("--shapes", opts->shapes_file, "A file with one SHAPE per line (# comments)");
-  cmd->add_option("--strategy", opts->strategies, "Comma-separated: single, multiple (or both)")->capture_default_str();
-  cmd->add_option("--variant", opts->variants, "Comma-separated: paper, hardened")->capture_default_str();
-  cmd->add_option("--world", opts->worlds, "Comma-separated: exclusive, permissive")->capture_default_str();
-  cmd->add_option("--free-robots,-k", opts->ks, "Comma-separated K values")->capture_default_str();
+  cmd->add_option("--shapes", opts->shapes_file, "A file with one SHAPE per line (# comments)")->check(non_empty());
+  cmd->add_option("--strategy", opts->strategies, "Comma-separated: single, multiple (or both)")->capture_default_str()->check(comma_list());
+  cmd->add_option("--variant", opts->variants, "Comma-separated: paper, hardened")->capture_default_str()->check(comma_list());
+  cmd->add_option("--world", opts->worlds, "Comma-separated: exclusive, permissive")->capture_default_str()->check(comma_list());
+  cmd->add_option("--free-robots,-k", opts->ks, "Comma-separated K values")->capture_default_str()->check(comma_list());
   cmd->add_option("--faults", opts->faults,
                   "A fault set as for check (e.g. ir-loss,stall); repeat the option for several sets")
-      ->capture_default_str();
+      ->capture_default_str()->check(comma_list());
   cmd->add_option("--property", opts->properties,
                   "Comma-separated, as for check (safety names, all, always-assemblable, eventually-assembled)")
-      ->capture_default_str();
+      ->capture_default_str()->check(comma_list());
   cmd->add_option("--fairness", opts->fairness, kFairnessHelp)->capture_default_str();
   cmd->add_flag("--replay", opts->replay,
                 "Replay each counterexample with the real controller in Box2D and report the reproduction rate");
   cmd->add_option("--jobs,-j", opts->jobs, "Checks run at once (one thread each)")->check(CLI::Range(1, 256))->capture_default_str();
-  cmd->add_option("--shard", opts->shard, "I/N: only the shapes i with i mod N = I-1 (merge the shards' --json)");
+  cmd->add_option("--shard", opts->shard, "I/N: only the shapes i with i mod N = I-1 (merge the shards' --json)")->check(non_empty());
   cmd->add_flag("--json", opts->json, "Print the morphcheck-sweep JSON report instead of the table");
-  cmd->add_option("--junit", opts->junit_file, "Write JUnit XML: one test case per shape and configuration");
-  cmd->add_option("--markdown", opts->markdown_file, "Write a markdown summary (e.g. to $GITHUB_STEP_SUMMARY)");
-  cmd->add_option("--traces", opts->traces_dir, "Write every counterexample into this folder");
-  cmd->add_option("--max-states", opts->max_states, "Per case: stop (incomplete) beyond this many states");
-  cmd->add_option("--max-memory", opts->max_memory, "Per case: stop (incomplete) beyond this much memory");
+  cmd->add_option("--junit", opts->junit_file, "Write JUnit XML: one test case per shape and configuration")->check(non_empty());
+  cmd->add_option("--markdown", opts->markdown_file, "Write a markdown summary (e.g. to $GITHUB_STEP_SUMMARY)")->check(non_empty());
+  cmd->add_option("--traces", opts->traces_dir, "Write every counterexample into this folder")->check(non_empty());
+  cmd->add_option("--max-states", opts->max_states, "Per case: stop (incomplete) beyond this many states")
+      ->check(unsigned_integer(0, UINT64_MAX));
+  cmd->add_option("--max-memory", opts->max_memory, "Per case: stop (incomplete) beyond this much memory")
+      ->check(size_value("--max-memory"));
   cmd->add_option("--time-limit", opts->time_limit, "Per case: stop (incomplete) after this many seconds")
-      ->check(CLI::Range(0.0, 1.0e7));
+      ->check(seconds(1.0e7));
   cmd->add_flag("--quiet,-q", opts->quiet, "No progress bar");
   cmd->add_flag("--explore-all", opts->explore_all,
                 "Explore every case's whole state space; by default, without --traces and --replay, a case with "

@@ -9,6 +9,7 @@ morphcheck_add_library(reports
     src/trace_text.cpp
     src/liveness_report.cpp
     src/sweep_report.cpp
+    src/sweep_merge.cpp
     src/junit_report.cpp
   PUBLIC morphcheck::checker
   PRIVATE nlohmann_json::nlohmann_json fmt::fmt)

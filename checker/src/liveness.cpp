@@ -35,7 +35,7 @@ LivenessOutcome always_assemblable(const detail::ExploredGraph& g, const std::ve
   for (detail::VertexId v = 0; v < g.size(); ++v) {
     if (dist[v] != detail::kNoVertex) continue;
     o.verdict = Verdict::Violated;
-    o.reason = "from the last state of the trace the finished shape can no longer be reached";
+    o.reason = kNoLongerAssemblable;
     if (want_trace) {
       std::vector<detail::VertexId> path;
       std::vector<std::uint64_t> labels;

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "graph_scc.hpp"
+#include "morphcheck/checker/liveness.hpp"
 
 namespace morphcheck::checker::detail {
 
@@ -239,7 +240,7 @@ FairRunResult find_unfinished_fair_run(const ExploredGraph& g, Fairness fairness
   path.insert(path.begin(), 0);
   const VertexId entry = path.back();
   if (set_of[entry] == kNoVertex) {
-    r.reason = "the run stops short of the finished shape: no step is enabled in its last state";
+    r.reason = kStopsShort;
     if (want_trace) r.trace = make_counterexample(g, path, labels);
     return r;
   }
@@ -247,11 +248,7 @@ FairRunResult find_unfinished_fair_run(const ExploredGraph& g, Fairness fairness
   path.pop_back();
   fair_cycle(g, sets[set_of[entry]], entry, fairness, path, labels);
   const std::size_t cycle = labels.size() - loop_start;
-  r.reason = fmt::format("from step {} a cycle of {} step{} repeats for ever without finishing the shape{}", loop_start,
-                         cycle, cycle == 1 ? "" : "s",
-                         fairness == Fairness::None ? ""
-                         : fairness == Fairness::Weak ? ", and every step class enabled all along it is taken on it (weakly fair)"
-                                                      : ", and every step class enabled on it is taken on it (strongly fair)");
+  r.reason = lasso_sentence(loop_start, cycle, fairness);
   if (want_trace) {
     r.trace = make_counterexample(g, path, labels);
     r.trace->loop_start = loop_start;
@@ -260,3 +257,15 @@ FairRunResult find_unfinished_fair_run(const ExploredGraph& g, Fairness fairness
 }
 
 }  // namespace morphcheck::checker::detail
+
+namespace morphcheck::checker {
+
+std::string lasso_sentence(std::size_t loop_start, std::size_t cycle, Fairness fairness) {
+  return fmt::format("from step {} a cycle of {} step{} repeats for ever without finishing the shape{}", loop_start, cycle,
+                     cycle == 1 ? "" : "s",
+                     fairness == Fairness::None ? ""
+                     : fairness == Fairness::Weak ? ", and every step class enabled all along it is taken on it (weakly fair)"
+                                                  : ", and every step class enabled on it is taken on it (strongly fair)");
+}
+
+}  // namespace morphcheck::checker

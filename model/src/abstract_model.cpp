@@ -65,7 +65,14 @@ AbstractModel::AbstractModel(Instance instance)
     for (std::size_t i = 0; i < n; ++i) sync_fields_.push_back(codec_.add(1));
   }
   if (instance_.free_cap == 0) {
-    free_groups_.push_back(codec_.add_group(free_book_.size(), free_slots()));
+    try {
+      free_groups_.push_back(codec_.add_group(free_book_.size(), free_slots()));
+    } catch (const std::length_error&) {
+      // Bad input, not an internal failure: refused before any search (exit 2).
+      throw ModelError(fmt::format("{} free robots do not fit the state encoding of this instance: {} slots of {} local "
+                                   "states each pass one 64-bit word; use fewer free robots (-k) or fewer faults",
+                                   instance_.free_robots, free_slots(), free_book_.size()));
+    }
   } else {
     // Any K: as many slots as the state vector holds, a word's worth per group.
     int per_word = 0;

@@ -1,10 +1,13 @@
 #include "morphcheck/reports/sweep_report.hpp"
 
+#include "morphcheck/organisms/text_escape.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <string_view>
 #include <string>
 #include <vector>
 
@@ -22,12 +25,31 @@ json config_json(const SweepConfig& c) {
           {"faults", c.faults}};
 }
 
+/// A whole number from 0 to max, never converted from a negative, a
+/// fraction or a larger number (nlohmann's get<> wraps or truncates them).
+std::uint64_t whole_at(const json& j, const char* key, std::uint64_t max) {
+  const json& v = j.at(key);
+  if (!v.is_number_unsigned() || v.get<std::uint64_t>() > max) {
+    throw SweepFormatError(fmt::format("'{}': expected a whole number from 0 to {}, got {}", key, max, v.dump()));
+  }
+  return v.get<std::uint64_t>();
+}
+
+/// A finite number of seconds, at least 0.
+double seconds_at(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_number() || !(v.get<double>() >= 0) || v.get<double>() > 1e12) {
+    throw SweepFormatError(fmt::format("'{}': expected a number of seconds, got {}", key, v.dump()));
+  }
+  return v.get<double>();
+}
+
 SweepConfig config_from(const json& j) {
   SweepConfig c;
   c.strategy = j.at("strategy").get<std::string>();
   c.variant = j.at("variant").get<std::string>();
   c.world = j.at("world").get<std::string>();
-  c.free_robots = j.at("free_robots").get<int>();
+  c.free_robots = static_cast<int>(whole_at(j, "free_robots", 64));
   c.faults = j.at("faults").get<std::string>();
   return c;
 }
@@ -38,6 +60,9 @@ checker::Verdict verdict_from(const std::string& word) {
   if (word == "incomplete") return checker::Verdict::Incomplete;
   throw SweepFormatError(fmt::format("unknown verdict '{}'", word));
 }
+
+/// More shapes or shards than any sweep has (the cases are held in memory).
+constexpr std::uint64_t kMaxCount = std::uint64_t{1} << 32;
 
 json text_or_null(const std::string& s) { return s.empty() ? json(nullptr) : json(s); }
 
@@ -65,6 +90,32 @@ std::vector<std::string> case_notes(const SweepReport& r) {
                                 n, n == 1 ? "" : "s"));
   }
   return notes;
+}
+
+/// Text from a report (a path, a reason, a name) as plain markdown: no raw
+/// HTML, no emphasis or link, no table cell or line broken, no control byte.
+std::string md_text(std::string_view text) {
+  std::string out;
+  for (const char c : organisms::escape_text(text)) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '\\': case '`': case '*': case '_': case '[': case ']': case '|': case '#': case '!':
+        out += '\\';
+        out += c;
+        break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+/// The same inside a `code span`, where nothing but a backquote is markup.
+std::string md_code(std::string_view text) {
+  std::string out = organisms::escape_text(text);
+  std::replace(out.begin(), out.end(), '`', '\'');
+  return "`" + out + "`";
 }
 
 std::string text_of(const json& j, const char* key) {
@@ -141,12 +192,42 @@ std::string sweep_to_json(const SweepReport& r) {
              {"fairness", r.matrix.fairness}}},
            // 1-based, as --shard I/N takes it.
            {"shard", {{"index", r.shard_index + 1}, {"count", r.shard_count}}},
+           {"build", r.build},
            {"jobs", r.jobs},
            {"wall_seconds", r.wall_seconds},
            {"summary", summary},
            {"cases", cases}};
   return doc.dump(1) + "\n";
 }
+
+namespace {
+
+SweepCase case_from(const json& j, int version) {
+  SweepCase c;
+  c.shape_index = whole_at(j, "shape_index", kMaxCount);
+  c.sequence = j.at("sequence").get<std::string>();
+  c.robots = whole_at(j, "robots", 64);
+  c.config = config_from(j.at("configuration"));
+  const auto status = checker::parse_case_status(j.at("status").get<std::string>());
+  if (!status) throw SweepFormatError(fmt::format("unknown case status {}", j.at("status").dump()));
+  c.status = *status;
+  for (const json& v : j.at("verdicts")) {
+    c.verdicts.push_back({v.at("property").get<std::string>(), verdict_from(v.at("verdict").get<std::string>())});
+  }
+  c.property = text_of(j, "property");
+  c.reason = text_of(j, "reason");
+  c.trace_file = text_of(j, "trace_file");
+  c.states = whole_at(j, "states", UINT64_MAX);
+  c.seconds = seconds_at(j, "seconds");
+  if (version >= 2) c.mirror_of = text_of(j, "mirror_of");
+  // New in version 2 and optional: older reports explored every case.
+  c.stopped_when_decided = j.contains("stopped_when_decided") && j.at("stopped_when_decided").get<bool>();
+  // Optional too: older reports counted every state.
+  c.states_up_to_mirror = j.contains("states_up_to_mirror") && j.at("states_up_to_mirror").get<bool>();
+  return c;
+}
+
+}  // namespace
 
 SweepReport sweep_from_json(const std::string& text, const std::string& where) {
   json doc;
@@ -155,81 +236,41 @@ SweepReport sweep_from_json(const std::string& text, const std::string& where) {
   } catch (const json::parse_error& e) {
     throw SweepFormatError(fmt::format("{}: not JSON: {}", where, e.what()));
   }
+  std::string at;  // the JSON path being read, for the message
   try {
     if (!doc.is_object() || doc.value("format", "") != kSweepFormat) {
-      throw SweepFormatError(fmt::format("{}: not a {} document", where, kSweepFormat));
+      throw SweepFormatError(fmt::format("not a {} document", kSweepFormat));
     }
-    const int version = doc.at("version").get<int>();
+    const auto version = static_cast<int>(whole_at(doc, "version", 1000));
     if (version < 1 || version > kSweepVersion) {
-      throw SweepFormatError(fmt::format("{}: {} version {} (this morphcheck reads 1 to {})", where, kSweepFormat,
-                                         version, kSweepVersion));
+      throw SweepFormatError(fmt::format("{} version {} (this morphcheck reads 1 to {})", kSweepFormat, version, kSweepVersion));
     }
     SweepReport r;
     const json& m = doc.at("matrix");
     r.matrix.shapes = m.at("shapes").get<std::string>();
-    r.matrix.shape_count = m.at("shape_count").get<std::size_t>();
+    r.matrix.shape_count = whole_at(m, "shape_count", kMaxCount);
     for (const json& c : m.at("configurations")) r.matrix.configs.push_back(config_from(c));
     r.matrix.properties = m.at("properties").get<std::string>();
     r.matrix.fairness = m.at("fairness").get<std::string>();
-    r.shard_index = doc.at("shard").at("index").get<std::size_t>() - 1;
-    r.shard_count = doc.at("shard").at("count").get<std::size_t>();
-    r.jobs = doc.value("jobs", 1);
-    r.wall_seconds = doc.value("wall_seconds", 0.0);
-    for (const json& j : doc.at("cases")) {
-      SweepCase c;
-      c.shape_index = j.at("shape_index").get<std::size_t>();
-      c.sequence = j.at("sequence").get<std::string>();
-      c.robots = j.at("robots").get<std::size_t>();
-      c.config = config_from(j.at("configuration"));
-      const auto status = checker::parse_case_status(j.at("status").get<std::string>());
-      if (!status) throw SweepFormatError(fmt::format("{}: unknown case status", where));
-      c.status = *status;
-      for (const json& v : j.at("verdicts")) {
-        c.verdicts.push_back({v.at("property").get<std::string>(), verdict_from(v.at("verdict").get<std::string>())});
-      }
-      c.property = text_of(j, "property");
-      c.reason = text_of(j, "reason");
-      c.trace_file = text_of(j, "trace_file");
-      c.states = j.at("states").get<std::uint64_t>();
-      c.seconds = j.at("seconds").get<double>();
-      if (version >= 2) c.mirror_of = text_of(j, "mirror_of");
-      // New in version 2 and optional: older reports explored every case.
-      c.stopped_when_decided = j.value("stopped_when_decided", false);
-      // Optional too: older reports counted every state.
-      c.states_up_to_mirror = j.value("states_up_to_mirror", false);
-      r.cases.push_back(std::move(c));
+    r.shard_count = whole_at(doc.at("shard"), "count", kMaxCount);
+    const std::uint64_t index = whole_at(doc.at("shard"), "index", r.shard_count);
+    if (r.shard_count == 0 || index == 0) throw SweepFormatError("'shard': expected 1 <= index <= count");
+    r.shard_index = index - 1;
+    r.jobs = doc.contains("jobs") ? static_cast<int>(whole_at(doc, "jobs", 4096)) : 1;
+    r.wall_seconds = doc.contains("wall_seconds") ? seconds_at(doc, "wall_seconds") : 0.0;
+    if (version >= 3) r.build = doc.at("build").get<std::string>();
+    const json& cases = doc.at("cases");
+    if (!cases.is_array()) throw SweepFormatError("'cases': expected an array");
+    for (std::size_t i = 0; i < cases.size(); ++i) {
+      at = fmt::format(" /cases/{}", i);
+      r.cases.push_back(case_from(cases[i], version));
     }
     return r;
   } catch (const json::exception& e) {
-    throw SweepFormatError(fmt::format("{}: {}", where, e.what()));
+    throw SweepFormatError(fmt::format("{}:{}: {}", where, at, e.what()));
+  } catch (const SweepFormatError& e) {
+    throw SweepFormatError(fmt::format("{}:{}: {}", where, at, e.what()));
   }
-}
-
-SweepReport merge_sweeps(const std::vector<SweepReport>& shards) {
-  if (shards.empty()) throw SweepFormatError("merge: no reports");
-  SweepReport out;
-  out.matrix = shards.front().matrix;
-  const std::size_t count = shards.front().shard_count;
-  std::vector<bool> seen(count, false);
-  for (const SweepReport& s : shards) {
-    if (!(s.matrix == out.matrix)) throw SweepFormatError("merge: the reports sweep different matrices");
-    if (s.shard_count != count) throw SweepFormatError("merge: the reports come from different shard counts");
-    if (s.shard_index >= count || seen[s.shard_index]) {
-      throw SweepFormatError(fmt::format("merge: shard {}/{} given twice or out of range", s.shard_index + 1, count));
-    }
-    seen[s.shard_index] = true;
-    out.cases.insert(out.cases.end(), s.cases.begin(), s.cases.end());
-    out.wall_seconds = std::max(out.wall_seconds, s.wall_seconds);
-    out.jobs = std::max(out.jobs, s.jobs);
-  }
-  for (std::size_t i = 0; i < count; ++i) {
-    if (!seen[i]) throw SweepFormatError(fmt::format("merge: shard {}/{} is missing", i + 1, count));
-  }
-  // Each shard lists a shape's configurations in matrix order, so a stable
-  // sort by shape restores the unsharded order.
-  std::stable_sort(out.cases.begin(), out.cases.end(),
-                   [](const SweepCase& a, const SweepCase& b) { return a.shape_index < b.shape_index; });
-  return out;
 }
 
 std::string sweep_to_text(const SweepReport& r) {
@@ -264,8 +305,8 @@ std::string sweep_to_text(const SweepReport& r) {
 std::string sweep_to_markdown(const SweepReport& r) {
   const int code = exit_code_for(r);
   std::string out = fmt::format("## morphcheck sweep: {}\n\n", code == 0 ? "passed" : code == 1 ? "FAILED" : "INCOMPLETE");
-  out += fmt::format("{} shapes ({}), {} configurations, properties `{}`, fairness {}.\n\n", r.matrix.shape_count,
-                     r.matrix.shapes, r.matrix.configs.size(), r.matrix.properties, r.matrix.fairness);
+  out += fmt::format("{} shapes ({}), {} configurations, properties {}, fairness {}.\n\n", r.matrix.shape_count,
+                     md_text(r.matrix.shapes), r.matrix.configs.size(), md_code(r.matrix.properties), md_text(r.matrix.fairness));
   out += "| robots | cases | checked | holds | violated | incomplete | condemned | errors | seconds |\n";
   out += "|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const SummaryRow& s : summarize(r)) {
@@ -275,12 +316,13 @@ std::string sweep_to_markdown(const SweepReport& r) {
   std::string failures;
   std::string condemned;
   for (const SweepCase& c : r.cases) {
-    const std::string what = fmt::format("`{}` ({})", c.sequence.empty() ? "seed" : c.sequence, checker::config_name(c.config));
-    if (c.status == CaseStatus::Condemned) condemned += fmt::format("- {}: {}\n", what, c.reason);
+    const std::string what =
+        fmt::format("{} ({})", md_code(c.sequence.empty() ? "seed" : c.sequence), md_text(checker::config_name(c.config)));
+    if (c.status == CaseStatus::Condemned) condemned += fmt::format("- {}: {}\n", what, md_text(c.reason));
     if (c.status == CaseStatus::Violated || c.status == CaseStatus::Incomplete || c.status == CaseStatus::Error) {
       failures += fmt::format("- **{}** {}: {}{}{}\n", checker::to_string(c.status), what,
-                              c.property.empty() ? "" : "`" + c.property + "` ", c.reason,
-                              c.trace_file.empty() ? "" : " (trace `" + c.trace_file + "`)");
+                              c.property.empty() ? "" : md_code(c.property) + " ", md_text(c.reason),
+                              c.trace_file.empty() ? "" : " (trace " + md_code(c.trace_file) + ")");
     }
   }
   if (!failures.empty()) out += "\n### Failures\n\n" + failures;

@@ -7,6 +7,8 @@
 
 #include "morphcheck/reports/trace_verify.hpp"
 
+#include "morphcheck/checker/liveness.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -80,14 +82,39 @@ organisms::Tree target_of(const TraceConfig& c, const Failer& f) {
   } catch (const std::invalid_argument& e) {
     f.fail("/configuration/node_names", organisms::escape_text(e.what()));
   }
-  // A library name means that library shape (organisms/resolve.hpp), so it
-  // must be the shape the trace's sequence is.
+  // The organism's robots are named f1, f2, ... only if they are free.
+  for (std::size_t i = 0; i < c.node_names.size(); ++i) {
+    const std::string& n = c.node_names[i];
+    if (n.size() > 1 && n[0] == 'f' && n.find_first_not_of("0123456789", 1) == std::string::npos) {
+      f.fail(fmt::format("/configuration/node_names/{}", i), fmt::format("{} is a free robot's name, not an organism robot's", quoted(n)));
+    }
+  }
+  // A library name means that library shape (organisms/resolve.hpp), and a
+  // sequence that sequence: the trace's sequence and robot names must be
+  // theirs. Any other name is a shape file's own (`name:`), which the trace
+  // does not carry: its cells are checked against the sequence alone.
   const bool file_like = c.shape.find('/') != std::string::npos ||
                          (c.shape.size() >= 6 && c.shape.ends_with(".shape"));
   if (!file_like) {
-    if (const auto lib = organisms::library_shape(c.shape); lib && lib->tree.sequence() != tree.sequence()) {
-      f.fail("/configuration/sequence", fmt::format("the library shape {} is {}, the trace has {}", quoted(c.shape),
-                                                    quoted(lib->tree.sequence()), quoted(c.sequence)));
+    std::optional<organisms::Tree> named;
+    if (const auto lib = organisms::library_shape(c.shape)) {
+      named = lib->tree;
+    } else {
+      try {
+        named = organisms::parse_sequence(c.shape, organisms::kMaxRobots);
+      } catch (const organisms::ParseError&) {
+      }
+    }
+    if (named && named->sequence() != tree.sequence()) {
+      f.fail("/configuration/sequence", fmt::format("the shape {} is {}, the trace has {}", quoted(c.shape),
+                                                    quoted(named->sequence()), quoted(c.sequence)));
+    }
+    for (std::size_t i = 0; named && i < tree.size(); ++i) {
+      const std::string expected = named->display_name(static_cast<organisms::NodeId>(i));
+      if (expected != c.node_names[i]) {
+        f.fail(fmt::format("/configuration/node_names/{}", i),
+               fmt::format("robot {} of {} is named {}, the trace has {}", i, quoted(c.shape), quoted(expected), quoted(c.node_names[i])));
+      }
     }
   }
   return tree;
@@ -478,6 +505,7 @@ class Verifier {
                                                 "so the steps from {} are no cycle", start, start)};
           continue;
         }
+        check_lasso_sentence(start, t_.steps.size() - start);
         const std::string_view fairness = claimed_fairness();
         if (const auto starved = unserved_class(r, start, fairness)) {
           refusal = {"/violation", fmt::format("the cycle from step {} is not {} fair as the trace says: a step of "
@@ -496,6 +524,7 @@ class Verifier {
                                    "and loop_start is null", end.successors.steps.size());
         continue;
       }
+      check_sentence(checker::kStopsShort);
       return {true, fmt::format("verified: {} steps of the model from its initial state, ending where no step is "
                                 "possible and the shape is not finished", t_.steps.size())};
     }
@@ -578,6 +607,7 @@ class Verifier {
         continue;
       }
       if (limited) continue;
+      check_sentence(checker::kNoLongerAssemblable);
       return {true, fmt::format("verified: {} steps of the model from its initial state, ending where the finished "
                                 "shape can no longer be reached ({} states explored from there)",
                                 t_.steps.size(), seen.size())};
@@ -589,6 +619,25 @@ class Verifier {
                                  limits_.max_states)};
     }
     refuse_end(refusal);
+  }
+
+  /// A lasso's sentence is the checker's for its cycle, with one of its
+  /// fairness clauses (or none); the clause itself is checked on the cycle.
+  void check_lasso_sentence(std::size_t start, std::size_t cycle) const {
+    using checker::Fairness;
+    for (const Fairness f : {Fairness::None, Fairness::Weak, Fairness::Strong}) {
+      if (t_.violation == checker::lasso_sentence(start, cycle, f)) return;
+    }
+    f_.fail("/violation", fmt::format("the reason: expected {} (and its fairness clause, if any), found {}",
+                                      quoted(checker::lasso_sentence(start, cycle, Fairness::None)), quoted(t_.violation)));
+  }
+
+  /// A liveness counterexample's sentence is the checker's, word for word
+  /// (a made-up one would print under "verified").
+  void check_sentence(std::string_view expected) const {
+    if (t_.violation != expected) {
+      f_.fail("/violation", fmt::format("the reason: expected {}, found {}", quoted(std::string(expected)), quoted(t_.violation)));
+    }
   }
 
   [[noreturn]] void refuse_end(const Refusal& why) const {

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <nlohmann/json.hpp>
 #include <thread>
 
 #include "test_files.hpp"
@@ -151,6 +152,94 @@ TEST(Signals, SecondSignalEndsAtOnce) {
   ASSERT_TRUE(WIFSIGNALED(e.status)) << e.out;
   EXPECT_EQ(WTERMSIG(e.status), SIGTERM);
   EXPECT_NE(e.out.find("incomplete  (interrupted)"), std::string::npos) << e.out;  // printed before the trace
+}
+
+// Issue 27, item 3: a signal during a sweep reports every case (what was
+// decided, the rest incomplete), writes the JSON and the JUnit, exits 1 or 3.
+TEST(Signals, ASweepStopsWithEveryCaseReported) {
+  for (const int sig : {SIGINT, SIGTERM}) {
+    const auto junit = scratch("sweep-sig.xml");
+    std::filesystem::remove(junit);
+    const auto started = std::chrono::steady_clock::now();
+    const Child c = spawn({"sweep", "-n", "6", "-k", "2", "--faults", "ir-loss", "--json", "-q", "--junit", junit.string()},
+                          "sweep-sig");
+    settle();
+    ::kill(c.pid, sig);
+    const Ended e = wait_for(c, started);
+    ASSERT_TRUE(WIFEXITED(e.status)) << "killed by the first signal";
+    EXPECT_TRUE(exit_code(e) == 1 || exit_code(e) == 3) << exit_code(e) << e.err;
+    const nlohmann::json doc = nlohmann::json::parse(e.out);
+    std::size_t interrupted = 0;
+    for (const auto& k : doc.at("cases")) {
+      interrupted += k.at("reason") == "interrupted";
+    }
+    EXPECT_EQ(doc.at("cases").size(), 2 * doc.at("matrix").at("shape_count").get<std::size_t>());
+    EXPECT_GT(interrupted, 0u);
+    EXPECT_NE(read_text(junit).find("<testsuites"), std::string::npos);
+  }
+}
+
+TEST(Signals, ASimulationStopsWithItsRunReported) {
+  const auto started = std::chrono::steady_clock::now();
+  const Child c = spawn({"simulate", "--shape", "organism2", "--robots", "30", "--time-limit", "100000", "--json"}, "sim-sig");
+  settle();
+  ::kill(c.pid, SIGINT);
+  const Ended e = wait_for(c, started);
+  ASSERT_TRUE(WIFEXITED(e.status)) << "killed by the first signal";
+  EXPECT_EQ(exit_code(e), 3) << e.err;
+  const nlohmann::json doc = nlohmann::json::parse(e.out);
+  EXPECT_EQ(doc.at("interrupted"), true);
+  EXPECT_GT(doc.at("simulated_s").get<double>(), 0.0);
+  EXPECT_LT(doc.at("simulated_s").get<double>(), 100000.0);
+}
+
+// Issue 27, items 5 and 6: every engine keeps --max-memory (within 10 %)
+// and the Z3 engine keeps --time-limit for the whole run.
+TEST(Limits, EveryEngineKeepsTheMemoryLimit) {
+  const std::vector<std::vector<std::string>> runs{
+      with(kLong, {"--property", "eventually-assembled"}),
+      with(kLong, {"--reduction", "por"}),
+      with(kLong, {"--engine", "combined"}),
+      with(kLong, {"--engine", "z3"}),
+  };
+  for (const auto& args : runs) {
+    const Ended e = run(with(args, {"--max-memory", "64M"}), "mem-engines");
+    EXPECT_TRUE(WIFEXITED(e.status)) << args.back();
+    EXPECT_NE(exit_code(e), 0) << args.back() << ": " << e.out;
+    EXPECT_LE(e.max_rss_kib, 64 * 1024 * 110 / 100) << args.back() << ": peak RSS " << e.max_rss_kib << " KiB";
+  }
+}
+
+TEST(Limits, TheZ3EngineKeepsTheTimeLimit) {
+  const Ended e = run(with(kLong, {"--engine", "z3", "--time-limit", "2"}), "z3-time");
+  EXPECT_TRUE(exit_code(e) == 1 || exit_code(e) == 3) << e.err;
+  EXPECT_LT(e.seconds, 15.0) << e.out;  // 54.5 s before (issue 27): a generous bound for a loaded machine
+}
+
+/// Waits at most `seconds` for the child; kills it (and fails) if it is still running then.
+Ended wait_at_most(const Child& c, std::chrono::steady_clock::time_point started, double seconds) {
+  // waitid with WNOWAIT looks without reaping, so that wait_for still gets the rusage.
+  auto ended = [&] {
+    siginfo_t info{};
+    return ::waitid(P_PID, static_cast<id_t>(c.pid), &info, WEXITED | WNOHANG | WNOWAIT) == 0 && info.si_pid == c.pid;
+  };
+  for (int i = 0; i < static_cast<int>(seconds * 10) && !ended(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  if (!ended()) {
+    ADD_FAILURE() << "still running " << seconds << " s after the signal";
+    ::kill(c.pid, SIGKILL);
+  }
+  return wait_for(c, started);
+}
+
+TEST(Signals, SigintStopsTheZ3Engine) {
+  const auto started = std::chrono::steady_clock::now();
+  const Child c = spawn(with(kLong, {"--engine", "z3"}), "z3-sig");
+  settle();
+  ::kill(c.pid, SIGINT);
+  const Ended e = wait_at_most(c, started, 20);
+  ASSERT_TRUE(WIFEXITED(e.status)) << e.err;
+  EXPECT_TRUE(exit_code(e) == 1 || exit_code(e) == 3) << e.err;
+  EXPECT_NE(e.out.find("interrupted"), std::string::npos) << e.out;
 }
 
 }  // namespace

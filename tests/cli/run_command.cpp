@@ -18,9 +18,8 @@ std::string drain(int fd) {
   return out;
 }
 
-}  // namespace
-
-CommandResult run_morphcheck(const std::vector<std::string>& args) {
+/// stdout_path: null, captured; empty, closed; else opened for writing.
+CommandResult run(const std::vector<std::string>& args, const std::string* stdout_path) {
   // Output goes to temporary files, not pipes, so a chatty child can never
   // block on a full pipe while we wait for it.
   char out_name[] = "/tmp/morphcheck_out_XXXXXX";
@@ -36,6 +35,11 @@ CommandResult run_morphcheck(const std::vector<std::string>& args) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::dup2(out_fd, STDOUT_FILENO);
+    if (stdout_path != nullptr && stdout_path->empty()) ::close(STDOUT_FILENO);
+    if (stdout_path != nullptr && !stdout_path->empty()) {
+      const int fd = ::open(stdout_path->c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0600);
+      ::dup2(fd, STDOUT_FILENO);
+    }
     ::dup2(err_fd, STDERR_FILENO);
     ::execv(argv[0], argv.data());
     ::_exit(127);
@@ -53,6 +57,14 @@ CommandResult run_morphcheck(const std::vector<std::string>& args) {
   ::unlink(out_name);
   ::unlink(err_name);
   return result;
+}
+
+}  // namespace
+
+CommandResult run_morphcheck(const std::vector<std::string>& args) { return run(args, nullptr); }
+
+CommandResult run_morphcheck_with_stdout(const std::vector<std::string>& args, const std::string& stdout_path) {
+  return run(args, &stdout_path);
 }
 
 }  // namespace morphcheck::testing

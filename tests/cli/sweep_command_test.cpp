@@ -62,7 +62,7 @@ TEST(Sweep, CondemnedCountsAgreeWithThePreAnalysis) {
   ASSERT_NE(r.exit_code, 2) << r.err;
   const json doc = json::parse(r.out);
   EXPECT_EQ(doc.at("format"), "morphcheck-sweep");
-  EXPECT_EQ(doc.at("version"), 2);
+  EXPECT_EQ(doc.at("version"), 3);
   for (std::size_t n = 1; n <= 5; ++n) {
     std::size_t single = 0, multiple = 0, trees = 0;
     organisms::AnalysisOptions quick;
@@ -176,7 +176,7 @@ TEST(Sweep, AMirrorTwinHasTheOutcomeItsSearchWouldGive) {
   ASSERT_EQ(searched.exit_code, 1) << searched.err;
   const json a = json::parse(shared.out);
   const json b = json::parse(searched.out);
-  EXPECT_EQ(a.at("version"), 2);
+  EXPECT_EQ(a.at("version"), 3);
   ASSERT_EQ(a.at("cases").size(), b.at("cases").size());
   int twins = 0;
   for (std::size_t i = 0; i < a.at("cases").size(); ++i) {

@@ -167,7 +167,7 @@ TEST(TraceVerifyCli, AnotherShapesCellsAreRefused) {
   }
   // A library name whose shape is not the trace's sequence.
   expect_refused(edited("/configuration/shape", "organism2"),
-                 "/configuration/sequence: the library shape \"organism2\" is \"" +
+                 "/configuration/sequence: the shape \"organism2\" is \"" +
                      std::string(json::parse(read_text(written_trace({"organism2", "--mutant", "beacon-stays-on",
                                                                       "--property", "beacon-discipline"},
                                                                      "o2.json")))["configuration"]["sequence"]) +
@@ -266,6 +266,43 @@ TEST(TraceVerifyCli, AlwaysAssemblableSaysUnverifiedAtItsLimit) {
   EXPECT_NE(limited.out.find("\nunverified: limit: "), std::string::npos) << limited.out;
   EXPECT_EQ(limited.out.find("\nverified"), std::string::npos) << limited.out;
   EXPECT_EQ(run_morphcheck({"trace", "--verify-max-states", "0", file.string()}).exit_code, 2);
+}
+
+/// Expects exit 2, nothing on stdout, and a message that contains `part`.
+void expect_refused_with(const json& doc, const std::string& part) {
+  const auto file = scratch("bad-part.json");
+  write_text(file, doc.dump());
+  const CommandResult r = run_morphcheck({"trace", file.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.err.find(file.string() + ": error: " + part), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+// Issue 27, item 15: a liveness trace's sentence is the checker's, word for word.
+TEST(TraceVerifyCli, ALivenessSentenceIsCheckedWordForWord) {
+  json lasso = json::parse(read_text(written_trace(
+      {"BL00", "--variant", "hardened", "-k", "2", "--property", "eventually-assembled"}, "lasso-sentence.json")));
+  const int start = lasso["loop_start"];
+  const std::size_t cycle = lasso["steps"].size() - static_cast<std::size_t>(start);
+  lasso["violation"] = "FORGED";
+  expect_refused(lasso, "/violation: the reason: expected \"from step " + std::to_string(start) + " a cycle of " +
+                            std::to_string(cycle) + " steps repeats for ever without finishing the shape\" (and its "
+                            "fairness clause, if any), found \"FORGED\"");
+  json always = json::parse(read_text(written_trace(
+      {"B0", "--faults", "ir-loss:docking-ready", "--property", "always-assemblable"}, "always-sentence.json")));
+  always["violation"] = "FORGED";
+  expect_refused(always, "/violation: the reason: expected \"from the last state of the trace the finished shape can no "
+                         "longer be reached\", found \"FORGED\"");
+}
+
+TEST(TraceVerifyCli, RobotNamesAndShapeNamesAreThoseOfTheShape) {
+  json renamed = base_trace();
+  renamed["configuration"]["node_names"][1] = "x";
+  expect_refused_with(renamed, "/configuration/node_names/1: robot 1 of \"B0\" is named ");
+  json free_name = base_trace();
+  free_name["configuration"]["node_names"][1] = "f1";
+  expect_refused_with(free_name, "/configuration/node_names/1: \"f1\" is a free robot's name, not an organism robot's");
+  expect_refused_with(edited("/configuration/shape", "BL00"), "/configuration/sequence: the shape \"BL00\" is ");
 }
 
 }  // namespace

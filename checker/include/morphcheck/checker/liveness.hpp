@@ -27,6 +27,14 @@ std::optional<Fairness> parse_fairness(std::string_view word);
 inline constexpr std::string_view kAlwaysAssemblable = "always-assemblable";
 inline constexpr std::string_view kEventuallyAssembled = "eventually-assembled";
 
+/// The sentences of a liveness counterexample (its trace's `violation`),
+/// which `morphcheck trace` checks word for word.
+inline constexpr std::string_view kNoLongerAssemblable =
+    "from the last state of the trace the finished shape can no longer be reached";
+inline constexpr std::string_view kStopsShort = "the run stops short of the finished shape: no step is enabled in its last state";
+/// A lasso: steps loop_start .. loop_start + cycle - 1 repeat for ever.
+std::string lasso_sentence(std::size_t loop_start, std::size_t cycle, Fairness fairness);
+
 struct LivenessDef {
   bool always_assemblable = true;
   bool eventually_assembled = true;

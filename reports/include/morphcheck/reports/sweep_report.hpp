@@ -16,7 +16,8 @@ inline constexpr const char* kSweepFormat = "morphcheck-sweep";
 /// Version 2 adds each case's `mirror_of` (version 1 reports read as having none).
 /// Each case may carry `stopped_when_decided` (optional, false when absent: the case was explored whole).
 /// Each case may carry `states_up_to_mirror` (optional, false when absent: every state was counted).
-inline constexpr int kSweepVersion = 2;
+/// Version 3 adds `build` (the morphcheck that ran the shard; merge refuses shards of different builds).
+inline constexpr int kSweepVersion = 3;
 
 /// What was swept: identical in every shard of one sweep.
 struct SweepMatrix {
@@ -35,6 +36,7 @@ struct SweepReport {
   std::vector<checker::SweepCase> cases; // by shape index, then configuration
   double wall_seconds = 0;
   int jobs = 1;
+  std::string build;                     // "morphcheck VERSION": which program ran it ("" before version 3)
 };
 
 struct SummaryRow {
@@ -58,8 +60,11 @@ class SweepFormatError : public std::runtime_error {
 std::vector<SummaryRow> summarize(const SweepReport& report);
 std::string sweep_to_json(const SweepReport& report);
 SweepReport sweep_from_json(const std::string& text, const std::string& where);
-/// Joins the shards of one sweep (every shard exactly once, same matrix)
-/// into the report an unsharded run gives. Throws SweepFormatError.
+/// Joins the shards of one sweep into the report an unsharded run gives,
+/// after proving that they partition the matrix: every shard once, the
+/// same matrix and build, every case of the matrix exactly once and in its
+/// shard, each case consistent in itself (status, verdicts, counts).
+/// Throws SweepFormatError naming the first case that is not.
 SweepReport merge_sweeps(const std::vector<SweepReport>& shards);
 /// The per-n table, the condemned shapes and the failures, for a person.
 std::string sweep_to_text(const SweepReport& report);
