@@ -14,6 +14,11 @@ namespace {
 
 enum class Fired : int { None, Interrupt, Time, Memory };
 
+/// The engines take a few milliseconds to stop and then build their
+/// reports: stopping them at nine tenths of the limit keeps the peak within it
+/// (measured: docs/reliability.md, "Measurements").
+constexpr std::uint64_t kStopAtTenths = 9;
+
 }  // namespace
 
 struct RunWatchdog::State {
@@ -55,7 +60,7 @@ RunWatchdog::RunWatchdog(const std::atomic<bool>* interrupt, double seconds, std
         why = Fired::Interrupt;
       } else if (seconds > 0 && std::chrono::steady_clock::now() >= deadline) {
         why = Fired::Time;
-      } else if (max_rss_bytes > 0 && resident_bytes() >= max_rss_bytes) {
+      } else if (max_rss_bytes > 0 && resident_bytes() >= max_rss_bytes / 10 * kStopAtTenths) {
         why = Fired::Memory;
       }
       if (why != Fired::None) {
@@ -63,7 +68,7 @@ RunWatchdog::RunWatchdog(const std::atomic<bool>* interrupt, double seconds, std
         s->fired.compare_exchange_strong(none, static_cast<int>(why));
         s->stop.store(true);
       }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
   });
 }

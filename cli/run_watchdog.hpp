@@ -1,6 +1,6 @@
 #pragma once
 // The limits of a whole run, kept from outside the engines: a thread that
-// every 10 ms looks at the signal flag, the deadline and the process's
+// every 5 ms looks at the signal flag, the deadline and the process's
 // resident memory, and raises the stop flag the engines already poll. The
 // explicit search keeps its limits itself; this is what makes the Z3
 // engine (whose queries know no memory or total-time budget), the combined

@@ -17,6 +17,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+fs::path scratch_folder(const std::string& name) {
+  const fs::path dir = scratch(name);
+  fs::create_directories(dir);
+  return dir;
+}
+
 const std::string kNoSpace = "cannot write standard output: No space left on device";
 
 TEST(OutputErrors, AFullStandardOutputIsExitTwoForEveryCommand) {
@@ -63,8 +69,7 @@ TEST(OutputErrors, ATracePathThatIsStandardOutputIsWrittenThroughIt) {
 }
 
 TEST(OutputErrors, UnwritableOutputsAreExitTwoNeverOne) {
-  const fs::path dir = scratch("unwritable");
-  fs::create_directories(dir);
+  const fs::path dir = scratch_folder("unwritable");
   const fs::path afile = dir / "afile";
   write_text(afile, "not a folder\n");
   const fs::path shapes = dir / "shapes.txt";
@@ -91,8 +96,7 @@ TEST(OutputErrors, UnwritableOutputsAreExitTwoNeverOne) {
 }
 
 TEST(OutputErrors, AnimatePagesAreReplacedNotWrittenThroughASymlink) {
-  const fs::path dir = scratch("animate");
-  fs::create_directories(dir);
+  const fs::path dir = scratch_folder("animate");
   const fs::path victim = dir / "victim.txt";
   write_text(victim, "precious\n");
   const fs::path page = dir / "run.html";
@@ -106,8 +110,7 @@ TEST(OutputErrors, AnimatePagesAreReplacedNotWrittenThroughASymlink) {
 }
 
 TEST(OutputErrors, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
-  const fs::path dir = scratch("overlap");
-  fs::create_directories(dir);
+  const fs::path dir = scratch_folder("overlap");
   const fs::path model = dir / "m.pml";
   CommandResult r = run_morphcheck({"export", "B0", "-k", "1", "--promela", model.string(), "--map", model.string()});
   EXPECT_EQ(r.exit_code, 2);
