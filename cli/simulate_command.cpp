@@ -123,6 +123,11 @@ void run(const SimulateOptions& o) {
   } catch (const std::invalid_argument& e) {
     throw InputError(fmt::format("--faults: {}", e.what()));
   }
+  if (config.faults.jostle) {
+    throw InputError("--faults: 'jostle' is a fault of the abstract model only (a competitor knocking a robot out of the "
+                     "docking position, which Box2D has not shown); the simulation knocks robots about by physics alone: "
+                     "use 'stall' for injected stalls");
+  }
   const SimulateShapes shapes = resolve_simulate_shapes(o.shape, *strategy);
   config.target = shapes.shapes.front().tree;
   if (shapes.random) {

@@ -398,9 +398,10 @@ void SymbolicEncoding::build_free_rules() {
       newcomer_unless_finished(e);
       add(has && !anyone_dead_, e);
     };
-    auto may_stall = [&] {
+    // As StepContext::may_stall_aligning and may_stall_docking.
+    auto may_stall = [&](bool jostled) {
       z3::expr g = ctx_.bool_val(faults.stall);
-      if (jostling) g = g || close_[si] >= 2;
+      if (jostled) g = g || close_[si] >= 2;
       return g;
     };
     const z3::expr beacon = site_is(s, [](const SiteState& st) { return st.face.beacon; });
@@ -461,7 +462,7 @@ void SymbolicEncoding::build_free_rules() {
         const PropertyMask overlap = properties::bit(PropertyId::NoOverlap);
         robot_step(NewcomerEvent::Aligned, s, has && beacon && !obstructed_[si],
                    send_one_shot(&SiteState::ready_pending, Message::DockingReady, overlap, !open(s)));
-        robot_step(NewcomerEvent::Stalled, s, has && may_stall(), leave);
+        robot_step(NewcomerEvent::Stalled, s, has && may_stall(jostling), leave);
         die();
         break;
       }
@@ -470,7 +471,7 @@ void SymbolicEncoding::build_free_rules() {
           robot_step(NewcomerEvent::LockSensed, s, has, joined);
           break;
         }
-        robot_step(NewcomerEvent::Stalled, s, has && may_stall(),
+        robot_step(NewcomerEvent::Stalled, s, has && may_stall(faults.jostle),
                    with_stale_copy(&SiteState::ready_pending,
                                    [hardened](const SiteState& st) { return hardened && st.face.status == FaceStatus::Reserved; }));
         if (hardened) ignored_crosstalk(has);

@@ -25,7 +25,7 @@ bool sent_by(Variant v, Message m) {
 
 bool FaultSet::any() const {
   for (bool b : ir_loss) if (b) return true;
-  return bus_loss || stall || dock_fail || crosstalk || death;
+  return bus_loss || stall || dock_fail || crosstalk || death || jostle;
 }
 
 FaultSet parse_faults(std::string_view list) {
@@ -41,6 +41,7 @@ FaultSet parse_faults(std::string_view list) {
     if (word == "dock-fail") { faults.dock_fail = true; continue; }
     if (word == "crosstalk") { faults.crosstalk = true; continue; }
     if (word == "death") { faults.death = true; continue; }
+    if (word == "jostle") { faults.jostle = true; continue; }
     if (word == "ir-loss") {
       for (Message m : kLossyKinds) faults.ir_loss[static_cast<int>(m)] = true;
       faults.ir_loss_all = true;
@@ -60,7 +61,7 @@ FaultSet parse_faults(std::string_view list) {
       continue;
     }
     throw std::invalid_argument(fmt::format(
-        "unknown fault '{}': expected none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk or death",
+        "unknown fault '{}': expected none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death or jostle",
         word));
   }
   return faults;
@@ -91,6 +92,7 @@ std::string to_string(const FaultSet& faults) {
   if (faults.dock_fail) add("dock-fail");
   if (faults.crosstalk) add("crosstalk");
   if (faults.death) add("death");
+  if (faults.jostle) add("jostle");
   return out.empty() ? "none" : out;
 }
 

@@ -211,7 +211,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           robot_step(slot, f, NewcomerEvent::Aligned, StepKind::Align, s,
                      send_one_shot(s, &SiteState::ready_pending, Message::DockingReady));
         }
-        if (c.may_stall(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, leave);
+        if (c.may_stall_aligning(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, leave);
         die();
         break;
       }
@@ -220,7 +220,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           robot_step(slot, f, NewcomerEvent::LockSensed, StepKind::SenseLock, s, joined(slot));
           break;
         }
-        if (c.may_stall(s)) {
+        if (c.may_stall_docking(s)) {
           robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s,
                      with_stale_copy(s, &SiteState::ready_pending, hardened && st.face.status == FaceStatus::Reserved));
         }

@@ -208,7 +208,14 @@ struct StepContext {
 
   bool is_open(int s) const { return ((open >> s) & 1u) != 0; }
   bool is_obstructed(int s) const { return ((obstructed >> s) & 1u) != 0; }
-  bool may_stall(int s) const { return faults.stall || (m.instance().jostling && close[s] >= 2); }
+  /// A robot aligning at s may stall: by the `stall` fault, or jostled by
+  /// another live robot aligning or docking there (bodies that share the
+  /// approach cell push each other; `--no-jostling` turns it off).
+  bool may_stall_aligning(int s) const { return faults.stall || (m.instance().jostling && close[s] >= 2); }
+  /// A robot in Docking at s may stall only by the `stall` fault, or, with
+  /// the `jostle` fault, knocked out of the docking position by a competitor
+  /// there: it stands flush against the face, out of the others' way.
+  bool may_stall_docking(int s) const { return faults.stall || (faults.jostle && close[s] >= 2); }
   /// The recruiting neighbour faces a crosstalk copy of a message to s can reach.
   SideList crosstalk_faces(int s) const;
   /// The core's input for one event on site s's face, and the recruiter's step for it.

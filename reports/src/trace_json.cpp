@@ -195,6 +195,13 @@ std::pair<std::size_t, std::size_t> line_column(const std::string& text, std::si
   return {line, column};
 }
 
+// Versions 1 and 2 were written by a model whose `jostling` also let a
+// competitor knock a robot out of Docking: the fault `jostle` today.
+std::string with_jostle_fault(const std::string& faults) {
+  if (faults == "none" || faults.empty()) return "jostle";
+  return faults + ",jostle";
+}
+
 }  // namespace
 
 std::string trace_to_json(const Trace& t) {
@@ -286,6 +293,7 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
   t.config.faults = r.required_string(c, cp, "faults");
   t.config.socket = r.optional_boolean(c, cp, "socket", true);
   t.config.jostling = r.optional_boolean(c, cp, "jostling", true);
+  if (version <= 2 && t.config.jostling) t.config.faults = with_jostle_fault(t.config.faults);
   t.config.stalled_keep_cell = r.optional_boolean(c, cp, "stalled_keep_cell", true);
   // Version 1 traces were all written in the world now called permissive.
   t.config.world = version >= 2 ? r.word(r.member(c, cp, "world"), cp + "/world", kWorlds) : "permissive";

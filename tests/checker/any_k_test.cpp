@@ -116,9 +116,9 @@ TEST(AnyK, AMutantIsCaughtForEveryK) {
 }
 
 TEST(AnyK, ViolationOfTheCappedModelIsReCheckedConcretely) {
-  // Paper, B0: a phantom lock needs two robots; K = 1 holds, so the
-  // capped model's violation is shown again at K = 2 with a trace.
-  const model::Instance base = instance("B0", model::Variant::Paper);
+  // Paper, B0, `jostle`: a phantom lock needs two robots; K = 1 holds, so
+  // the capped model's violation is shown again at K = 2 with a trace.
+  const model::Instance base = instance("B0", model::Variant::Paper, "jostle");
   const AnyKResult any = check_any_k(base, CheckDef{}, AnyKDef{});
   bool seen = false;
   for (const AnyKOutcome& o : any.outcomes) {
@@ -138,8 +138,8 @@ TEST(AnyK, ViolationOfTheCappedModelIsReCheckedConcretely) {
 
 TEST(AnyK, NotReproducedIsInconclusiveNeverHolds) {
   // With no concrete K at or above the cap to re-check at (max_k 1), the
-  // capped model's phantom lock on B0 (K = 1 holds) stays inconclusive.
-  const model::Instance base = instance("B0", model::Variant::Paper);
+  // capped model's phantom lock on B0 (`jostle`; K = 1 holds) stays inconclusive.
+  const model::Instance base = instance("B0", model::Variant::Paper, "jostle");
   const AnyKResult any = check_any_k(base, CheckDef{}, AnyKDef{2, 1});
   bool seen = false;
   for (const AnyKOutcome& o : any.outcomes) {
@@ -157,18 +157,23 @@ TEST(AnyK, GoldenStateCountsOfTheCappedModel) {
   struct Golden {
     std::string sequence;
     model::Variant variant;
+    const char* faults;
     int cap;
     std::uint64_t states;
     std::uint64_t transitions;
   };
   const std::vector<Golden> golden = {
-      {"B0", model::Variant::Paper, 2, 1509, 10555},
-      {"BB00", model::Variant::Paper, 2, 6140, 47687},
-      {"B0", model::Variant::Hardened, 2, 9479, 87223},
-      {"B0", model::Variant::Paper, 3, 4912, 34899},
+      {"B0", model::Variant::Paper, "none", 2, 775, 4898},
+      {"BB00", model::Variant::Paper, "none", 2, 3204, 22857},
+      {"B0", model::Variant::Hardened, "none", 2, 2597, 19240},
+      {"B0", model::Variant::Paper, "none", 3, 2512, 16137},
+      {"B0", model::Variant::Paper, "jostle", 2, 1509, 10555},
+      {"BB00", model::Variant::Paper, "jostle", 2, 6140, 47687},
+      {"B0", model::Variant::Hardened, "jostle", 2, 9479, 87223},
+      {"B0", model::Variant::Paper, "jostle", 3, 4912, 34899},
   };
   for (const Golden& g : golden) {
-    model::Instance inst = instance(g.sequence, g.variant);
+    model::Instance inst = instance(g.sequence, g.variant, g.faults);
     inst.free_cap = g.cap;
     const model::AbstractModel m(inst);
     EXPECT_EQ(m.free_cap(), g.cap);
@@ -177,8 +182,8 @@ TEST(AnyK, GoldenStateCountsOfTheCappedModel) {
     def.want_traces = false;
     const CheckResult r = breadth_first_search(sys, def);
     EXPECT_TRUE(r.exhausted);
-    EXPECT_EQ(r.stats.states, g.states) << g.sequence << " cap " << g.cap;
-    EXPECT_EQ(r.stats.transitions, g.transitions) << g.sequence << " cap " << g.cap;
+    EXPECT_EQ(r.stats.states, g.states) << g.sequence << " cap " << g.cap << " " << g.faults;
+    EXPECT_EQ(r.stats.transitions, g.transitions) << g.sequence << " cap " << g.cap << " " << g.faults;
   }
 }
 

@@ -45,15 +45,15 @@ TEST(CheckCli, ReductionRefusesLivenessAndSaysSoInJson) {
   EXPECT_NE(live.err.find("--reduction por preserves the safety properties only"), std::string::npos) << live.err;
   const auto bad = run_morphcheck({"check", "B0", "--reduction", "stubborn", "-q"});
   EXPECT_EQ(bad.exit_code, 2) << bad.err;
-  const auto r = run_morphcheck({"check", "BL00", "-k", "2", "--reduction", "por", "--json", "-q"});
+  const auto r = run_morphcheck({"check", "BL00", "-k", "2", "--faults", "jostle", "--reduction", "por", "--json", "-q"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["reduction"], "por");
   EXPECT_EQ(j["stats"]["states"], 218);
   EXPECT_EQ(j["stats"]["reduced_expansions"].get<int>() + j["stats"]["full_expansions"].get<int>(), 218);
-  const auto off = run_morphcheck({"check", "BL00", "-k", "2", "--json", "-q"});
+  const auto off = run_morphcheck({"check", "BL00", "-k", "2", "--faults", "jostle", "--json", "-q"});
   EXPECT_EQ(json::parse(off.out)["reduction"], "none");
-  const auto text = run_morphcheck({"check", "BL00", "-k", "2", "--reduction", "por", "-q"});
+  const auto text = run_morphcheck({"check", "BL00", "-k", "2", "--faults", "jostle", "--reduction", "por", "-q"});
   EXPECT_NE(text.out.find("a counterexample is a run of the full model, not always the shortest"), std::string::npos) << text.out;
 }
 
@@ -76,7 +76,7 @@ TEST(CheckCli, SymmetryReductionSaysWhereItAppliesAndRefusesLiveness) {
 TEST(CheckCli, BadInputExitsTwoWithTheReason) {
   auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss,gremlins"});
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown fault 'gremlins': expected none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk or death"),
+  EXPECT_NE(r.err.find("unknown fault 'gremlins': expected none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death or jostle"),
             std::string::npos) << r.err;
   r = run_morphcheck({"check", "B0", "--property", "no-teleport"});
   EXPECT_EQ(r.exit_code, 2);
@@ -124,7 +124,7 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
 // hashes them (no key); auto below its 1 GiB share stays plain.
 TEST(CheckCli, JsonSaysHowTheVisitedSetKeptTheStates) {
   auto store_of = [](const char* store) {
-    const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss", "--max-states", "20000", "-j",
+    const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss,jostle", "--max-states", "20000", "-j",
                                    "1", "--json", "-q", "--store", store});
     EXPECT_EQ(r.exit_code, 1) << r.err;  // lock-on-sender violated in 9 steps, before the limit
     const json doc = json::parse(r.out);
@@ -150,7 +150,7 @@ TEST(CheckCli, TraceFileIsWrittenAndPrinted) {
   std::ifstream in(file);
   const json doc = json::parse(in);
   EXPECT_EQ(doc["format"], "morphcheck-trace");
-  EXPECT_EQ(doc["version"], 2);  // 2: configuration.world, steps[].inputs
+  EXPECT_EQ(doc["version"], 3);  // 2: configuration.world, steps[].inputs; 3: the fault jostle
   EXPECT_EQ(doc["configuration"]["property"], "no-deadlock");
   EXPECT_EQ(doc["steps"].size(), 6u);
   const auto t = run_morphcheck({"trace", file.string()});
@@ -165,7 +165,7 @@ TEST(CheckCli, TraceRejectsAFileOfAnotherVersion) {
   std::ofstream(file) << R"({"format": "morphcheck-trace", "version": 99, "steps": []})";
   const auto t = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(t.exit_code, 2);
-  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 2"), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 3"), std::string::npos) << t.err;
   std::ofstream(file) << "{\n  \"format\": \"morphcheck-trace\",\n  \"version\": 1,,\n}";
   const auto bad = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(bad.exit_code, 2);

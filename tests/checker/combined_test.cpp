@@ -76,13 +76,13 @@ TEST(CombinedMerge, HoldsNeedsAFinishedSearchOrAProofForEveryK) {
 // The search ends once every property is violated here or settled by the
 // other engine, and it still checks the settled ones.
 TEST(CombinedSearch, EndsOnceTheOtherEngineSettledTheRestAndStillChecksWhatItSettled) {
-  const auto m = model_for({.shape = "B0", .free_robots = 2});
+  const auto m = model_for({.shape = "B0", .free_robots = 2, .faults = "jostle"});
   const ProtocolSystem system(*m);
   const CheckResult full = breadth_first_search(system, CheckDef{});
   ASSERT_TRUE(full.exhausted);
 
   // Everything settled elsewhere, lock-on-sender too (falsely: it is
-  // violated at K = 2): the search still reports its counterexample.
+  // violated at K = 2 under `jostle`): the search still reports its counterexample.
   std::atomic<PropertyMask> settled{properties::kAllSafety};
   std::atomic<PropertyMask> found{0};
   CheckDef def;
@@ -110,10 +110,10 @@ TEST(CombinedSearch, EndsOnceTheOtherEngineSettledTheRestAndStillChecksWhatItSet
 
 // A counterexample rebuilt at the level where it was found, while the
 // search goes on (traces_as_found, as the combined engine asks), is the
-// one rebuilt at the end: B0L0 at K = 2, lock-on-sender at depth 9 and the
-// deadlock at 15.
+// one rebuilt at the end: B0L0 at K = 2 with `jostle`, lock-on-sender at
+// depth 9 and the deadlock at 15.
 TEST(CombinedSearch, TracesRebuiltAsFoundAreTheTracesRebuiltAtTheEnd) {
-  const auto m = model_for({.shape = "B0L0", .free_robots = 2});
+  const auto m = model_for({.shape = "B0L0", .free_robots = 2, .faults = "jostle"});
   const ProtocolSystem system(*m);
   const CheckResult at_end = breadth_first_search(system, CheckDef{});
   CheckDef def;

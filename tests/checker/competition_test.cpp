@@ -31,9 +31,10 @@ TEST(Competition, PaperLetsASecondRobotDockWhileTheFirstIsDocking) {
 }
 
 TEST(Competition, PaperLockCanCloseOnARobotThatWasJostledAway) {
-  // Two robots at one face jostle; the one that sent MSG-DockingReady may be
-  // pushed into Recover before the lock closes on the empty face.
-  const CheckRun run = run_check({.shape = "organism2", .strategy = kMultiple, .free_robots = 2, .world = kPermissive});
+  // With the fault `jostle`, the robot that sent MSG-DockingReady may be
+  // knocked out of the docking position before the lock closes on the empty face.
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kMultiple, .free_robots = 2, .faults = "jostle",
+                                  .world = kPermissive});
   const auto& o = run.outcome(PropertyId::LockOnSender);
   ASSERT_EQ(o.verdict, Verdict::Violated);
   EXPECT_EQ(o.trace->length(), 8u);
@@ -43,7 +44,8 @@ TEST(Competition, PaperLockCanCloseOnARobotThatWasJostledAway) {
 }
 
 TEST(Competition, PaperSingleEntryWithTwoCompetitorsPinned) {
-  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2, .world = kPermissive});
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "jostle",
+                                  .world = kPermissive});
   EXPECT_EQ(run.verdict(PropertyId::NoDoubleDocking), Verdict::Violated);
   EXPECT_EQ(run.verdict(PropertyId::LockOnSender), Verdict::Violated);
   EXPECT_EQ(run.verdict(PropertyId::ShapeCorrect), Verdict::Holds);
@@ -53,19 +55,23 @@ TEST(Competition, PaperSingleEntryWithTwoCompetitorsPinned) {
   EXPECT_EQ(run.outcome(PropertyId::NoDeadlock).trace->length(), 10u);
 }
 
-TEST(Competition, WithoutJostlingOnlyTheDockingRaceRemains) {
-  // The phantom lock and the deadlock need a robot pushed out of Docking;
-  // the double docking does not.
+TEST(Competition, WithoutTheKnockOutOnlyTheDockingRaceRemains) {
+  // The phantom lock and the deadlock need a robot knocked out of Docking
+  // (the fault `jostle`); the double docking does not. The jostle at the
+  // approach cell (the default) and no jostle at all give the same verdicts.
   for (model::Strategy s : {kSingle, kMultiple}) {
-    const CheckRun run = run_check({.shape = "organism2", .strategy = s, .free_robots = 2, .jostling = false, .world = kPermissive});
-    EXPECT_EQ(run.verdict(PropertyId::NoDoubleDocking), Verdict::Violated);
-    EXPECT_EQ(run.verdict(PropertyId::LockOnSender), Verdict::Holds);
-    EXPECT_EQ(run.verdict(PropertyId::NoDeadlock), Verdict::Holds);
+    for (bool jostling : {true, false}) {
+      const CheckRun run = run_check({.shape = "organism2", .strategy = s, .free_robots = 2, .jostling = jostling, .world = kPermissive});
+      EXPECT_EQ(run.verdict(PropertyId::NoDoubleDocking), Verdict::Violated);
+      EXPECT_EQ(run.verdict(PropertyId::LockOnSender), Verdict::Holds);
+      EXPECT_EQ(run.verdict(PropertyId::NoDeadlock), Verdict::Holds);
+    }
   }
 }
 
 TEST(Competition, PaperWithThreeCompetitorsPinned) {
-  const CheckRun single = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 3, .world = kPermissive});
+  const CheckRun single = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 3, .faults = "jostle",
+                                     .world = kPermissive});
   EXPECT_TRUE(single.result.exhausted);
   EXPECT_EQ(single.result.stats.states, 389274u);
   EXPECT_EQ(single.outcome(PropertyId::NoDoubleDocking).trace->length(), 7u);
@@ -74,7 +80,7 @@ TEST(Competition, PaperWithThreeCompetitorsPinned) {
   EXPECT_EQ(single.verdict(PropertyId::NoOverlap), Verdict::Holds);
   EXPECT_EQ(single.verdict(PropertyId::BeaconDiscipline), Verdict::Holds);
   // Multiple entries, K = 3, stopping once the three violations are found.
-  const CheckRun multiple = run_check({.shape = "organism2", .strategy = kMultiple, .free_robots = 3,
+  const CheckRun multiple = run_check({.shape = "organism2", .strategy = kMultiple, .free_robots = 3, .faults = "jostle",
                                        .properties = properties::bit(PropertyId::NoDoubleDocking) |
                                                      properties::bit(PropertyId::LockOnSender) |
                                                      properties::bit(PropertyId::NoDeadlock), .world = kPermissive});

@@ -49,7 +49,7 @@ struct FindSuccessor final : checker::SuccessorVisitor {
 };
 
 TEST(Engine, CounterexamplesReplayFromTheInitialState) {
-  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss",
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss,jostle",
                                   .world = kPermissive});
   auto expander = run.system->make_expander();
   std::vector<std::uint64_t> init(static_cast<std::size_t>(run.system->words()));

@@ -50,6 +50,7 @@ struct Golden {
   const char* shape;
   model::Strategy strategy;
   int k;
+  const char* faults;
   std::uint64_t states;
   std::uint64_t transitions;
   std::uint32_t depth;
@@ -57,16 +58,20 @@ struct Golden {
 
 TEST(FaultFree, GoldenStateCounts) {
   const Golden cases[] = {
-      {"B0", kSingle, 1, 12, 15, 7},
-      {"B0", kMultiple, 1, 12, 15, 7},
-      {"organism2", kSingle, 1, 371, 888, 77},
-      {"organism2", kMultiple, 1, 10336, 27675, 67},
-      {"organism2", kSingle, 2, 19253, 63867, 91},
+      {"B0", kSingle, 1, "none", 12, 15, 7},
+      {"B0", kMultiple, 1, "none", 12, 15, 7},
+      {"organism2", kSingle, 1, "none", 371, 888, 77},
+      {"organism2", kMultiple, 1, "none", 10336, 27675, 67},
+      {"organism2", kSingle, 2, "none", 10408, 34367, 80},
+      // The first checker's model: no bodies, and a jostle that also
+      // knocked robots out of Docking (the fault `jostle` now): its counts, unchanged.
+      {"organism2", kSingle, 2, "jostle", 19253, 63867, 91},
   };
   for (const Golden& g : cases) {
-    // The permissive world: the first checker's counts, unchanged.
-    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k, .world = kPermissive});
-    SCOPED_TRACE(std::string(g.shape) + " " + std::string(model::to_string(g.strategy)) + " K=" + std::to_string(g.k));
+    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k, .faults = g.faults,
+                                    .world = kPermissive});
+    SCOPED_TRACE(std::string(g.shape) + " " + std::string(model::to_string(g.strategy)) + " K=" + std::to_string(g.k) + " " +
+                 g.faults);
     EXPECT_TRUE(run.result.exhausted);
     EXPECT_EQ(run.result.stats.states, g.states);
     EXPECT_EQ(run.result.stats.transitions, g.transitions);

@@ -305,8 +305,8 @@ TEST(LivenessProtocol, LostDockingReadyWithACompetitorIsALivelockInTheWorldWithB
   expect_model_run(*p.system, *stop.trace);
 }
 
-TEST(LivenessProtocol, LostDockingReadyWithJostlingPinnedFigures) {
-  // The same instance with jostling (the default): always-assemblable fails
+TEST(LivenessProtocol, LostDockingReadyWithTheJostleFaultPinnedFigures) {
+  // The same instance with the knock-out (the fault `jostle`): always-assemblable fails
   // in 4 steps; the fair lassos are 11 steps (weak) and 30 steps (strong),
   // both from step 1. (no-deadlock fails too here, for another reason: a
   // lock may close on a robot that stalled at the docking position, and the
@@ -314,7 +314,7 @@ TEST(LivenessProtocol, LostDockingReadyWithJostlingPinnedFigures) {
   const std::pair<Fairness, std::size_t> figures[] = {{Fairness::Weak, 11}, {Fairness::Strong, 30}};
   for (const auto& [f, length] : figures) {
     SCOPED_TRACE(to_string(f));
-    const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready", .fairness = f});
+    const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready,jostle", .fairness = f});
     EXPECT_EQ(r.outcome(kAlwaysAssemblable).trace->length(), 4u);
     const auto& o = r.outcome(kEventuallyAssembled);
     expect_fair_lasso(*r.system, o, f);
@@ -353,15 +353,15 @@ TEST(LivenessProtocol, MutualExpellingCyclesExistButAreUnfairWithoutJostling) {
   }
 }
 
-TEST(LivenessProtocol, WithJostlingTheHardenedFaceExpelsWhileItsGranteeStalls) {
-  // Hardened, B0, K = 2, with jostling: the face is granted to one robot,
+TEST(LivenessProtocol, WithTheJostleFaultTheHardenedFaceExpelsWhileItsGranteeStalls) {
+  // Hardened, B0, K = 2, with the knock-out (`jostle`): the face is granted to one robot,
   // the other is expelled, the grantee stalls and releases, and round it
   // goes. The stall is the grantee's own step, taken on the cycle, so the
   // cycle is fair even under strong fairness.
   const std::pair<Fairness, std::size_t> figures[] = {{Fairness::Weak, 10}, {Fairness::Strong, 56}};
   for (const auto& [f, length] : figures) {
     SCOPED_TRACE(to_string(f));
-    const LiveRun r = run({.variant = model::Variant::Hardened, .free_robots = 2, .fairness = f});
+    const LiveRun r = run({.variant = model::Variant::Hardened, .free_robots = 2, .faults = "jostle", .fairness = f});
     const auto& o = r.outcome(kEventuallyAssembled);
     expect_fair_lasso(*r.system, o, f);
     EXPECT_EQ(o.trace->length(), length);

@@ -26,11 +26,11 @@ TEST(LivenessSinglePass, AgreesWithTheBreadthFirstEngineAndTheLivenessEngine) {
   using S = model::Strategy;
   using V = model::Variant;
   const Case cases[] = {
-      {"B0", S::MultipleEntries, V::Paper, 2, "ir-loss"},          // lock-on-sender violated, always-assemblable too
-      {"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss"},
+      {"B0", S::MultipleEntries, V::Paper, 2, "ir-loss,jostle"},          // lock-on-sender violated, always-assemblable too
+      {"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss,jostle"},
       {"BL00", S::MultipleEntries, V::Hardened, 2, "ir-loss"},     // everything holds
       {"organism1", S::MultipleEntries, V::Paper, 1, "none"},
-      {"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready"},  // deadlock and a livelock
+      {"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready,jostle"},  // deadlock and a livelock
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(std::string(c.shape) + " " + std::string(model::to_string(c.strategy)) + " k" + std::to_string(c.k) +
@@ -83,7 +83,7 @@ TEST(LivenessSinglePass, AgreesWithTheBreadthFirstEngineAndTheLivenessEngine) {
     // The lean graph keeps 4 bytes an edge, the full one 20.
     const LivenessResult full = check_liveness(*bfs.system, def, LivenessDef{});
     EXPECT_LT(one.liveness.stats.graph_bytes, full.stats.graph_bytes);
-    if (std::string(c.faults) == "ir-loss" && c.variant == V::Paper) {
+    if (std::string(c.faults) == "ir-loss,jostle" && c.variant == V::Paper) {
       EXPECT_TRUE(any_violated);
     }
   }
@@ -123,11 +123,11 @@ TEST(LivenessSinglePass, EarlyDecisionsGiveTheFullSearchsVerdicts) {
     bool stops;
   };
   const Early cases[] = {
-      {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready"}, deadlock_only, true},
-      {{"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss"}, deadlock_only, true},
-      {{"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss"}, properties::kAllSafety, false},  // some hold
+      {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready,jostle"}, deadlock_only, true},
+      {{"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss,jostle"}, deadlock_only, true},
+      {{"B0L0", S::SingleEntry, V::Paper, 2, "ir-loss,jostle"}, properties::kAllSafety, false},  // some hold
       {{"BL00", S::MultipleEntries, V::Hardened, 2, "ir-loss"}, deadlock_only, false},     // everything holds
-      {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready"}, 0, true},         // always-assemblable alone
+      {{"B0", S::MultipleEntries, V::Paper, 2, "ir-loss:docking-ready,jostle"}, 0, true},         // always-assemblable alone
   };
   int stopped = 0;
   int word_sets = 0;  // lean searches that moved to the one-word membership set (graph.cpp, WordSet)

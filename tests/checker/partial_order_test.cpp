@@ -94,8 +94,8 @@ TEST(PartialOrder, SameVerdictsAsTheFullSearchOnEveryPinnedInstance) {
   }
   // Golden: the sums over the 672 instances.
   EXPECT_EQ(instances, 672);
-  EXPECT_EQ(full, 913463u);
-  EXPECT_EQ(reduced, 912873u);
+  EXPECT_EQ(full, 554488u);
+  EXPECT_EQ(reduced, 554084u);
 }
 
 TEST(PartialOrder, SameVerdictsOnTheOrganisms) {
@@ -127,8 +127,8 @@ TEST(PartialOrder, SameVerdictsOnTheOrganisms) {
     }
   }
   // Golden sums (the next test says why so few states are saved).
-  EXPECT_EQ(full, 726437u);
-  EXPECT_EQ(reduced, 726420u);
+  EXPECT_EQ(full, 694493u);
+  EXPECT_EQ(reduced, 694493u);
 }
 
 TEST(PartialOrder, ReducedStateCountsArePinned) {
@@ -144,9 +144,13 @@ TEST(PartialOrder, ReducedStateCountsArePinned) {
     std::uint64_t reduced;
   };
   const Golden goldens[] = {
-      {{.shape = "organism2", .strategy = kSingle, .free_robots = 2}, 17511, 17498},
-      {{.shape = "organism1", .strategy = kSingle, .free_robots = 2}, 7477, 7473},
-      {{.shape = "BL00", .free_robots = 2}, 218, 218},
+      {{.shape = "organism2", .strategy = kSingle, .free_robots = 2}, 6900, 6900},
+      {{.shape = "organism1", .strategy = kSingle, .free_robots = 2}, 3633, 3633},
+      {{.shape = "BL00", .free_robots = 2}, 120, 120},
+      // The knock-out of the fault `jostle` gives the reduction a few states to save.
+      {{.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "jostle"}, 17511, 17498},
+      {{.shape = "organism1", .strategy = kSingle, .free_robots = 2, .faults = "jostle"}, 7477, 7473},
+      {{.shape = "BL00", .free_robots = 2, .faults = "jostle"}, 218, 218},
   };
   for (const Golden& g : goldens) {
     const Comparison c = compare(g.spec);

@@ -548,7 +548,7 @@ TEST(StateStore, AutomaticOneWordStatesChosenToCollideAcrossTheChange) {
 }
 
 TEST(StateStore, SearchWhoseStoreChangesLayoutMidwayCountsAsEitherLayout) {
-  RunSpec spec{.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss"};
+  RunSpec spec{.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss,jostle"};
   spec.store = StoreKind::plain;
   const CheckRun plain = run_check(spec);
   for (int threads : {1, 2}) {

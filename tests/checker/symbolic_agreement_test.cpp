@@ -36,11 +36,17 @@ struct Config {
   model::Variant variant;
   model::WorldKind world;
   bool ir_loss;
+  bool jostle = false;  // the fault `jostle`: a competitor knocks a robot out of Docking
 };
+
+std::string faults_of(const Config& c) {
+  if (c.ir_loss) return c.jostle ? "ir-loss,jostle" : "ir-loss";
+  return c.jostle ? "jostle" : "none";
+}
 
 std::string name(const Config& c) {
   return fmt::format("{} {} {} {} {}", c.sequence, model::to_string(c.strategy), model::to_string(c.variant),
-                     model::to_string(c.world), c.ir_loss ? "ir-loss" : "none");
+                     model::to_string(c.world), faults_of(c));
 }
 
 std::vector<Config> matrix() {
@@ -64,7 +70,7 @@ std::unique_ptr<model::AbstractModel> make_model(const Config& c, int k) {
   inst.target = organisms::parse_sequence(c.sequence);
   inst.protocol = {c.strategy, c.variant, model::Mutation::None};
   inst.free_robots = k;
-  inst.faults = model::faults_for(inst.protocol, model::parse_faults(c.ir_loss ? "ir-loss" : "none"));
+  inst.faults = model::faults_for(inst.protocol, model::parse_faults(faults_of(c)));
   inst.world = c.world;
   return std::make_unique<model::AbstractModel>(std::move(inst));
 }
@@ -219,8 +225,9 @@ TEST(SymbolicAgreement, AllKProofMeetsNoViolationAtSmallK) {
 }
 
 TEST(SymbolicAgreement, AllKRefutesWithAReplayedTrace) {
-  // B0, multiple entries, paper: a lost-lock phantom (lock-on-sender) for every K.
-  const Config c{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, false};
+  // B0, multiple entries, paper, with the knock-out (`jostle`): a phantom
+  // lock (lock-on-sender) from K = 2 on.
+  const Config c{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, false, true};
   const auto m = make_model(c, 1);
   SymbolicDef def;
   def.properties = properties::bit(properties::PropertyId::LockOnSender);
@@ -236,9 +243,9 @@ TEST(SymbolicAgreement, AllKRefutesWithAReplayedTrace) {
 TEST(SymbolicAgreement, AllKCounterexampleHasTheShortestLengthAtTheSmallestK) {
   // The rule: an all-K counterexample is a shortest one over every K
   // searched, and among the K with one of that length, the smallest. B0,
-  // multiple entries, paper: lock-on-sender and no-deadlock, 9 steps from
-  // K = 2 on (K = 3 has 9-step ones too); K = 1 has none.
-  const Config c{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, false};
+  // multiple entries, paper, `jostle`: lock-on-sender and no-deadlock, 9
+  // steps from K = 2 on (K = 3 has 9-step ones too); K = 1 has none.
+  const Config c{"B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, false, true};
   const auto m = make_model(c, 1);
   SymbolicDef def;
   def.properties = properties::bit(properties::PropertyId::LockOnSender) | properties::bit(properties::PropertyId::NoDeadlock);

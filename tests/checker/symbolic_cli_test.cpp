@@ -33,10 +33,10 @@ TEST(SymbolicCli, BmcStatisticsLineHasNoStateCount) {
 
 TEST(SymbolicCli, AllKStatisticsNameSpacerAndTheCounterexampleSearch) {
   const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
-                                 "--property", "lock-on-sender", "-q"});
+                                 "--faults", "jostle", "--property", "lock-on-sender", "-q"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   // The header's K is "any" (the proof is for every K), the counterexample's its own.
-  EXPECT_NE(r.out.find("variant paper, world exclusive, K = any, faults none\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("variant paper, world exclusive, K = any, faults jostle\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("lock-on-sender       violated  (counterexample of 9 steps)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("; counterexamples at K = 2"), std::string::npos) << r.out;
   // Found by the short search before Spacer, which is then not asked.
@@ -48,7 +48,7 @@ TEST(SymbolicCli, AllKStatisticsNameSpacerAndTheCounterexampleSearch) {
 
 TEST(SymbolicCli, JsonStatsAreZ3s) {
   const auto r = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
-                                 "--property", "lock-on-sender", "-q", "--json"});
+                                 "--faults", "jostle", "--property", "lock-on-sender", "-q", "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json j = json::parse(r.out);
   const json& s = j.at("stats");
@@ -109,18 +109,19 @@ TEST(SymbolicCli, ExplicitKNeedsTheAllKProof) {
 }
 
 TEST(SymbolicCli, TheExplicitSearchIsReported) {
-  // B0, paper, multiple entries: lock-on-sender and no-deadlock are
-  // violated at K = 2 in 9 steps; BMC before Spacer finds both, so the
+  // B0, paper, multiple entries, `jostle`: lock-on-sender and no-deadlock
+  // are violated at K = 2 in 9 steps; BMC before Spacer finds both, so the
   // explicit search is not run (null in the JSON).
-  const auto bmc = run_morphcheck({"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple", "-q", "--json"});
+  const auto bmc = run_morphcheck(
+      {"check", "B0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple", "--faults", "jostle", "-q", "--json"});
   ASSERT_EQ(bmc.exit_code, 1) << bmc.err;
   EXPECT_TRUE(json::parse(bmc.out).at("stats").at("explicit").is_null());
-  // B0L0, the same: the deadlock is 15 steps long (the explicit engine's
+  // B0L0, the same with `jostle`: the deadlock is 15 steps long (the explicit engine's
   // shortest at K = 2, 3 and 4; none at K = 1), beyond the 12 steps of BMC
   // before Spacer, and the explicit search after it finds it at K = 2.
   // Before that search, it was incomplete after Spacer's 10 s.
   const std::vector<std::string> deadlock{"check", "B0L0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
-                                          "--property", "no-deadlock", "--time-limit", "10", "-q", "--json"};
+                                          "--faults", "jostle", "--property", "no-deadlock", "--time-limit", "10", "-q", "--json"};
   const auto found = run_morphcheck(deadlock);
   ASSERT_EQ(found.exit_code, 1) << found.err;
   const json f = json::parse(found.out);
@@ -159,7 +160,7 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
 // --engine combined (docs/checker.md, "The combined engine"): the search at
 // K beside Z3's proof for every K; each verdict says which decided it.
 TEST(CombinedCli, SaysWhichEngineDecidedEachVerdict) {
-  const auto r = run_morphcheck({"check", "B0", "-k", "2", "--engine", "combined", "-q", "--json", "-j", "1"});
+  const auto r = run_morphcheck({"check", "B0", "-k", "2", "--faults", "jostle", "--engine", "combined", "-q", "--json", "-j", "1"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j.at("engine").at("name"), "combined");
@@ -199,7 +200,8 @@ TEST(CombinedCli, AHoldsFromTheProofIsSaidSo) {
 TEST(CombinedCli, ItsTraceIsVerifiedByTheTraceCommand) {
   const std::string file = (std::filesystem::temp_directory_path() /
                             ("morphcheck_combined_" + std::to_string(::getpid()) + ".json")).string();
-  const auto r = run_morphcheck({"check", "B0L0", "-k", "2", "--engine", "combined", "-q", "-j", "1", "--trace", file});
+  const auto r =
+      run_morphcheck({"check", "B0L0", "-k", "2", "--faults", "jostle", "--engine", "combined", "-q", "-j", "1", "--trace", file});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   // Small: the search explores every state before Z3 is done, and says so.
   EXPECT_NE(r.out.find("; Z3 was stopped once the search had explored every state\n"), std::string::npos) << r.out;
@@ -233,11 +235,11 @@ TEST(CombinedCli, RefusesWhatItCannotDo) {
   }
 }
 
-// The instance (organism 2, multiple entries, K = 4, IR loss): the
-// search alone has not finished in an hour; combined, every safety verdict.
-// About 30 s on two cores (docs/performance.md, "The combined engine").
+// Organism 2, multiple entries, K = 4, IR loss and the knock-out (`jostle`):
+// the search alone has not finished in an hour; combined, every safety
+// verdict. About 30 s on two cores (docs/performance.md, "The combined engine").
 TEST(CombinedCli, Organism2WithFourCompetitorsAndIrLossIsDecided) {
-  const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss", "--engine", "combined", "-q",
+  const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss,jostle", "--engine", "combined", "-q",
                                  "--json"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json j = json::parse(r.out);

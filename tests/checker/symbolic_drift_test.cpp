@@ -118,7 +118,21 @@ INSTANTIATE_TEST_SUITE_P(
                       Config{"BB00", kS, kH, kX, "stall,dock-fail", 2}, Config{"BB00", kM, kP, kW, "death", 2},
                       Config{"BB00", kM, kH, kX, "death,bus-loss", 2}, Config{"BB0L00", kM, kP, kX, "crosstalk", 2},
                       Config{"BB0L00", kM, kH, kX, "crosstalk,ir-loss", 2}, Config{"BB0L00", kS, kP, kX, "ir-loss", 2},
-                      Config{"BB0L00", kS, kH, kW, "none", 3}, Config{"BB00", kM, kP, kX, "bus-loss", 2}));
+                      Config{"BB0L00", kS, kH, kW, "none", 3}, Config{"BB00", kM, kP, kX, "bus-loss", 2},
+                      Config{"B0", kM, kP, kX, "jostle", 2}, Config{"BB00", kS, kH, kX, "jostle,ir-loss", 2},
+                      Config{"BL00", kM, kP, kW, "jostle", 3}));
+
+TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheKnockOut) {
+  // The encoding of B0 with the fault `jostle`, against the explicit model
+  // without it: a robot in Docking stalls in one and not in the other.
+  Config with{"B0", kM, kP, kX, "jostle", 2};
+  Config without = with;
+  without.faults = "none";
+  const model::AbstractModel encoded(instance(with));
+  const model::AbstractModel explored(instance(without));
+  const SymbolicModel z(encoded);
+  EXPECT_GT(mismatches(explored, z, 6, 30, 20261213), 0);
+}
 
 TEST(SymbolicDriftGuard, CatchesAnEncodingOfAnotherInstance) {
   // The encoding of B0 with jostling, against the explicit model without:

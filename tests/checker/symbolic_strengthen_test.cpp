@@ -28,6 +28,16 @@ model::Instance instance(const std::string& shape, model::Strategy st, model::Va
   return inst;
 }
 
+/// B0, multiple entries, paper, exclusive world, with the fault `jostle`: a
+/// competitor's knock-out gives the phantom lock (lock-on-sender) and a
+/// deadlock at K = 2 in 9 steps, and nothing at K = 1.
+model::Instance paper_b0_jostled() {
+  model::Instance inst =
+      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1);
+  inst.faults.jostle = true;
+  return inst;
+}
+
 Verdict verdict(const SymbolicResult& r, PropertyId p) {
   for (const auto& o : r.result.outcomes) {
     if (o.property == static_cast<int>(p)) return o.verdict;
@@ -91,12 +101,12 @@ TEST(SymbolicStrengthen, NeverProvesWhatAMutantViolates) {
 }
 
 TEST(SymbolicStrengthen, NeverProvesADeadlockAtKTwo) {
-  // B0, multiple entries, paper: no-deadlock is violated at K = 2 (9 steps),
+  // B0, multiple entries, paper, `jostle`: no-deadlock is violated at K = 2 (9 steps),
   // not at K = 1. Seeded at K = 1 only, the lemmas tried are true at K = 1
   // and some false at K = 2: Z3 must drop them, and must not prove it.
   // No time limit: the verdict does not depend on the machine's load.
   const model::Instance inst =
-      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1);
+      paper_b0_jostled();
   const model::AbstractModel m(inst);
   SymbolicDef def;
   def.properties = properties::bit(PropertyId::NoDeadlock);
@@ -108,12 +118,12 @@ TEST(SymbolicStrengthen, NeverProvesADeadlockAtKTwo) {
 }
 
 TEST(SymbolicUndecided, WhatSpacerLeavesUndecidedIsSearchedByBmc) {
-  // B0, multiple entries, paper: lock-on-sender is violated at K = 2 in 9
+  // B0, multiple entries, paper, `jostle`: lock-on-sender is violated at K = 2 in 9
   // steps. With Spacer given 2 ms it cannot refute it; the counterexample
   // search that follows (within the time limit) must still find the
   // violation, at its shortest length and smallest K.
   const model::AbstractModel m(
-      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+      paper_b0_jostled());
   SymbolicDef def;
   def.properties = properties::bit(PropertyId::LockOnSender);
   def.strengthen = false;
@@ -135,7 +145,7 @@ TEST(SymbolicUndecided, AShortViolationIsFoundBeforeSpacerRuns) {
   // default): found there, Spacer is never asked; a search too short for
   // it (8 steps) leaves it to Spacer, which refutes it.
   const model::AbstractModel m(
-      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+      paper_b0_jostled());
   for (int depth : {12, 8}) {
     SymbolicDef def;
     def.properties = properties::bit(PropertyId::LockOnSender);
@@ -158,7 +168,7 @@ TEST(SymbolicUndecided, TheExplicitSearchBeforeSpacerFindsWhatAShortBmcMisses) {
   // steps, so Spacer is never asked. Given 10 states at each K it cannot,
   // and Spacer refutes it.
   const model::AbstractModel m(
-      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+      paper_b0_jostled());
   for (std::uint64_t states : {std::uint64_t{1000000}, std::uint64_t{10}}) {
     SymbolicDef def;
     def.properties = properties::bit(PropertyId::LockOnSender);
@@ -185,7 +195,7 @@ TEST(SymbolicUndecided, WhatSpacerAndBmcLeaveUndecidedIsSearchedExplicitlyLast) 
   // when it reaches K = 2. Without it, or at K = 1 only, the property stays
   // incomplete, never holds.
   const model::AbstractModel m(
-      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+      paper_b0_jostled());
   for (int k : {3, 1, 0}) {
     SymbolicDef def;
     def.properties = properties::bit(PropertyId::LockOnSender);
@@ -222,7 +232,7 @@ TEST(SymbolicUndecided, WhatSpacerRefutesGetsItsCounterexampleFromTheExplicitSea
   // then gives it its counterexample (K = 2, 9 steps); without it the
   // verdict is still violated (Spacer's), with no trace and the reason why.
   const model::AbstractModel m(
-      instance("B0", model::Strategy::MultipleEntries, model::Variant::Paper, model::WorldKind::Exclusive, 1));
+      paper_b0_jostled());
   for (int k : {3, 0}) {
     SymbolicDef def;
     def.properties = properties::bit(PropertyId::LockOnSender);

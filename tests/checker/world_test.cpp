@@ -32,10 +32,10 @@ TEST(World, BodiesRuleOutThePaperDoubleDocking) {
   }
 }
 
-TEST(World, ThePhantomLockRemains) {
-  // f1 sends MSG-DockingReady, is jostled into Recover and backs away; the
-  // lock then closes on nothing.
-  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2});
+TEST(World, ThePhantomLockRemainsUnderTheJostleFault) {
+  // f1 sends MSG-DockingReady, is knocked out of the docking position into
+  // Recover (the fault `jostle`) and backs away; the lock then closes on nothing.
+  const CheckRun run = run_check({.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "jostle"});
   const auto& o = run.outcome(PropertyId::LockOnSender);
   ASSERT_EQ(o.verdict, Verdict::Violated);
   EXPECT_EQ(o.trace->length(), 9u);
@@ -49,18 +49,32 @@ TEST(World, ThePhantomLockRemains) {
   EXPECT_EQ(run.outcome(PropertyId::NoDeadlock).trace->length(), 9u);
 }
 
+TEST(World, WithoutTheKnockOutThePaperVariantHoldsAtTwoCompetitors) {
+  // The default jostle stalls robots at the approach cell only: nobody is
+  // knocked out of the docking position, so no lock closes on an empty one.
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    const CheckRun run = run_check({.shape = "organism2", .strategy = s, .free_robots = 2});
+    EXPECT_TRUE(run.all_hold()) << model::to_string(s);
+  }
+}
+
 TEST(World, GoldenStateCountsWithBodies) {
-  struct Golden { const char* shape; model::Strategy strategy; int k; bool keep_cell; std::uint64_t states, transitions; };
+  struct Golden {
+    const char* shape; model::Strategy strategy; int k; bool keep_cell; const char* faults;
+    std::uint64_t states, transitions;
+  };
   const Golden cases[] = {
-      {"B0", kSingle, 1, true, 12, 15},
-      {"organism2", kSingle, 1, true, 371, 888},
-      {"organism2", kMultiple, 1, true, 10336, 27675},
-      {"organism2", kSingle, 2, true, 17511, 61651},
-      {"organism2", kSingle, 2, false, 12750, 45102},
+      {"B0", kSingle, 1, true, "none", 12, 15},
+      {"organism2", kSingle, 1, true, "none", 371, 888},
+      {"organism2", kMultiple, 1, true, "none", 10336, 27675},
+      {"organism2", kSingle, 2, true, "none", 6900, 24715},
+      {"organism2", kSingle, 2, false, "none", 5835, 20868},
+      {"organism2", kSingle, 2, true, "jostle", 17511, 61651},
+      {"organism2", kSingle, 2, false, "jostle", 12750, 45102},
   };
   for (const Golden& g : cases) {
-    SCOPED_TRACE(std::string(g.shape) + " K=" + std::to_string(g.k));
-    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k,
+    SCOPED_TRACE(std::string(g.shape) + " K=" + std::to_string(g.k) + " " + g.faults);
+    const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k, .faults = g.faults,
                                     .stalled_keep_cell = g.keep_cell});
     EXPECT_TRUE(run.result.exhausted);
     EXPECT_EQ(run.result.stats.states, g.states);
@@ -113,9 +127,10 @@ class PushWatch final : public checker::TransitionSystem {
 TEST(World, ParallelDockingPushesTheRobotThatIsAligningInsteadOfOverlapping) {
   // BBLL0000L0: robot 4's approach cell is robot 5's docking cell. With
   // bodies, a robot aligning there blocks robot 5's site, and a stale lock
-  // into that cell pushes it out: a stall, not an overlap.
+  // into that cell (a phantom: it needs the fault `jostle`) pushes it out:
+  // a stall, not an overlap.
   const std::string sequence = "BBLL0000L0";
-  const CheckRun run = run_check({.shape = sequence, .strategy = kMultiple, .free_robots = 2});
+  const CheckRun run = run_check({.shape = sequence, .strategy = kMultiple, .free_robots = 2, .faults = "jostle"});
   EXPECT_EQ(run.verdict(PropertyId::NoOverlap), Verdict::Holds);
   const PushWatch watch(*run.system);
   checker::CheckDef def;

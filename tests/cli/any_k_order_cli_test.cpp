@@ -19,12 +19,21 @@ TEST(AnyKCli, ReportSaysTheCapAndTheVerdictForEveryK) {
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("K = any (cap 2)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("no-deadlock          holds  (every K)"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("capped model (cap 2, K >= 2): 9479 states"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("capped model (cap 2, K >= 2): 2597 states"), std::string::npos) << r.out;
+}
+
+TEST(AnyKCli, WithoutTheKnockOutThePaperVariantHoldsForEveryK) {
+  const auto r = run_morphcheck({"check", "B0", "--free-robots", "any", "-q"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("lock-on-sender       holds  (every K)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("no-deadlock          holds  (every K)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("capped model (cap 2, K >= 2): 775 states"), std::string::npos) << r.out;
 }
 
 TEST(AnyKCli, ViolationIsReCheckedAtAConcreteK) {
   const auto trace = scratch("anyk_cx.json");
-  const auto r = run_morphcheck({"check", "B0", "--free-robots", "any", "--cap", "3", "-q", "--trace", trace.string()});
+  const auto r = run_morphcheck(
+      {"check", "B0", "--free-robots", "any", "--cap", "3", "--faults", "jostle", "-q", "--trace", trace.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.out.find("K = any (cap 3)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("lock-on-sender       violated  (at K = 2, counterexample of 9 steps)"), std::string::npos) << r.out;
@@ -35,7 +44,7 @@ TEST(AnyKCli, ViolationIsReCheckedAtAConcreteK) {
 }
 
 TEST(AnyKCli, JsonNamesTheCap) {
-  const auto r = run_morphcheck({"check", "B0", "--free-robots", "any", "--json", "-q"});
+  const auto r = run_morphcheck({"check", "B0", "--free-robots", "any", "--faults", "jostle", "--json", "-q"});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const json doc = json::parse(r.out);
   EXPECT_EQ(doc["format"], "morphcheck-check-any-k");

@@ -80,7 +80,8 @@ TEST(ReplayCommand, PermissiveDoubleDockingIsRuledOutByOcclusion) {
 
 TEST(ReplayCommand, PhantomLockIsReproducedOrTheDivergenceIsNamed) {
   const std::string t =
-      trace_of({"organism2", "--strategy", "single", "-k", "2", "--property", "lock-on-sender"}, "phantom.json");
+      trace_of({"organism2", "--strategy", "single", "-k", "2", "--faults", "jostle", "--property", "lock-on-sender"},
+               "phantom.json");
   const Replay r = replay(t);
   ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r.report.dump(2) << r.err;
   if (r.exit_code == 0) {

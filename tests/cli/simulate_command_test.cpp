@@ -124,6 +124,13 @@ TEST(SimulateCommand, RandomShapeSets) {
   for (const json& s : t["config"]["shapes"]) EXPECT_LE(s["robots"].get<int>(), 3);
 }
 
+TEST(SimulateCommand, TheJostleFaultIsTheModelsOnlyAndRefused) {
+  const CommandResult r = run_morphcheck({"simulate", "--shape", "B0", "--faults", "stall,jostle"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'jostle' is a fault of the abstract model only"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
 TEST(SimulateCommand, BadInputExitsWithTwo) {
   const std::vector<std::vector<std::string>> bad = {
       {"simulate", "--shape", "B0", "--strategy", "both"},

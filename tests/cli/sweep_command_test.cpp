@@ -311,8 +311,8 @@ TEST(Sweep, TheMirrorQuotientKeepsEveryVerdict) {
   }
   EXPECT_EQ(up_to_mirror, 4);
   EXPECT_EQ(a.at("cases")[1].at("sequence"), "L0R0");
-  EXPECT_EQ(b.at("cases")[1].at("states"), 4155u);
-  EXPECT_EQ(a.at("cases")[1].at("states"), 2097u);  // (4,155 + 39 fixed) / 2
+  EXPECT_EQ(b.at("cases")[1].at("states"), 679u);
+  EXPECT_EQ(a.at("cases")[1].at("states"), 348u);  // (679 + 17 fixed) / 2
   // The text report says how the states were counted.
   auto text = base;
   text.erase(std::find(text.begin(), text.end(), "--json"));

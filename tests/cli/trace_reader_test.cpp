@@ -53,9 +53,9 @@ json edited(const std::string& pointer, const json& value) {
   return doc;
 }
 
-TEST(TraceReader, TheWrittenTraceIsVersion2WithWorldAndInputs) {
+TEST(TraceReader, TheWrittenTraceIsVersion3WithWorldAndInputs) {
   const json& doc = base_trace();
-  EXPECT_EQ(doc["version"], 2);
+  EXPECT_EQ(doc["version"], 3);
   EXPECT_TRUE(doc["configuration"]["world"].is_string());
   for (const json& step : doc["steps"]) EXPECT_TRUE(step["inputs"].is_array()) << step;
   const CommandResult r = trace_text(doc.dump());
@@ -63,11 +63,11 @@ TEST(TraceReader, TheWrittenTraceIsVersion2WithWorldAndInputs) {
   EXPECT_NE(r.out.find("violation: no transition is enabled"), std::string::npos) << r.out;
 }
 
-TEST(TraceReader, VersionMustBeAnIntegerFromOneToTwo) {
+TEST(TraceReader, VersionMustBeAnIntegerFromOneToThree) {
   const std::string v = "trace version ";
-  expect_error(edited("/version", 1099511627777ULL), v + "1099511627777 is not supported: expected 1 to 2");
-  expect_error(edited("/version", 4294967297ULL), v + "4294967297 is not supported: expected 1 to 2");
-  expect_error(edited("/version", -1), v + "-1 is not supported: expected 1 to 2");
+  expect_error(edited("/version", 1099511627777ULL), v + "1099511627777 is not supported: expected 1 to 3");
+  expect_error(edited("/version", 4294967297ULL), v + "4294967297 is not supported: expected 1 to 3");
+  expect_error(edited("/version", -1), v + "-1 is not supported: expected 1 to 3");
   expect_error(edited("/version", true), "/version: expected an integer, got true");
   expect_error(edited("/version", 1.5), "/version: expected an integer, got 1.5");
   expect_error(edited("/version", 1e29), "/version: expected an integer, got 1e+29");
@@ -76,7 +76,7 @@ TEST(TraceReader, VersionMustBeAnIntegerFromOneToTwo) {
 
 TEST(TraceReader, ANumberNoDoubleHoldsIsAnErrorWithTheFileName) {
   std::string text = base_trace().dump();
-  text.replace(text.find("\"version\":2"), 11, "\"version\":1e400");
+  text.replace(text.find("\"version\":3"), 11, "\"version\":1e400");
   const auto file = scratch("huge.json");
   write_text(file, text);
   const CommandResult r = run_morphcheck({"trace", file.string()});
@@ -84,6 +84,26 @@ TEST(TraceReader, ANumberNoDoubleHoldsIsAnErrorWithTheFileName) {
   const std::size_t column = text.find("1e400") + 1;
   EXPECT_EQ(r.err, file.string() + ":1:" + std::to_string(column) +
                        ": error: not valid JSON: [json.exception.out_of_range.406] number overflow parsing '1e400'\n");
+}
+
+TEST(TraceReader, AVersion2TraceWithJostlingIsReadWithTheJostleFault) {
+  // Version 2 was written by a model whose `jostling` also knocked robots
+  // out of Docking: the phantom lock (organism 2, single entry, K = 2)
+  // then needed no fault. Read as version 2, it is a run of the model with
+  // the fault `jostle`, and verifies.
+  const auto file = scratch("phantom.json");
+  const CommandResult found = run_morphcheck({"check", "organism2", "--strategy", "single", "-k", "2", "--faults", "jostle",
+                                              "--property", "lock-on-sender", "-q", "--trace", file.string()});
+  ASSERT_EQ(found.exit_code, 1) << found.err;
+  json doc = json::parse(read_text(file));
+  EXPECT_EQ(doc["configuration"]["faults"], "jostle");
+  doc["version"] = 2;
+  doc["configuration"]["faults"] = "none";
+  const CommandResult old = trace_text(doc.dump(), true, "phantom-v2.json");
+  EXPECT_EQ(old.exit_code, 0) << old.err;
+  EXPECT_NE(old.out.find("jostle"), std::string::npos) << old.out;
+  doc["version"] = 3;  // the same steps are no run of today's fault-free model
+  EXPECT_EQ(trace_text(doc.dump(), true, "phantom-v3.json").exit_code, 2);
 }
 
 TEST(TraceReader, EveryIntegerIsCheckedWithItsPath) {

@@ -39,11 +39,12 @@ TEST(TraceVerifyCli, EveryTraceCheckWritesVerifies) {
   const std::vector<Case> cases{
       // Safety in the permissive world: two robots race for one face.
       {{"organism2", "-k", "2", "--world", "permissive", "--property", "no-double-docking"}, "no-double-docking"},
-      {{"organism2", "-k", "2", "--world", "permissive", "--property", "lock-on-sender"}, "lock-on-sender"},
+      {{"organism2", "-k", "2", "--world", "permissive", "--faults", "jostle", "--property", "lock-on-sender"}, "lock-on-sender"},
       // Safety in the exclusive world (the default).
-      {{"organism1", "-k", "2", "--property", "lock-on-sender"}, "lock-on-sender"},
+      {{"organism1", "-k", "2", "--faults", "jostle", "--property", "lock-on-sender"}, "lock-on-sender"},
       {{"organism2", "--mutant", "beacon-stays-on", "--property", "beacon-discipline"}, "beacon-discipline"},
-      {{"organism2", "-k", "2", "--strategy", "single", "--world", "permissive", "--property", "no-deadlock"}, "no-deadlock"},
+      {{"organism2", "-k", "2", "--strategy", "single", "--world", "permissive", "--faults", "jostle", "--property", "no-deadlock"},
+       "no-deadlock"},
       // Deadlock: B0 with lossy IR.
       {{"B0", "--faults", "ir-loss"}, "no-deadlock"},
       // A stalled robot that leaves its cell (the configuration says so).
@@ -176,7 +177,7 @@ TEST(TraceVerifyCli, AnotherShapesCellsAreRefused) {
 
 TEST(TraceVerifyCli, AConfigurationTheModelDoesNotHaveIsRefused) {
   expect_refused(edited("/configuration/faults", "gremlins"), "/configuration/faults: unknown fault 'gremlins': expected none, ir-loss, "
-                 "ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk or death");
+                 "ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death or jostle");
   expect_refused(edited("/configuration/mutation", "sneaky"), "/configuration/mutation: unknown mutation \"sneaky\"");
   expect_refused(edited("/configuration/free_robots", 99),
                  "/configuration/free_robots: expected 1 to 8 free robots (what the model can hold), got 99");
@@ -187,15 +188,17 @@ TEST(TraceVerifyCli, AConfigurationTheModelDoesNotHaveIsRefused) {
 
 TEST(TraceVerifyCli, AnotherInstanceThanTheOneTheStepsBelongToIsRefused) {
   // Two robots racing for organism 2 under single entry, in the permissive
-  // world, until it deadlocks: ten steps that depend on the strategy, the
-  // variant, the world, jostling and K.
+  // world, with the knock-out of the fault `jostle`, until it deadlocks:
+  // ten steps that depend on the strategy, the variant, the world, the
+  // faults and K.
   const json race = json::parse(read_text(written_trace(
-      {"organism2", "-k", "2", "--strategy", "single", "--world", "permissive", "--property", "no-deadlock"}, "race.json")));
+      {"organism2", "-k", "2", "--strategy", "single", "--world", "permissive", "--faults", "jostle", "--property", "no-deadlock"},
+      "race.json")));
   ASSERT_GE(race["steps"].size(), 8u);
   for (const auto& [key, value] : std::vector<std::pair<std::string, json>>{{"strategy", "multiple"},
                                                                             {"variant", "hardened"},
                                                                             {"world", "exclusive"},
-                                                                            {"jostling", false},
+                                                                            {"faults", "none"},
                                                                             {"free_robots", 1}}) {
     SCOPED_TRACE(key);
     json doc = race;
@@ -212,7 +215,7 @@ TEST(TraceVerifyCli, AnotherInstanceThanTheOneTheStepsBelongToIsRefused) {
   // of the instance with lossy IR too (every message happens to arrive),
   // ending in the same deadlock, so that claim is accepted.
   json lossy = race;
-  lossy["configuration"]["faults"] = "ir-loss";
+  lossy["configuration"]["faults"] = "ir-loss,jostle";
   const auto file = scratch("lossy.json");
   write_text(file, lossy.dump());
   EXPECT_EQ(run_morphcheck({"trace", file.string()}).exit_code, 0);

@@ -102,7 +102,7 @@ promela::ImportedTrail rules_counterexample(const CheckRun& run, checker::Proper
 
 TEST(RulesTrail, DeadlockTrailReplaysAsAVerifiedTrace) {
   if (const std::string why = spin_missing(); !why.empty()) GTEST_SKIP() << "SPIN comparison skipped: " << why;
-  RunSpec s = spec("B0", kMultiple, 2, "ir-loss:docking-ready");
+  RunSpec s = spec("B0", kMultiple, 2, "ir-loss:docking-ready,jostle");
   s.properties = properties::bit(PropertyId::NoDeadlock);
   const CheckRun run = run_check(s);
   ASSERT_EQ(run.verdict(PropertyId::NoDeadlock), checker::Verdict::Violated);

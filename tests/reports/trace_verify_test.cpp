@@ -47,9 +47,12 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
     int violated;  // properties with a counterexample (pinned: the test must see them)
   };
   const Case cases[] = {
-      {"organism2 K=2 permissive, multiple", {.shape = "organism2", .free_robots = 2, .world = kPermissive}, 3},
-      {"organism2 K=2 permissive, single", {.shape = "organism2", .strategy = kSingle, .free_robots = 2, .world = kPermissive}, 3},
-      {"organism1 K=2 exclusive", {.shape = "organism1", .free_robots = 2}, 2},
+      {"organism2 K=2 permissive, multiple, jostle",
+       {.shape = "organism2", .free_robots = 2, .faults = "jostle", .world = kPermissive}, 3},
+      {"organism2 K=2 permissive, single, jostle",
+       {.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "jostle", .world = kPermissive}, 3},
+      {"organism1 K=2 exclusive, jostle", {.shape = "organism1", .free_robots = 2, .faults = "jostle"}, 2},
+      {"organism2 K=2 permissive, single", {.shape = "organism2", .strategy = kSingle, .free_robots = 2, .world = kPermissive}, 1},
       {"B0 ir-loss (deadlock)", {.shape = "B0", .faults = "ir-loss"}, 1},
       {"organism2 beacon-stays-on", {.shape = "organism2", .mutation = model::Mutation::BeaconStaysOn}, 1},
       {"organism2 wrong-branch", {.shape = "organism2", .mutation = model::Mutation::WrongBranch}, 2},
@@ -62,7 +65,7 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
       // a free robot in an organism robot's cell: the trace names the step.
       {"organism2 single beacon-stays-on K=2 ir-loss",
        {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2,
-        .faults = "ir-loss"}, 5},
+        .faults = "ir-loss"}, 4},
       {"RBRR0000 single hardened bus-loss",
        {.shape = "RBRR0000", .strategy = kSingle, .variant = model::Variant::Hardened, .faults = "bus-loss"}, 2},
   };
@@ -113,7 +116,7 @@ TEST(TraceVerify, AValidTraceIsNeverRefusedForWantOfCandidateRuns) {
   // Two robots in one local state are interchangeable, so several runs may
   // read alike; with room for one candidate run at a time the verifier may
   // only say "unverified: limit", never that a valid trace is wrong.
-  const CheckRun run = run_check({.shape = "organism2", .free_robots = 2, .world = kPermissive});
+  const CheckRun run = run_check({.shape = "organism2", .free_robots = 2, .faults = "jostle", .world = kPermissive});
   reports::TraceVerifyLimits one;
   one.max_runs = 1;
   int checked = 0;

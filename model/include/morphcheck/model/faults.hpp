@@ -20,6 +20,11 @@ struct FaultSet {
   bool dock_fail = false;                     // the lock may fail to close
   bool crosstalk = false;                     // a message to one face of a recruiter is also heard on a neighbouring face
   bool death = false;                         // a free robot may die where it stands (at most once a run)
+  /// A competitor aligning or docking at the same face may knock a robot
+  /// out of the docking position (Recover). Box2D has never shown it: a
+  /// robot in Docking stands flush against the face, and the competitor
+  /// behind it loses the beacon (docs/findings.md, "What physics shows").
+  bool jostle = false;
 
   bool loses(Message m) const { return ir_loss[static_cast<int>(m)]; }
   bool any() const;
@@ -29,7 +34,7 @@ struct FaultSet {
 /// Parses a comma-separated list: `none`, `ir-loss` (every IR kind),
 /// `ir-loss:KIND` (KIND one of in-range, docking-ready, expelling,
 /// recruitment, grant, release), `bus-loss`, `stall`, `dock-fail`,
-/// `crosstalk`, `death`. Throws std::invalid_argument naming the bad word
+/// `crosstalk`, `death`, `jostle`. Throws std::invalid_argument naming the bad word
 /// and what was expected.
 FaultSet parse_faults(std::string_view list);
 /// Refuses a fault that can never happen under this protocol (a message

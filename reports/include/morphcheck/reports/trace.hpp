@@ -12,7 +12,10 @@
 namespace morphcheck::reports {
 
 inline constexpr const char* kTraceFormat = "morphcheck-trace";
-inline constexpr int kTraceVersion = 2;  // 2: configuration.world, steps[].inputs
+// 2: configuration.world, steps[].inputs. 3: a competitor's knock-out of a
+// robot in Docking is the fault `jostle`; in versions 1 and 2 it came with
+// `jostling`, so the reader adds `jostle` to their faults.
+inline constexpr int kTraceVersion = 3;
 
 struct TraceMessage {
   std::string kind;       // e.g. "MSG-InRange"
