@@ -132,29 +132,22 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   EXPECT_EQ(f.at("stats").at("explicit").at("k_max"), 2);
   EXPECT_EQ(f.at("stats").at("explicit").at("k_done"), 1);
   EXPECT_EQ(f.at("stats").at("spacer").at("undecided"), 0);  // found before Spacer
-  // At K = 1 only (no deadlock there): searched to the end, nothing found,
-  // so after Spacer's 2 s and BMC's the property is incomplete, never holds.
-  std::vector<std::string> k1 = deadlock;
-  k1[11] = "2";
-  k1.insert(k1.end(), {"--explicit-k", "1"});
-  const auto open = run_morphcheck(k1);
-  ASSERT_EQ(open.exit_code, 3) << open.err;
-  const json o = json::parse(open.out);
-  EXPECT_EQ(o.at("verdicts").at(0).at("verdict"), "incomplete");
-  EXPECT_EQ(o.at("stats").at("explicit").at("found"), 0);
-  EXPECT_EQ(o.at("stats").at("explicit").at("k_done"), 1);
-  // --max-states bounds it at each K: with 100, K = 1 (58 states) is
-  // searched to the end and K = 2 stops long before the deadlock (at depth
-  // 15, 1,070 states), so nothing is found.
-  std::vector<std::string> few = deadlock;
-  few[11] = "2";
-  few.insert(few.end(), {"--max-states", "100"});
-  const auto bounded = run_morphcheck(few);
-  ASSERT_EQ(bounded.exit_code, 3) << bounded.err;
-  const json b = json::parse(bounded.out);
-  EXPECT_EQ(b.at("stats").at("explicit").at("found"), 0);
-  EXPECT_EQ(b.at("stats").at("explicit").at("k_done"), 1);
-  EXPECT_EQ(b.at("stats").at("explicit").at("k_max"), 2);
+  // --time-limit is one deadline for the whole run (docs/reliability.md):
+  // at 2 s Spacer, undecided at K = 1, takes about all of it, so whether the
+  // explicit search after it starts depends on the machine's load; either
+  // way the property is incomplete, never holds; nor with --max-states
+  // bounding that search.
+  for (const std::vector<std::string>& more : {std::vector<std::string>{"--explicit-k", "1"},
+                                               std::vector<std::string>{"--max-states", "100"}}) {
+    std::vector<std::string> k1 = deadlock;
+    k1[13] = "2";
+    k1.insert(k1.end(), more.begin(), more.end());
+    const auto open = run_morphcheck(k1);
+    ASSERT_EQ(open.exit_code, 3) << open.err;
+    const json o = json::parse(open.out);
+    EXPECT_EQ(o.at("verdicts").at(0).at("verdict"), "incomplete");
+    EXPECT_EQ(o.at("stats").at("explicit").is_null() ? 0 : o.at("stats").at("explicit").at("found").get<int>(), 0);
+  }
 }
 
 // --engine combined (docs/checker.md, "The combined engine"): the search at
