@@ -33,24 +33,24 @@ print("%s seed %s: %s (%s, %d of %d steps): %s" % (sys.argv[1], sys.argv[2], r["
       r["steps_followed"], r["steps"], why))' "$id" "$seed"
   done
 }
-run F3 organism2 --strategy single -k 2 --property lock-on-sender
-run F4 organism2 --strategy single -k 2 --property no-deadlock
+run F3 organism2 --strategy single -k 2 --faults jostle --property lock-on-sender
+run F4 organism2 --strategy single -k 2 --faults jostle --property no-deadlock
 run F5 B0 --strategy single --faults ir-loss:docking-ready --property no-deadlock
 run F7 organism2 --strategy multiple --faults crosstalk --property lock-on-sender
 run F8 B0 --strategy single --faults death --property no-deadlock
 run F9-bus organism2 --strategy single --faults bus-loss --property no-deadlock
 run F9-dock organism2 --strategy single --faults dock-fail --property no-deadlock
 run F9-stall organism2 --strategy single --faults stall --property lock-on-sender
-run F10-dl B0 --strategy single -k 2 --faults ir-loss:docking-ready --property no-deadlock
+run F10-dl B0 --strategy single -k 2 --faults ir-loss:docking-ready,jostle --property no-deadlock
 run F10-aa B0 --strategy single -k 2 --faults ir-loss:docking-ready --property always-assemblable
-run F10-ea B0 --strategy single -k 2 --faults ir-loss:docking-ready --property eventually-assembled --fairness strong
+run F10-ea B0 --strategy single -k 2 --faults ir-loss:docking-ready,jostle --property eventually-assembled --fairness strong
 run F11-aa B0 --strategy single -k 2 --faults ir-loss:docking-ready --no-jostling --property always-assemblable
 run F11-ea B0 --strategy single -k 2 --faults ir-loss:docking-ready --no-jostling --property eventually-assembled
 run F11-perm B0 --strategy single -k 2 --faults ir-loss:docking-ready --no-jostling --world permissive --property no-deadlock
 run F12 B0 --strategy single -k 2 --no-jostling --property eventually-assembled --fairness none
 run H1 organism1 --strategy single --variant hardened --faults "$all" --property no-deadlock
 run H4 organism1 --strategy single --variant hardened --faults "$all" --world permissive --property no-double-docking
-run H5 B0 --strategy single -k 2 --variant hardened --property eventually-assembled
+run H5 B0 --strategy single -k 2 --variant hardened --faults jostle --property eventually-assembled
 run A1 organism2 --strategy single -k 2 --world permissive --property no-double-docking
 run A2 BBLL0000L0 --strategy multiple -k 2 --world permissive --property no-overlap
-run A4 organism2 --strategy single -k 2 --world permissive --property no-deadlock
+run A4 organism2 --strategy single -k 2 --world permissive --faults jostle --property no-deadlock
