@@ -20,10 +20,12 @@
 #include "atomic_write.hpp"
 #include "commands.hpp"
 #include "progress.hpp"
+#include "simulate_conformance.hpp"
 #include "simulate_shapes.hpp"
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/protocol.hpp"
 #include "morphcheck/sim/animation.hpp"
+#include "morphcheck/sim/conformance.hpp"
 #include "morphcheck/sim/experiment.hpp"
 #include "morphcheck/sim/snapshot.hpp"
 
@@ -51,6 +53,7 @@ struct SimulateOptions {
   std::string svg_at;
   std::string svg_prefix = "snapshot";
   std::string animate;
+  bool conformance = false;
 };
 
 std::string clock_text(double s) {
@@ -141,6 +144,8 @@ void run(const SimulateOptions& o) {
 
   sim::Experiment experiment(config);
   const sim::World& world = experiment.world();
+  std::unique_ptr<sim::ConformanceMonitor> monitor;
+  if (o.conformance) monitor = std::make_unique<sim::ConformanceMonitor>(experiment);
   // About 2,000 frames at most, so a long run's page stays a few MB.
   const auto total_steps = static_cast<std::uint64_t>(o.time_limit_s / config.def.control_period_s);
   std::unique_ptr<sim::AnimationRecorder> recorder;
@@ -165,6 +170,7 @@ void run(const SimulateOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   std::size_t printed = 0;
   do {
+    if (monitor) monitor->observe();
     if (recorder) recorder->capture(world);
     while (next_svg < svg_times.size() && world.time_s() + 1e-9 >= svg_times[next_svg]) {
       const std::string path = fmt::format("{}-{}.svg", o.svg_prefix, svg_times[next_svg]);
@@ -177,6 +183,7 @@ void run(const SimulateOptions& o) {
     }
     if (world.steps() % 10 == 0) progress.update(static_cast<std::uint64_t>(world.time_s()));
   } while (experiment.step());
+  if (monitor) monitor->observe();
   for (; printed < experiment.events().size(); ++printed) {
     if (!o.json) std::cout << event_text(experiment.events()[printed], experiment, shapes) << '\n';
   }
@@ -236,6 +243,7 @@ void run(const SimulateOptions& o) {
     out["simulated_s"] = world.time_s();
     out["trajectory_hash"] = fmt::format("{:016x}", world.trajectory_hash());
     out["svg"] = svg_files;
+    if (monitor) out["conformance"] = conformance_json(monitor->finish());
     std::cout << out.dump(2) << '\n';
   } else {
     std::cout << "summary\n";
@@ -263,7 +271,9 @@ void run(const SimulateOptions& o) {
                              totals.children_lost ? fmt::format(", by T_u: {}", totals.children_lost) : std::string());
     std::cout << fmt::format("  simulated {:.1f} s in {:.2f} s of wall time ({:.0f}x real time)\n", world.time_s(), wall_s,
                              wall_s > 0 ? world.time_s() / wall_s : 0.0);
+    if (monitor) print_conformance(monitor->finish(), std::cout);
   }
+  if (monitor) set_exit_code(conformance_exit_code(monitor->finish()));
 }
 
 }  // namespace
@@ -290,6 +300,10 @@ void register_simulate_command(CLI::App& app) {
   cmd->add_option("--svg-at", options->svg_at, "Write SVG snapshots at these simulated times (seconds, comma-separated)");
   cmd->add_option("--svg-prefix", options->svg_prefix, "Snapshot files are PREFIX-T.svg")->capture_default_str();
   cmd->add_option("--animate", options->animate, "Write a self-contained HTML page that plays the run");
+  cmd->add_flag("--conformance", options->conformance,
+                "Check that every change of the run's abstract state is a path of the abstract model; report the "
+                "rules physics took and every step the model lacks (exit 1 when one is missing, 3 when part of the "
+                "run could not be checked)");
   cmd->callback([options] { run(*options); });
 }
 

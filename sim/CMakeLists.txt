@@ -23,6 +23,10 @@ morphcheck_add_library(sim
     src/protocol_controller.cpp
     src/fault_rates.cpp
     src/experiment.cpp
+    src/conformance_abstraction.cpp
+    src/conformance_search.cpp
+    src/conformance_monitor.cpp
+    src/conformance_text.cpp
     src/replay_scene.cpp
     src/replay_faults.cpp
     src/replay_monitors.cpp

@@ -299,6 +299,10 @@ void AbstractModel::store_free_codes(std::uint64_t* words, const std::uint16_t* 
   }
 }
 
+void AbstractModel::store_site_code(std::uint64_t* words, int s, std::uint8_t code) const {
+  StateCodec::set(words, site_fields_.at(static_cast<std::size_t>(s)), code);
+}
+
 void AbstractModel::decode(const std::uint64_t* words, Decoded& out) const {
   std::copy(words, words + codec_.words(), out.words.begin());
   for (std::size_t s = 0; s < site_fields_.size(); ++s) {

@@ -2,6 +2,31 @@
 
 namespace morphcheck::model {
 
+std::string_view step_kind_name(StepKind kind) {
+  switch (kind) {
+    case StepKind::HearRecruitment: return "hear-recruitment";
+    case StepKind::LeaveLocate: return "leave-locate";
+    case StepKind::SeeBeacon: return "see-beacon";
+    case StepKind::LoseBeacon: return "lose-beacon";
+    case StepKind::HearExpelling: return "hear-expelling";
+    case StepKind::Align: return "align";
+    case StepKind::SenseLock: return "sense-lock";
+    case StepKind::Stall: return "stall";
+    case StepKind::Recover: return "recover";
+    case StepKind::Die: return "die";
+    case StepKind::StartRecruitment: return "start-recruitment";
+    case StepKind::ReceiveInRange: return "receive-in-range";
+    case StepKind::TimerExpires: return "timer-expires";
+    case StepKind::ReceiveDockingReady: return "receive-docking-ready";
+    case StepKind::ReceiveRelease: return "receive-release";
+    case StepKind::Grant: return "grant";
+    case StepKind::ReceiveInfo: return "receive-info";
+    case StepKind::GrantTimeout: return "grant-timeout";
+    case StepKind::CopyLost: return "copy-lost";
+  }
+  return "?";
+}
+
 std::uint64_t Label::pack() const {
   return static_cast<std::uint64_t>(kind) | (std::uint64_t{site} << 8) | (std::uint64_t{actor} << 16) |
          (std::uint64_t{delivered} << 32) | (std::uint64_t{lock_closed} << 33) | (std::uint64_t{phantom} << 34) |

@@ -18,3 +18,9 @@ morphcheck_add_test(sim_core_change_test
   SOURCES core_change_test.cpp
   LIBS morphcheck::sim morphcheck::checker morphcheck::properties morphcheck::organisms
   LABELS sim checker)
+
+# Conformance: the simulation checks the abstract model.
+morphcheck_add_test(sim_conformance_test
+  SOURCES conformance_test.cpp
+  LIBS morphcheck::sim
+  LABELS sim)

@@ -117,6 +117,8 @@ class AbstractModel {
   int free_cap() const { return instance_.free_cap; }
   /// Writes the free-robot codes (free_slots() of them, sorted) into a state.
   void store_free_codes(std::uint64_t* words, const std::uint16_t* codes) const;
+  /// Writes site s's code (site_code of its record) into a state.
+  void store_site_code(std::uint64_t* words, int s, std::uint8_t code) const;
   /// The site robot `node` opens on `side`, or -1 if it never does.
   int face_site(NodeId node, Side side) const { return node_face_site_[node][static_cast<int>(side)]; }
   /// The organism robot at `node` as its controller knows itself (its

@@ -3,6 +3,7 @@
 // store and compare it cheaply; reports turn it into text and JSON.
 
 #include <cstdint>
+#include <string_view>
 
 #include "morphcheck/model/messages.hpp"
 
@@ -16,6 +17,9 @@ enum class StepKind : std::uint8_t {
   // a message copy lost or ignored: the step changes no state (faults of retransmitted messages)
   CopyLost,
 };
+
+/// The rule's name in reports ("hear-recruitment", "receive-docking-ready", ...).
+std::string_view step_kind_name(StepKind kind);
 
 struct Label {
   StepKind kind{};

@@ -1,0 +1,63 @@
+#!/usr/bin/env python3
+"""Aggregates bench/conformance.sh's JSON lines: per rule of the abstract
+model, in how many runs physics took it (and how often), in how many the
+model offered it; then every kind of missing step, with its count and a
+command that reproduces it. Markdown on stdout."""
+import collections
+import json
+import re
+import sys
+
+
+def normalise(change):
+    """A missing step's change without robot numbers: its kind."""
+    parts = []
+    for part in change.split("; "):
+        part = re.sub(r"^body \d+: ", "", part)
+        part = re.sub(r"body \d+", "a body", part)
+        parts.append(part)
+    return "; ".join(sorted(parts))
+
+
+def main(path):
+    runs = [json.loads(line) for line in open(path) if line.strip()]
+    errors = [r for r in runs if r.get("error")]
+    ok = [r for r in runs if not r.get("error")]
+    taken_runs, taken_total, offered_runs = collections.Counter(), collections.Counter(), collections.Counter()
+    missing = collections.defaultdict(list)
+    incomplete = collections.Counter()
+    changes = explained = 0
+    for r in ok:
+        c = r["conformance"]
+        changes += c["changes"]
+        explained += c["explained"]
+        for rule, n in c["taken"].items():
+            taken_runs[rule] += 1
+            taken_total[rule] += n
+        for rule in c["offered"]:
+            offered_runs[rule] += 1
+        for m in c["missing"]:
+            missing[normalise(m["change"])].append((r["command"], m["time_s"]))
+        for why in c["incomplete"]:
+            incomplete[re.sub(r"^cycle \d+: ", "", why)] += 1
+    with_missing = sum(1 for r in ok if r["conformance"]["missing"])
+    print(f"{len(runs)} runs ({len(errors)} refused), {changes} changes of the abstract state, "
+          f"{explained} explained by the model; {with_missing} runs with a missing step\n")
+    print("| rule | runs that took it | times taken | runs that offered it |")
+    print("|---|---:|---:|---:|")
+    for rule in sorted(set(taken_runs) | set(offered_runs)):
+        print(f"| `{rule}` | {taken_runs[rule] or 'never'} | {taken_total[rule]} | {offered_runs[rule]} |")
+    print("\n| missing step (what changed) | runs | first reproducer |")
+    print("|---|---:|---|")
+    for kind, where in sorted(missing.items(), key=lambda kv: -len(kv[1])):
+        cmd, t = where[0]
+        print(f"| {kind} | {len(set(c for c, _ in where))} | `{cmd}` (at {t:.1f} s) |")
+    if incomplete:
+        print("\n| not fully checked | runs |")
+        print("|---|---:|")
+        for why, n in incomplete.most_common():
+            print(f"| {why} | {n} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1])

@@ -1,0 +1,35 @@
+#pragma once
+// Internal to the conformance monitor: the bounded search over the abstract
+// model's successors for a path from the states consistent with what was
+// seen before to a state that shows what is seen now.
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "conformance_abstraction.hpp"
+#include "morphcheck/model/abstract_model.hpp"
+#include "morphcheck/model/label.hpp"
+
+namespace morphcheck::sim::conformance {
+
+struct SearchLimits {
+  int max_steps = 4;
+  std::size_t max_states = 20000;  // states visited in one search; beyond it gives up
+  std::function<bool(const model::Label&)> omit;
+};
+
+struct SearchResult {
+  /// The states at the smallest depth that show the observation (empty: none within max_steps).
+  std::vector<model::StateWords> matched;
+  /// One path to matched[0]: the label of each step and the acting free robot's record (nullptr: the organism's).
+  std::vector<std::pair<model::Label, const model::FreeRobot*>> witness;
+  /// Every step enabled in the states searched from (packed labels with their actor's record, if free).
+  std::vector<std::pair<model::Label, const model::FreeRobot*>> offered;
+  bool gave_up = false;  // max_states reached before max_steps
+  std::string limitation; // the model could not represent a successor (model::ModelLimitation)
+};
+
+SearchResult search(const model::AbstractModel& m, const std::vector<model::StateWords>& from, const Observation& o,
+                    const SearchLimits& limits);
+
+}  // namespace morphcheck::sim::conformance
