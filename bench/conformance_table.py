@@ -10,13 +10,18 @@ import sys
 
 
 def normalise(change):
-    """A missing step's change without robot numbers: its kind."""
+    """A missing step's change without body numbers and with its faces
+    named s, t, u in order of appearance: its kind."""
     parts = []
     for part in change.split("; "):
         part = re.sub(r"^body \d+: ", "", part)
         part = re.sub(r"body \d+", "a body", part)
         parts.append(part)
-    return "; ".join(sorted(parts))
+    text = "; ".join(sorted(parts))
+    names = {}
+    def face(m):
+        return names.setdefault(m.group(0), "face " + "stuvwxyz"[min(len(names), 7)])
+    return re.sub(r"robot \S+'s (back|left|right) face", face, text)
 
 
 def main(path):

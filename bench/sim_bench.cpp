@@ -3,6 +3,9 @@
 // one robot in eight, and an IR message from each robot every 10 steps, as a
 // recruiting face sends MSG-Recruitment). The figure that matters is
 // simulated seconds per wall second (sim_s/s); docs/performance.md records it.
+// BM_Experiment runs the paper's experiment (organism 2, 40 protocol
+// controllers) without and with the conformance monitor: the ratio of the
+// two rates is the monitor's cost.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -10,6 +13,9 @@
 #include <utility>
 #include <vector>
 
+#include "morphcheck/organisms/resolve.hpp"
+#include "morphcheck/sim/conformance.hpp"
+#include "morphcheck/sim/experiment.hpp"
 #include "morphcheck/sim/noise.hpp"
 #include "morphcheck/sim/wanderer.hpp"
 #include "morphcheck/sim/world.hpp"
@@ -49,7 +55,34 @@ void BM_RandomWalk(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(state.iterations()) * def.control_period_s, benchmark::Counter::kIsRate);
 }
 
+// Args: the strategy (0 single, 1 multiple entries), the monitor (0 off, 1 on).
+// Each iteration is one run of 300 simulated seconds from the start.
+void BM_Experiment(benchmark::State& state) {
+  ExperimentConfig c;
+  c.target = morphcheck::organisms::resolve_shape("organism2").tree;
+  c.protocol.strategy = state.range(0) == 0 ? morphcheck::model::Strategy::SingleEntry : morphcheck::model::Strategy::MultipleEntries;
+  c.robots = 40;
+  c.seed = 2;
+  c.time_limit_s = 300.0;
+  const bool monitored = state.range(1) != 0;
+  std::uint64_t steps = 0;
+  for (auto _ : state) {
+    Experiment e(c);
+    std::unique_ptr<ConformanceMonitor> monitor;
+    if (monitored) monitor = std::make_unique<ConformanceMonitor>(e);
+    while (e.step()) {
+      if (monitor) monitor->observe();
+    }
+    if (monitor) benchmark::DoNotOptimize(monitor->finish().changes);
+    steps += e.world().steps();
+  }
+  state.counters["sim_s/s"] =
+      benchmark::Counter(static_cast<double>(steps) * c.def.control_period_s, benchmark::Counter::kIsRate);
+}
+
 }  // namespace
+
+BENCHMARK(BM_Experiment)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->MinTime(3.0);
 
 // Args: robots, physics steps per 100 ms control step (2 is the default,
 // 1 the Stage simulator's own 100 ms interval,

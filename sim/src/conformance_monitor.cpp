@@ -7,11 +7,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <set>
+#include <unordered_set>
 
 #include "conformance_abstraction.hpp"
 #include "conformance_search.hpp"
 #include "morphcheck/sim/conformance.hpp"
+#include "morphcheck/model/describe.hpp"
 #include "morphcheck/sim/experiment.hpp"
 
 namespace morphcheck::sim {
@@ -42,7 +43,7 @@ struct ConformanceMonitor::Impl {
   ConformanceOptions options;
   ConformanceReport report;
   std::vector<std::unique_ptr<model::AbstractModel>> models;  // by shape, built when first needed
-  std::set<std::pair<int, std::uint64_t>> offered;             // (shape, packed label) seen enabled
+  std::vector<std::unordered_set<std::uint64_t>> offered;      // by shape: packed labels seen enabled
   std::size_t events_seen = 0;
   bool finished = false;
 
@@ -71,7 +72,10 @@ struct ConformanceMonitor::Impl {
   void start(int shape_index, BodyId seed) {
     cycle = static_cast<int>(x.cycles().size());
     shape = shape_index;
-    if (models.size() < x.shapes().size()) models.resize(x.shapes().size());
+    if (models.size() < x.shapes().size()) {
+      models.resize(x.shapes().size());
+      offered.resize(x.shapes().size());
+    }
     auto& slot = models[static_cast<std::size_t>(shape)];
     try {
       if (!slot) slot = std::make_unique<model::AbstractModel>(instance_of(x, shape));
@@ -118,8 +122,8 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
   conformance::SearchLimits limits;
   limits.max_steps = options.max_steps;
   limits.omit = options.omit;
+  limits.offered = &offered[static_cast<std::size_t>(shape)];
   const conformance::SearchResult r = conformance::search(model(), beliefs, o, limits);
-  for (const auto& [label, actor] : r.offered) offered.emplace(shape, label.pack() ^ (actor ? 0 : 1ull << 63));
   if (!r.limitation.empty()) incomplete(r.limitation);
   if (!r.matched.empty()) {
     report.explained += 1 + static_cast<std::uint64_t>(skipped);
@@ -242,11 +246,13 @@ const ConformanceReport& ConformanceMonitor::finish() {
   if (!s.finished) {
     s.stop();
     s.finished = true;
-    for (const auto& [shape, packed] : s.offered) {
-      const model::Label label = model::Label::unpack(packed & ~(1ull << 63));
-      const bool by_free = (packed >> 63) == 0;
-      const model::AbstractModel& m = *s.models[static_cast<std::size_t>(shape)];
-      s.report.offered.insert(conformance_rule_name(label, by_free ? &m.free_robot(label.actor) : nullptr));
+    for (std::size_t shape = 0; shape < s.offered.size(); ++shape) {
+      for (const std::uint64_t packed : s.offered[shape]) {
+        const model::Label label = model::Label::unpack(packed);
+        const model::AbstractModel& m = *s.models[shape];
+        s.report.offered.insert(
+            conformance_rule_name(label, model::taken_by_free_robot(label) ? &m.free_robot(label.actor) : nullptr));
+      }
     }
   }
   return s.report;

@@ -75,7 +75,7 @@ SearchResult search(const model::AbstractModel& m, const std::vector<model::Stat
       for (const auto& [w, packed] : succ) {
         const model::Label label = model::Label::unpack(packed);
         if (limits.omit && limits.omit(label)) continue;
-        if (depth == 1) r.offered.emplace_back(label, actor_of(label));
+        if (depth == 1 && limits.offered) limits.offered->insert(packed);
         auto [it, fresh] = seen.emplace(w, static_cast<int>(nodes.size()));
         if (!fresh) continue;
         nodes.push_back({w, static_cast<int>(i), packed});

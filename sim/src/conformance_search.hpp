@@ -4,6 +4,7 @@
 // seen before to a state that shows what is seen now.
 #include <cstdint>
 #include <functional>
+#include <unordered_set>
 #include <vector>
 
 #include "conformance_abstraction.hpp"
@@ -16,6 +17,8 @@ struct SearchLimits {
   int max_steps = 4;
   std::size_t max_states = 20000;  // states visited in one search; beyond it gives up
   std::function<bool(const model::Label&)> omit;
+  /// Receives every step enabled in the states searched from (packed labels; nullptr: nobody).
+  std::unordered_set<std::uint64_t>* offered = nullptr;
 };
 
 struct SearchResult {
@@ -23,8 +26,6 @@ struct SearchResult {
   std::vector<model::StateWords> matched;
   /// One path to matched[0]: the label of each step and the acting free robot's record (nullptr: the organism's).
   std::vector<std::pair<model::Label, const model::FreeRobot*>> witness;
-  /// Every step enabled in the states searched from (packed labels with their actor's record, if free).
-  std::vector<std::pair<model::Label, const model::FreeRobot*>> offered;
   bool gave_up = false;  // max_states reached before max_steps
   std::string limitation; // the model could not represent a successor (model::ModelLimitation)
 };
