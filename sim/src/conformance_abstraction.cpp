@@ -8,6 +8,7 @@
 #include "conformance_abstraction.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 
@@ -24,14 +25,9 @@ using model::FaceStatus;
 using model::SwarmState;
 using organisms::Side;
 
-constexpr Face face_of(Side s) {
-  switch (s) {
-    case Side::Back: return Face::back;
-    case Side::Left: return Face::left;
-    case Side::Right: return Face::right;
-  }
-  return Face::back;
-}
+// The protocol's sides are the sim faces of the same name (back, left, right).
+constexpr std::array<Face, organisms::kSideCount> kFaceOfSide{Face::back, Face::left, Face::right};
+constexpr Face face_of(Side s) { return kFaceOfSide[static_cast<std::size_t>(s)]; }
 
 bool site_observed(SwarmState s) { return s == SwarmState::Alignment || s == SwarmState::Docking; }
 

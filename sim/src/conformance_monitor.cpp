@@ -53,6 +53,7 @@ struct ConformanceMonitor::Impl {
   int shape = 0;
   std::unique_ptr<Abstraction> abstraction;
   std::vector<model::StateWords> beliefs;
+  std::unique_ptr<conformance::Explorer> explorer;  // the model's paths from `beliefs`, as far as searched
   Observation explained;                 // the last observation the model explained
   Observation current;                   // the last one seen
   std::optional<Observation> unexplained;  // the first change since `explained` the model did not explain
@@ -89,6 +90,7 @@ struct ConformanceMonitor::Impl {
     model::StateWords w{};
     model().initial_state(w.data());
     beliefs = {w};
+    explorer.reset();
     explained = conformance::initial_observation(model(), x);
     current = explained;
     unexplained.reset();
@@ -119,16 +121,20 @@ struct ConformanceMonitor::Impl {
 
 void ConformanceMonitor::Impl::check(const Observation& o) {
   ++report.changes;
-  conformance::SearchLimits limits;
-  limits.max_steps = options.max_steps;
-  limits.omit = options.omit;
-  limits.offered = &offered[static_cast<std::size_t>(shape)];
-  const conformance::SearchResult r = conformance::search(model(), beliefs, o, limits);
+  if (!explorer) {
+    conformance::SearchLimits limits;
+    limits.max_steps = options.max_steps;
+    limits.omit = options.omit;
+    limits.offered = &offered[static_cast<std::size_t>(shape)];
+    explorer = std::make_unique<conformance::Explorer>(model(), beliefs, std::move(limits));
+  }
+  const conformance::SearchResult r = explorer->find(o);
   if (!r.limitation.empty()) incomplete(r.limitation);
   if (!r.matched.empty()) {
     report.explained += 1 + static_cast<std::uint64_t>(skipped);
     for (const auto& [label, actor] : r.witness) ++report.taken[conformance_rule_name(label, actor)];
     beliefs = r.matched;
+    explorer.reset();
     if (beliefs.size() > static_cast<std::size_t>(options.max_beliefs)) {
       beliefs.resize(static_cast<std::size_t>(options.max_beliefs));
       incomplete(fmt::format("more than {} model states consistent with the run; some were dropped", options.max_beliefs));
@@ -147,7 +153,7 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
     }
     return;
   }
-  if (r.gave_up) incomplete(fmt::format("a search passed {} model states", limits.max_states));
+  if (r.gave_up) incomplete(fmt::format("a search passed {} model states", conformance::SearchLimits{}.max_states));
   if (!unexplained) {
     unexplained = o;
     unexplained_s = x.world().time_s();
@@ -211,6 +217,7 @@ bool ConformanceMonitor::Impl::resync(const Observation& o) {
     next.push_back(w);
   }
   beliefs = std::move(next);
+  explorer.reset();
   explained = o;
   skipped = 0;
   return true;

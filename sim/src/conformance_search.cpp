@@ -2,10 +2,10 @@
 // a level holds states that show the observation: the shortest explanation
 // of a change, and every state it may have left the model in (the messages
 // in flight and the other parts physics does not show differ between them).
+// Levels are kept, so that the next change, if this one is not explained,
+// is looked for among the same states without computing them again.
 
 #include "conformance_search.hpp"
-
-#include <unordered_map>
 
 #include "morphcheck/model/describe.hpp"
 #include "morphcheck/model/model_limitation.hpp"
@@ -13,20 +13,6 @@
 namespace morphcheck::sim::conformance {
 
 namespace {
-
-struct WordsHash {
-  std::size_t operator()(const model::StateWords& w) const {
-    std::uint64_t h = 0x9E3779B97F4A7C15ull;
-    for (std::uint64_t x : w) h = (h ^ x) * 0xBF58476D1CE4E5B9ull;
-    return static_cast<std::size_t>(h ^ (h >> 31));
-  }
-};
-
-struct Node {
-  model::StateWords words{};
-  int parent = -1;
-  std::uint64_t label = 0;
-};
 
 class Collect final : public model::SuccessorSink {
  public:
@@ -44,61 +30,71 @@ class Collect final : public model::SuccessorSink {
 
 }  // namespace
 
-SearchResult search(const model::AbstractModel& m, const std::vector<model::StateWords>& from, const Observation& o,
-                    const SearchLimits& limits) {
-  SearchResult r;
-  const std::vector<KeyCount> counts = key_counts(o);
-  std::vector<Node> nodes;
-  std::unordered_map<model::StateWords, int, WordsHash> seen;
+std::size_t Explorer::WordsHash::operator()(const model::StateWords& w) const {
+  std::uint64_t h = 0x9E3779B97F4A7C15ull;
+  for (std::uint64_t x : w) h = (h ^ x) * 0xBF58476D1CE4E5B9ull;
+  return static_cast<std::size_t>(h ^ (h >> 31));
+}
+
+Explorer::Explorer(const model::AbstractModel& m, const std::vector<model::StateWords>& from, SearchLimits limits)
+    : m_(m), limits_(std::move(limits)) {
+  level_start_.push_back(0);
   for (const model::StateWords& w : from) {
-    if (seen.emplace(w, static_cast<int>(nodes.size())).second) nodes.push_back({w, -1, 0});
+    if (seen_.emplace(w, static_cast<int>(nodes_.size())).second) nodes_.push_back({w, -1, 0});
   }
-  auto actor_of = [&](const model::Label& l) -> const model::FreeRobot* {
-    return model::taken_by_free_robot(l) ? &m.free_robot(l.actor) : nullptr;
-  };
-  std::size_t level_begin = 0;
+  level_start_.push_back(nodes_.size());
+}
+
+bool Explorer::expand() {
+  if (nodes_.size() > limits_.max_states) {
+    gave_up_ = true;
+    return false;
+  }
+  const bool first = level_start_.size() == 2;
+  const std::size_t begin = level_start_[level_start_.size() - 2], end = level_start_.back();
   std::vector<std::pair<model::StateWords, std::uint64_t>> succ;
   model::Decoded d;
-  for (int depth = 1; depth <= limits.max_steps; ++depth) {
-    const std::size_t level_end = nodes.size();
-    std::vector<int> hits;
-    for (std::size_t i = level_begin; i < level_end; ++i) {
-      succ.clear();
-      m.decode(nodes[i].words.data(), d);
-      Collect sink(succ, m.words());
-      try {
-        m.successors(d, m.open_sites(d), sink);
-      } catch (const model::ModelLimitation& e) {
-        r.limitation = e.what();
-        continue;
-      }
-      for (const auto& [w, packed] : succ) {
-        const model::Label label = model::Label::unpack(packed);
-        if (limits.omit && limits.omit(label)) continue;
-        if (depth == 1 && limits.offered) limits.offered->insert(packed);
-        auto [it, fresh] = seen.emplace(w, static_cast<int>(nodes.size()));
-        if (!fresh) continue;
-        nodes.push_back({w, static_cast<int>(i), packed});
-        model::Decoded e;
-        m.decode(w.data(), e);
-        if (matches(m, e, o, counts)) hits.push_back(static_cast<int>(nodes.size() - 1));
-      }
+  for (std::size_t i = begin; i < end; ++i) {
+    succ.clear();
+    m_.decode(nodes_[i].words.data(), d);
+    Collect sink(succ, m_.words());
+    try {
+      m_.successors(d, m_.open_sites(d), sink);
+    } catch (const model::ModelLimitation& e) {
+      limitation_ = e.what();
+      continue;
     }
-    if (!hits.empty()) {
-      for (int h : hits) r.matched.push_back(nodes[static_cast<std::size_t>(h)].words);
-      for (int n = hits.front(); nodes[static_cast<std::size_t>(n)].parent >= 0; n = nodes[static_cast<std::size_t>(n)].parent) {
-        const model::Label label = model::Label::unpack(nodes[static_cast<std::size_t>(n)].label);
-        // The actor's record is looked up in the state the step left from.
-        r.witness.emplace(r.witness.begin(), label, actor_of(label));
-      }
-      return r;
+    for (const auto& [w, packed] : succ) {
+      if (limits_.omit && limits_.omit(model::Label::unpack(packed))) continue;
+      if (first && limits_.offered) limits_.offered->insert(packed);
+      if (seen_.emplace(w, static_cast<int>(nodes_.size())).second) nodes_.push_back({w, static_cast<int>(i), packed});
     }
-    if (nodes.size() > limits.max_states) {
-      r.gave_up = true;
-      return r;
-    }
-    level_begin = level_end;
   }
+  level_start_.push_back(nodes_.size());
+  return true;
+}
+
+SearchResult Explorer::find(const Observation& o) {
+  SearchResult r;
+  const std::vector<KeyCount> counts = key_counts(o);
+  model::Decoded d;
+  for (int depth = 1; depth <= limits_.max_steps; ++depth) {
+    if (static_cast<int>(level_start_.size()) <= depth + 1 && !expand()) break;
+    std::vector<int> hits;
+    for (std::size_t i = level_start_[static_cast<std::size_t>(depth)]; i < level_start_[static_cast<std::size_t>(depth) + 1]; ++i) {
+      m_.decode(nodes_[i].words.data(), d);
+      if (matches(m_, d, o, counts)) hits.push_back(static_cast<int>(i));
+    }
+    if (hits.empty()) continue;
+    for (int h : hits) r.matched.push_back(nodes_[static_cast<std::size_t>(h)].words);
+    for (int n = hits.front(); nodes_[static_cast<std::size_t>(n)].parent >= 0; n = nodes_[static_cast<std::size_t>(n)].parent) {
+      const model::Label label = model::Label::unpack(nodes_[static_cast<std::size_t>(n)].label);
+      r.witness.emplace(r.witness.begin(), label, model::taken_by_free_robot(label) ? &m_.free_robot(label.actor) : nullptr);
+    }
+    break;
+  }
+  r.gave_up = gave_up_;
+  r.limitation = limitation_;
   return r;
 }
 

@@ -4,6 +4,8 @@
 // seen before to a state that shows what is seen now.
 #include <cstdint>
 #include <functional>
+#include <string>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
@@ -30,7 +32,34 @@ struct SearchResult {
   std::string limitation; // the model could not represent a successor (model::ModelLimitation)
 };
 
-SearchResult search(const model::AbstractModel& m, const std::vector<model::StateWords>& from, const Observation& o,
-                    const SearchLimits& limits);
+/// The model's paths from one set of states, explored level by level as
+/// far as asked and kept: the changes a run makes while the model has not
+/// caught up are all searched from the same states.
+class Explorer {
+ public:
+  Explorer(const model::AbstractModel& m, const std::vector<model::StateWords>& from, SearchLimits limits);
+  /// The states at the smallest depth (at most max_steps) that show `o`, and one path to them.
+  SearchResult find(const Observation& o);
+
+ private:
+  struct Node {
+    model::StateWords words{};
+    int parent = -1;
+    std::uint64_t label = 0;
+  };
+  struct WordsHash {
+    std::size_t operator()(const model::StateWords& w) const;
+  };
+  /// Adds the next level; false when the state limit was reached.
+  bool expand();
+
+  const model::AbstractModel& m_;
+  SearchLimits limits_;
+  std::vector<Node> nodes_;
+  std::vector<std::size_t> level_start_;  // level d starts at nodes_[level_start_[d]]; one more entry ends the last
+  std::unordered_map<model::StateWords, int, WordsHash> seen_;
+  bool gave_up_ = false;
+  std::string limitation_;
+};
 
 }  // namespace morphcheck::sim::conformance
