@@ -41,6 +41,29 @@ TEST(SimulateCommand, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(j["events"][0]["event"], "seed-chosen");
 }
 
+TEST(SimulateCommand, ConformanceReportsTheRulesPhysicsTook) {
+  const CommandResult r = run_morphcheck(with(kTiny, {"--json", "--conformance"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json c = json::parse(r.out)["conformance"];
+  EXPECT_EQ(c["format"], "morphcheck-conformance");
+  EXPECT_EQ(c["version"], 1);
+  EXPECT_EQ(c["changes"], c["explained"]);
+  EXPECT_TRUE(c["missing"].empty());
+  EXPECT_EQ(c["taken"]["sense-lock:Docking"], 1);
+  for (const char* key : {"offered", "incomplete", "cycles_checked", "cycles_complete"}) EXPECT_TRUE(c.contains(key)) << key;
+}
+
+// organism 1, paper, no fault: a newcomer flush in Docking gives up after
+// 10 s (the controller's stuck-docking give-up), which the model's Docking
+// cannot do without `stall`.
+TEST(SimulateCommand, AStepTheModelLacksExitsOne) {
+  const CommandResult r = run_morphcheck({"simulate", "--shape", "organism1", "--strategy", "single", "--seed", "1",
+                                          "--time-limit", "160", "--conformance"});
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.out.find("MISSING STEP at 153.6 s"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("Docking at robot 2's back face -> Recover"), std::string::npos) << r.out;
+}
+
 TEST(SimulateCommand, TheSameSeedPrintsTheSameReport) {
   const CommandResult a = run_morphcheck(with(kTiny, {"--json"}));
   const CommandResult b = run_morphcheck(with(kTiny, {"--json"}));
