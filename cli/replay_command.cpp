@@ -1,6 +1,8 @@
 // `morphcheck replay TRACE.json`: could this counterexample happen to real
-// robots? Turns an abstract trace into a Box2D scenario, runs it with the
-// real controller (sim/replay.hpp), and says `reproduced` (with the
+// robots? Verifies the trace as `morphcheck trace` does (a file that is not a
+// run of its model ending in a violation is refused, exit 2), turns it into
+// a Box2D scenario, runs it with the real controller (sim/replay.hpp), and
+// says `reproduced` (with the
 // simulated time at which the property failed), `not reproduced` (with the
 // step at which the physics went another way, what it did, and the world
 // rule of model.md §3 that points at), or `error`.
@@ -22,6 +24,7 @@
 #include "replay_scenario.hpp"
 #include "text_escape.hpp"
 #include "morphcheck/reports/trace.hpp"
+#include "morphcheck/reports/trace_verify.hpp"
 #include "morphcheck/sim/animation.hpp"
 
 namespace morphcheck::cli {
@@ -42,8 +45,11 @@ struct ReplayOptions {
 int run_replay(const ReplayOptions& o) {
   const std::string text = read_input_file(o.file, "trace file");
   reports::Trace trace;
+  std::string verification;
   try {
     trace = reports::trace_from_json(text, o.file);
+    // The same check as `morphcheck trace`: only a run of its model is replayed.
+    verification = reports::verify_trace(trace, o.file).summary;
   } catch (const reports::TraceFormatError& e) {
     fmt::print(stderr, "{}\n", escape_text(e.what(), true));
     return kExitBadInput;
@@ -62,7 +68,8 @@ int run_replay(const ReplayOptions& o) {
     recorder = std::make_unique<sim::AnimationRecorder>(2);
     options.animation = recorder.get();
   }
-  const sim::ReplayResult r = sim::replay(scenario, options);
+  sim::ReplayResult r = sim::replay(scenario, options);
+  r.verification = verification;
   if (recorder) {
     recorder->set_marks(replay_animation_marks(r, scenario));
     try {
@@ -71,7 +78,7 @@ int run_replay(const ReplayOptions& o) {
       throw InputError(e.what());
     }
   }
-  std::cout << (o.json ? replay_json(r, scenario, o.seed, o.file) : replay_text(r, scenario));
+  std::cout << (o.json ? replay_json(r, trace, scenario, options, o.file) : replay_text(r, scenario));
   switch (r.outcome) {
     case sim::ReplayOutcome::reproduced: return kExitSuccess;
     case sim::ReplayOutcome::not_reproduced: return kExitNotReproduced;
@@ -86,7 +93,9 @@ void register_replay_command(CLI::App& app) {
   auto options = std::make_shared<ReplayOptions>();
   CLI::App* cmd = app.add_subcommand(
       "replay", "Replay a counterexample trace with the real controller in Box2D: reproduced or not, and why");
-  cmd->add_option("file", options->file, "A trace written by `morphcheck check --trace`")->required();
+  cmd->add_option("file", options->file,
+                  "A trace written by `morphcheck check --trace` (verified as `morphcheck trace` does)")
+      ->required();
   cmd->add_option("--seed", options->seed, "The simulation's seed (noise, random walks)")->capture_default_str();
   cmd->add_option("--animate", options->animate,
                   "Write a self-contained HTML page that plays the replay, the trace's steps marked on its slider");

@@ -17,7 +17,7 @@ namespace morphcheck::cli {
 namespace {
 
 constexpr const char* kFormat = "morphcheck-replay";
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;
 
 model::Message message_of(const std::string& wire, int step) {
   for (int k = 0; k < model::kMessageKinds; ++k) {
@@ -67,6 +67,11 @@ sim::ReplayScenario replay_scenario(const reports::Trace& trace) {
   sc.free_robots = c.free_robots;
   sc.socket = c.socket;
   sc.jostling = c.jostling;
+  // The knock-out of a robot in Docking, a named fault (`--faults jostle`).
+  {
+    const std::string f = "," + c.faults + ",";
+    sc.jostle_fault = f.find(",jostle,") != std::string::npos || f.find(",jostle:") != std::string::npos;
+  }
   sc.world = c.world;
   sc.property = c.property;
   for (const reports::TraceCell& cell : trace.initial_cells) sc.initial_organism.push_back(cell.robot);
@@ -88,10 +93,36 @@ sim::ReplayScenario replay_scenario(const reports::Trace& trace) {
   return sc;
 }
 
+std::string replay_verdict(const sim::ReplayResult& r) {
+  if (r.outcome == sim::ReplayOutcome::reproduced && !r.settings.empty()) return "reproduced with named settings";
+  return sim::to_string(r.outcome);
+}
+
+nlohmann::ordered_json replay_configuration(const reports::TraceConfig& c, const sim::ReplayOptions& o,
+                                            const sim::ReplayResult& r) {
+  nlohmann::ordered_json j;
+  j["instance"] = {{"shape", c.shape},         {"sequence", c.sequence}, {"strategy", c.strategy},
+                   {"variant", c.variant},     {"mutation", c.mutation.empty() ? "none" : c.mutation},
+                   {"free_robots", c.free_robots}, {"faults", c.faults.empty() ? "none" : c.faults},
+                   {"socket", c.socket},       {"jostling", c.jostling}, {"world", c.world},
+                   {"property", c.property}};
+  j["seed"] = o.seed;
+  j["replay"] = {{"placements", o.placements},
+                 {"named_settings", o.named_settings},
+                 {"max_hold_s", r.max_hold_s},
+                 {"deadlock_window_s", r.deadlock_window_s},
+                 {"step_timeout_s", o.step_timeout_s},
+                 {"settle_s", o.settle_s},
+                 {"time_limit_s", o.time_limit_s},
+                 {"loop_rounds", o.loop_rounds}};
+  return j;
+}
+
 std::string replay_text(const sim::ReplayResult& r, const sim::ReplayScenario& sc) {
   std::string out = fmt::format("replay of {} ({} steps{}): {}\n", r.property, sc.steps.size(),
                                 sc.loop_start ? fmt::format(", a lasso from step {}", *sc.loop_start) : "",
-                                sim::to_string(r.outcome));
+                                replay_verdict(r));
+  if (!r.verification.empty()) out += fmt::format("  trace {}\n", r.verification);
   switch (r.outcome) {
     case sim::ReplayOutcome::reproduced:
       out += fmt::format("  {} failed at {:.1f} s: {}\n", r.property, r.failed_at_s.value_or(0.0), r.monitor);
@@ -105,26 +136,38 @@ std::string replay_text(const sim::ReplayResult& r, const sim::ReplayScenario& s
       out += fmt::format("  error: {}\n", r.error);
       break;
   }
+  for (const std::string& s : r.settings) out += fmt::format("  setting: {}\n", s);
+  for (const std::string& s : r.extra_steps) out += fmt::format("  not in the trace: {}\n", s);
   for (const sim::ReplayLoss& l : r.losses) {
     out += fmt::format("  lost as the trace says (step {}): {} {} -> {}{}\n", l.step, model::wire_name(l.kind), l.sender,
                        l.receiver.empty() ? "every receiver" : l.receiver,
                        l.struck ? fmt::format(" at {:.1f} s", l.time_s) : " (never sent after the step)");
   }
+  out += fmt::format("  {} (run {} of those tried); deliveries held at most {:.1f} s (the IR latency); deadlock "
+                     "window {:.1f} s\n",
+                     sim::describe(r.placement), r.attempts, r.max_hold_s, r.deadlock_window_s);
   out += fmt::format("  {} of {} steps followed, {:.1f} s simulated, trajectory hash {:016x}\n", r.steps_followed,
                      sc.steps.size(), r.simulated_s, r.trajectory_hash);
   return out;
 }
 
-std::string replay_json(const sim::ReplayResult& r, const sim::ReplayScenario& sc, std::uint64_t seed,
-                        const std::string& trace_file) {
+std::string replay_json(const sim::ReplayResult& r, const reports::Trace& trace, const sim::ReplayScenario& sc,
+                        const sim::ReplayOptions& o, const std::string& trace_file) {
   nlohmann::ordered_json j;
   j["format"] = kFormat;
   j["version"] = kFormatVersion;
   j["trace"] = trace_file;
-  j["seed"] = seed;
+  j["verification"] = r.verification;
+  j["configuration"] = replay_configuration(trace.config, o, r);
+  j["seed"] = o.seed;
   j["property"] = r.property;
   j["world"] = sc.world;
   j["outcome"] = sim::to_string(r.outcome);
+  j["verdict"] = replay_verdict(r);
+  j["settings"] = r.settings;
+  j["placement"] = {{"index", r.placement.index}, {"words", sim::describe(r.placement)}};
+  j["attempts"] = r.attempts;
+  j["extra_steps"] = r.extra_steps;
   j["failed_at_s"] = r.failed_at_s ? nlohmann::ordered_json(*r.failed_at_s) : nlohmann::ordered_json(nullptr);
   j["monitor"] = r.monitor;
   j["diverged_step"] = r.diverged_step >= 0 ? nlohmann::ordered_json(r.diverged_step) : nlohmann::ordered_json(nullptr);

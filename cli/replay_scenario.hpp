@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "morphcheck/reports/trace.hpp"
 #include "morphcheck/sim/animation.hpp"
 #include "morphcheck/sim/replay.hpp"
@@ -16,10 +18,21 @@ namespace morphcheck::cli {
 /// an unknown strategy, variant, fault word or message kind, a bad sequence.
 sim::ReplayScenario replay_scenario(const reports::Trace& trace);
 
+/// "reproduced", "reproduced with named settings" (a setting `simulate`
+/// does not have, or an injected fault, ReplayResult::settings), "not
+/// reproduced" or "error".
+std::string replay_verdict(const sim::ReplayResult& r);
+
+/// The configuration a replay ran with: the trace's instance and property,
+/// the seed and the replay's own settings (JSON, for `replay --json` and
+/// the outcomes of `check --replay` / `sweep --replay`).
+nlohmann::ordered_json replay_configuration(const reports::TraceConfig& c, const sim::ReplayOptions& o,
+                                            const sim::ReplayResult& r);
+
 /// The replay's result as text, and as the `morphcheck-replay` JSON object.
 std::string replay_text(const sim::ReplayResult& r, const sim::ReplayScenario& sc);
-std::string replay_json(const sim::ReplayResult& r, const sim::ReplayScenario& sc, std::uint64_t seed,
-                        const std::string& trace_file);
+std::string replay_json(const sim::ReplayResult& r, const reports::Trace& trace, const sim::ReplayScenario& sc,
+                        const sim::ReplayOptions& o, const std::string& trace_file);
 
 /// The animation's marks: each trace step followed (its robots highlighted)
 /// and each message the channel lost for the trace (sender and receiver).

@@ -28,6 +28,7 @@ morphcheck_add_library(sim
     src/replay_monitors.cpp
     src/replay_explain.cpp
     src/replay.cpp
+    src/replay_settings.cpp
   PUBLIC morphcheck::organisms morphcheck::model box2d::box2d fmt::fmt
   PRIVATE PkgConfig::XXHASH)
 # Same seed, same trajectory: no fused multiply-adds that one build contracts

@@ -14,20 +14,13 @@ using model::RobotEvent;
 using model::SwarmState;
 using organisms::Side;
 
-// Sensing thresholds. Ours: the Stage controller's are not published.
-constexpr int kRecruitmentGonePeriods = 3;      // LocateBeacon gives up after 3 missed MSG-Recruitment periods
-constexpr int kBeaconLostSteps = 20;            // Alignment: 2 s without any beacon on the detectors
+// Sensing thresholds (ControllerTimers, protocol_controller.hpp).
+constexpr int kRecruitmentGonePeriods = ControllerTimers::recruitment_gone_periods;
+constexpr int kBeaconLostSteps = ControllerTimers::beacon_lost_steps;
 constexpr double kInPositionM = 0.03;           // a face's proximity sensors both see a robot within 3 cm
-constexpr std::uint64_t kSocketForgetSteps = 60;   // the socket's signal not heard for 6 s
-// Hardened T_u: a child's docking unit open this long (10 s) with no
-// MSG-UnDocked from it means the child left and its message was lost. A
-// child that leaves normally says so about 2.4 s (its back-off) after the
-// link opens.
-constexpr int kChildGoneSteps = 100;
-// A newcomer pressed flush in Docking whose lock has not started closing in
-// five docking times (10 s) is stuck: its stall detector fires (table 2, #11)
-// even though its wheels are still, because the docking skill holds them.
-constexpr int kDockingStuckFactor = 5;
+constexpr std::uint64_t kSocketForgetSteps = ControllerTimers::socket_forget_steps;
+constexpr int kChildGoneSteps = ControllerTimers::child_gone_steps;
+constexpr int kDockingStuckFactor = ControllerTimers::docking_stuck_factor;
 
 constexpr Face face_of(Side s) {
   switch (s) {

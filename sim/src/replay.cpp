@@ -1,10 +1,13 @@
 // The replay engine: the trace's scene on Box2D, the real controller on
 // every robot, and a scheduler that steers the concrete run along the
-// abstract one. It never makes a protocol step itself: it places bodies,
-// arms the trace's faults, and holds free robots still until the steps the
-// trace puts before theirs have happened. It watches the core's steps
-// through ProtocolController::Shared::on_event and matches them, robot by
-// robot, against the trace's inputs.
+// abstract one only within physics and the controller. It never makes a
+// protocol step itself: it places bodies, switches free robots on when the
+// trace's steps before theirs have happened (once on, a robot runs every
+// period), arms the trace's faults, and holds a delivery no longer than the
+// IR channel's latency. It watches the core's steps through
+// ProtocolController::Shared::on_event and matches them, robot by robot,
+// against the trace's inputs; the property is judged by the physical
+// monitors (replay_monitors.cpp), never by the trace.
 #include "morphcheck/sim/replay.hpp"
 
 #include <algorithm>
@@ -39,19 +42,15 @@ namespace {
 
 using namespace replay_detail;
 
-// The sim's own sensing times (protocol_controller.cpp), which a deadlock
-// must outlast as it outlasts the core's timers.
-constexpr int kRecruitmentGoneSteps = 30;
-constexpr int kDockingGiveUpSteps = 100;
-
-/// A free robot the scheduler can hold back: while held its controller is
-/// not called, so it stands still, sends nothing and hears nothing.
+/// A robot the scheduler switches on when the trace wants it: until then
+/// its controller is not called (a robot not yet put into the arena, as a
+/// body in its place). Once on, it runs every period: it is never frozen.
 class SteeredController final : public RobotController {
  public:
   explicit SteeredController(const ProtocolController::Shared* shared)
       : inner_(std::make_unique<ProtocolController>(shared)) {}
   ControlOutput control(const ControlInput& in) override {
-    if (held) {
+    if (!on) {
       ControlOutput out;
       out.state = state_;
       return out;
@@ -61,7 +60,7 @@ class SteeredController final : public RobotController {
     return out;
   }
   ProtocolController& inner() { return *inner_; }
-  bool held = false;
+  bool on = false;
 
  private:
   std::unique_ptr<ProtocolController> inner_;
@@ -85,8 +84,7 @@ struct Expect {
 // The controller knows a face's grantee (and a parent its child) only from
 // who spoke, the abstract model from its state: the first MSG-InRange of a
 // hardened grantee is `:from-grantee` in the model and not in Box2D. Both
-// are the same core event otherwise; the local states after it are
-// compared anyway (ReplayResult notes the first that differs).
+// are the same core event otherwise.
 std::string base_event(const std::string& e) {
   for (const char* suffix : {":from-grantee", ":from-child"}) {
     const std::string x = suffix;
@@ -96,6 +94,16 @@ std::string base_event(const std::string& e) {
 }
 bool same_event(const std::string& a, const std::string& b) { return base_event(a) == base_event(b); }
 
+// The core event that hears a one-shot IR message an organism robot receives.
+const char* receipt_of(model::Message kind) {
+  switch (kind) {
+    case model::Message::InRange: return "heard-in-range";
+    case model::Message::DockingReady: return "heard-docking-ready";
+    case model::Message::Release: return "heard-release";
+    default: return nullptr;
+  }
+}
+
 bool is_free_name(const ReplayScenario& sc, const std::string& name) {
   return name.size() >= 2 && name[0] == 'f' && !sc.tree.find_by_name(name) &&
          std::all_of(name.begin() + 1, name.end(), [](char c) { return c >= '0' && c <= '9'; });
@@ -103,15 +111,24 @@ bool is_free_name(const ReplayScenario& sc, const std::string& name) {
 
 class Replayer {
  public:
-  Replayer(const ReplayScenario& sc, const ReplayOptions& opt)
-      : sc_(sc), opt_(opt), world_(opt.def, opt.seed), geo_(sc.tree, opt.def.robot_side_m), monitor_(sc.property) {
+  Replayer(const ReplayScenario& sc, const ReplayOptions& opt, const ReplayPlacement& placement,
+           const ReplayControl& control)
+      : sc_(sc),
+        opt_(opt),
+        placement_(placement),
+        control_(control),
+        world_(opt.def, opt.seed),
+        geo_(sc.tree, opt.def.robot_side_m),
+        monitor_(sc.property, geo_, opt.def.control_period_s) {
     res_.property = sc.property;
+    res_.placement = placement;
   }
 
   ReplayResult run() {
     if (!build()) return finish();
     if (opt_.animation != nullptr) opt_.animation->capture(world_);
     last_match_s_ = last_progress_s_ = 0.0;
+    switch_on();
     while (!finished_) {
       if (world_.time_s() >= opt_.time_limit_s) {
         error(fmt::format("the simulated time limit of {:.0f} s was reached with neither outcome", opt_.time_limit_s));
@@ -126,7 +143,7 @@ class Replayer {
       bus_.advance();
       if (finished_) break;
       environment_steps();
-      update_holds();
+      switch_on();
       check_outcome();
     }
     return finish();
@@ -144,12 +161,10 @@ class Replayer {
     if (!geo_.layout().embeddable()) return error("the shape does not fit on the grid");
     model::FaceTimerSteps timers;
     timers.inrange_silence = opt_.def.inrange_silence_steps;
-    grant_lapse_steps_ = timers.grant_lapse;
     shared_.knowledge = model::Knowledge::of(sc_.protocol, std::vector<organisms::Tree>{sc_.tree}, timers);
     shared_.bus = &bus_;
-    // The abstract Docking state leaves only by the lock, or by a stall,
-    // which is a fault the trace's fault model may not have.
-    shared_.docking_give_up_steps = sc_.faults.stall ? -1 : 0;
+    // As `simulate` runs it, unless this attempt names the give-up off.
+    shared_.docking_give_up_steps = control_.docking_give_up ? -1 : 0;
     shared_.on_event = [this](BodyId b, const model::RobotEvent& e, const model::RobotOutput& o) {
       if (!o.handled || b >= steered_.size() || steered_[b] == nullptr) return;
       const model::EventWords w = model::words_of(e);
@@ -226,7 +241,7 @@ class Replayer {
       const auto rec = sc_.tree.find_by_name(site->recruiter);
       if (!rec) return error("the trace names a site of robot " + site->recruiter + ", which the shape does not have");
       int& k = at_site[{site->recruiter, static_cast<int>(site->side)}];
-      const Pose p = free_robot_start(geo_, *rec, site->side, k++, placed);
+      const Pose p = free_robot_start(geo_, *rec, site->side, k++, placed, placement_);
       placed.push_back(p);
       const BodyId b = add_robot(p);
       site_of_[f] = *site;
@@ -254,11 +269,10 @@ class Replayer {
     remaining_.assign(sc_.steps.size(), 0);
     enqueue(0, 0);
     for (const auto& [name, body] : body_of_) res_.robots.emplace_back(name, body);
-    const double period = opt_.def.control_period_s;
-    int longest = std::max({opt_.def.inrange_silence_steps, kRecruitmentGoneSteps,
-                            sc_.faults.stall ? kDockingGiveUpSteps : 0,
-                            sc_.protocol.variant == model::Variant::Hardened ? grant_lapse_steps_ : 0});
-    deadlock_after_s_ = (longest + 2 * opt_.def.recruitment_period_steps) * period;
+    deadlock_after_s_ = deadlock_window_s(opt_.def, sc_.protocol, timers, control_.docking_give_up);
+    max_hold_steps_ = ir_latency_steps(opt_.def);
+    res_.deadlock_window_s = deadlock_after_s_;
+    res_.max_hold_s = max_hold_steps_ * opt_.def.control_period_s;
     return true;
   }
 
@@ -314,19 +328,31 @@ class Replayer {
     }
   }
 
-  // A message the trace has in flight: IR takes one period, the abstract
-  // channel as long as the trace says. An organism robot hears MSG-InRange,
+  // A message the trace has in flight: an organism robot hears MSG-InRange,
   // MSG-DockingReady or MSG-Release when its next step in the trace is that
-  // receipt (from that sender) and every earlier step has happened, not
-  // before; the trace's end releases them.
-  bool hold_delivery(const IrMessage& m, BodyId receiver) const {
+  // receipt (from that sender) and every earlier step has happened, but the
+  // channel holds a delivery no longer than IR's own latency
+  // (ir_latency_steps): what the trace keeps in flight longer, physics
+  // does not.
+  bool hold_delivery(const IrMessage& m, BodyId receiver) {
+    const auto key = std::make_tuple(m.sender, m.kind, static_cast<int>(m.face), receiver);
+    if (!wants_hold(m, receiver)) {
+      held_since_.erase(key);
+      return false;
+    }
+    const auto [it, fresh] = held_since_.try_emplace(key, world_.steps());
+    if (world_.steps() - it->second >= static_cast<std::uint64_t>(max_hold_steps_)) {
+      held_since_.erase(it);
+      return false;
+    }
+    return true;
+  }
+
+  bool wants_hold(const IrMessage& m, BodyId receiver) const {
     if (trace_done() || receiver >= steered_.size() || steered_[receiver] == nullptr) return false;
     if (!steered_[receiver]->inner().robot().in_organism()) return false;
     const auto kind = static_cast<model::Message>(m.kind);
-    const char* receipt = kind == model::Message::InRange        ? "heard-in-range"
-                          : kind == model::Message::DockingReady ? "heard-docking-ready"
-                          : kind == model::Message::Release      ? "heard-release"
-                                                                 : nullptr;
+    const char* receipt = receipt_of(kind);
     if (receipt == nullptr) return false;
     for (const std::string& name : names_of_[receiver]) {
       auto it = queue_.find(name);
@@ -372,10 +398,7 @@ class Replayer {
   FaceMask crosstalk_channels(const IrMessage& m, BodyId receiver, FaceMask channels) const {
     if (trace_done() || receiver >= steered_.size() || steered_[receiver] == nullptr) return 0;
     const auto kind = static_cast<model::Message>(m.kind);
-    const char* receipt = kind == model::Message::InRange        ? "heard-in-range"
-                          : kind == model::Message::DockingReady ? "heard-docking-ready"
-                          : kind == model::Message::Release      ? "heard-release"
-                                                                 : nullptr;
+    const char* receipt = receipt_of(kind);
     if (receipt == nullptr) return 0;
     FaceMask extra = 0;
     for (const std::string& name : names_of_[receiver]) {
@@ -414,12 +437,19 @@ class Replayer {
         if (!best || expects_[idx].step < expects_[*best].step) best = idx;
       }
       if (best && same_event(expects_[*best].input->event, s.event) && expects_[*best].input->face == s.face) {
-        consume(*best, s);
+        consume(*best);
         continue;
       }
       if (!changed) continue;  // a self-loop the trace leaves out (a repeated MSG-InRange restarting T, say)
-      if (trace_done() && open_ended()) continue;
+      // After the trace, a safety property's run goes on: the monitor judges it.
+      if (trace_done() && (open_ended() || monitor_.safety())) continue;
       const std::string observed = s.face.empty() ? s.event : s.event + " on its " + s.face + " face";
+      if (unheard_in_trace(s)) {
+        res_.extra_steps.push_back(fmt::format("{:.1f} s: {} took {}, a message the trace sends it and leaves in "
+                                               "flight (IR delivers it within {:.1f} s)",
+                                               now, names_of_[s.body].back(), observed, res_.max_hold_s));
+        continue;
+      }
       if (best) {
         diverge(expects_[*best].step, *expects_[*best].input, s.body, observed);
       } else if (!trace_done()) {
@@ -433,14 +463,38 @@ class Replayer {
     }
   }
 
-  void consume(std::size_t idx, const Seen& s) {
+  // The receipt of a message the trace sent this robot in a step already
+  // followed and never has it receive: the abstract channel keeps it in
+  // flight, IR delivers it within its latency. Another run of the model
+  // (the receipt is one of its steps there); the replay goes on along the
+  // trace, the property judged by the monitors, and notes it.
+  bool unheard_in_trace(const Seen& s) const {
+    std::optional<model::Message> kind;
+    for (const model::Message m : {model::Message::InRange, model::Message::DockingReady, model::Message::Release}) {
+      if (s.event.rfind(receipt_of(m), 0) == 0) kind = m;
+    }
+    if (!kind) return false;
+    for (const std::string& name : names_of_[s.body]) {
+      const auto it = queue_.find(name);
+      if (it == queue_.end()) continue;
+      for (const std::size_t idx : it->second) {
+        if (expects_[idx].input->event.rfind(receipt_of(*kind), 0) == 0) return false;  // the trace's receipt is still to come
+      }
+    }
+    for (std::size_t i = 0; i < first_undone_ && i < sc_.steps.size(); ++i) {
+      for (const ReplayMessage& m : sc_.steps[i].messages) {
+        if (m.kind != *kind || !m.delivered) continue;
+        for (const std::string& name : names_of_[s.body]) {
+          if (m.receiver == name) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void consume(std::size_t idx) {
     const Expect& e = expects_[idx];
     queue_[e.input->robot].pop_front();
-    if (s.after != e.input->after && !after_mismatch_) {
-      after_mismatch_ = fmt::format("step {}: {} is {} where the trace has {}", e.step, e.input->robot, s.after,
-                                    e.input->after);
-      after_mismatch_step_ = e.step;
-    }
     last_match_s_ = world_.time_s();
     arm_losses(e.step, e.input->robot);
     if (--remaining_[static_cast<std::size_t>(e.step)] == 0) complete(static_cast<std::size_t>(e.step));
@@ -555,40 +609,44 @@ class Replayer {
           if (organisms::side_name(s) == e.input->face) faults_.arm_lock_failure(b, face_of(s));
         }
       }
-      faults_.set_stalled(b, e.input->event == "stalled" && sc_.faults.stall);
+      faults_.set_stalled(b, e.input->event == "stalled" && (sc_.faults.stall || knock_out(q.front(), name, b)));
     }
   }
 
-  // The next step is a free robot's stall the fault model does not have: a
-  // competitor's jostle (the model's jostling), which only bodies that move can do.
-  bool jostle_next() const {
-    if (trace_done() || sc_.faults.stall || !sc_.jostling) return false;
-    const ReplayStep& st = sc_.steps[first_undone_];
-    return std::any_of(st.inputs.begin(), st.inputs.end(), [](const ReplayInput& in) { return in.event == "stalled"; });
+  // The trace's `jostle` fault: a competitor knocks the robot in Docking
+  // out of the docking position. The replay injects it as a stall of that
+  // robot, named in the outcome (the physics did not push it).
+  bool knock_out(std::size_t expect, const std::string& name, BodyId b) {
+    if (!sc_.jostle_fault || expects_[expect].input->event != "stalled") return false;
+    if (steered_[b]->inner().robot().swarm().state != model::SwarmState::Docking) return false;
+    if (knocked_.insert(expect).second) {
+      res_.settings.push_back(fmt::format("fault injected: jostle, {} knocked out of the docking position as a stall "
+                                          "(step {})",
+                                          name, expects_[expect].step));
+    }
+    return true;
   }
 
-  void update_holds() {
-    const bool jostle = jostle_next();
+  // Free robots are switched on when the trace step `lead_steps` before
+  // their first is next (a robot with no step, when the trace is done),
+  // and never off again: a waiting robot keeps sensing.
+  void switch_on() {
     for (BodyId b = 0; b < steered_.size(); ++b) {
-      if (steered_[b] == nullptr || b == seed_) continue;
-      SteeredController& c = *steered_[b];
-      // Organism robots are never held; nor is a robot whose front is
-      // locking or locked (holding it changes nothing and would lose its
-      // bus messages, which wait one step only); nor anybody while a jostle is due.
-      if (c.inner().robot().in_organism() || world_.link(b, Face::front).latch != LatchState::open || jostle) {
-        c.held = false;
+      if (steered_[b] == nullptr || steered_[b]->on) continue;
+      if (b == seed_) {
+        steered_[b]->on = true;
         continue;
       }
-      std::optional<int> next;
+      std::optional<int> first;
       for (const std::string& name : names_of_[b]) {
-        auto it = queue_.find(name);
-        if (it == queue_.end() || it->second.empty()) continue;
-        const int s = expects_[it->second.front()].step;
-        if (!next || s < *next) next = s;
+        for (std::size_t i = 0; i < sc_.steps.size() && !first; ++i) {
+          const auto& ins = sc_.steps[i].inputs;
+          if (std::any_of(ins.begin(), ins.end(), [&](const ReplayInput& in) { return in.robot == name; })) {
+            first = static_cast<int>(i);
+          }
+        }
       }
-      // Held while a step the trace puts before its next one has not happened;
-      // a robot the trace is done with stands still until the trace is.
-      c.held = next ? first_undone_ < static_cast<std::size_t>(*next) : !trace_done();
+      steered_[b]->on = first ? static_cast<int>(first_undone_) + placement_.lead_steps >= *first : trace_done();
     }
   }
 
@@ -629,7 +687,7 @@ class Replayer {
 
   void check_outcome() {
     const double now = world_.time_s();
-    if (monitor_.physical()) {
+    if (monitor_.safety()) {
       if (const auto v = monitor_.check(world_, views_)) return reproduce(*v);
     }
     if (!trace_done()) {
@@ -671,14 +729,6 @@ class Replayer {
                                      now - done_at_s_, docked(), sc_.tree.size()));
       }
       return;
-    }
-    if (!monitor_.physical()) {
-      // No physical monitor: the protocol states agreeing step by step is the evidence.
-      if (after_mismatch_) {
-        return not_reproduced(after_mismatch_step_, "the trace's local states", *after_mismatch_, "none identified");
-      }
-      return reproduce("every step followed, each robot in the trace's local state after it (no physical monitor for " +
-                       sc_.property + ")");
     }
     if (now - done_at_s_ > opt_.settle_s) {
       const int last = static_cast<int>(sc_.steps.size()) - 1;
@@ -773,6 +823,8 @@ class Replayer {
 
   const ReplayScenario& sc_;
   const ReplayOptions& opt_;
+  ReplayPlacement placement_;
+  ReplayControl control_;
   ReplayResult res_;
   World world_;
   SceneGeometry geo_;
@@ -807,10 +859,10 @@ class Replayer {
     std::size_t loss = 0;   // index into losses_
   };
   std::vector<BusDrop> bus_drops_;
-  std::optional<std::string> after_mismatch_;
-  int after_mismatch_step_ = -1;
-  int grant_lapse_steps_ = 300;
   double deadlock_after_s_ = 0.0;
+  int max_hold_steps_ = 1;
+  std::map<std::tuple<BodyId, MessageKind, int, BodyId>, std::uint64_t> held_since_;   // deliveries held, since when
+  std::set<std::size_t> knocked_;   // expects whose stall the replay injected for `jostle`
   double last_match_s_ = 0.0;
   double last_progress_s_ = 0.0;
   double done_at_s_ = 0.0;
@@ -819,8 +871,9 @@ class Replayer {
 
 }  // namespace
 
-ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options) {
-  Replayer r(scenario, options);
+ReplayResult replay_once(const ReplayScenario& scenario, const ReplayOptions& options, const ReplayPlacement& placement,
+                         const ReplayControl& control) {
+  Replayer r(scenario, options, placement, control);
   return r.run();
 }
 

@@ -42,6 +42,7 @@ class SceneGeometry {
   std::string approach_blocker(organisms::NodeId recruiter, organisms::Side side,
                                const std::vector<std::string>& docked) const;
   double cell_m() const { return cell_m_; }
+  const organisms::Tree& tree() const { return tree_; }
 
  private:
   const organisms::Tree& tree_;
@@ -53,7 +54,7 @@ class SceneGeometry {
 /// within its beacon's reach, turned towards it, clear of every cell the
 /// organism will fill and of the robots already placed.
 Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organisms::Side side, int k,
-                      const std::vector<Pose>& placed);
+                      const std::vector<Pose>& placed, const ReplayPlacement& placement);
 
 /// What the monitors look at, once a control step.
 struct RobotView {
@@ -63,26 +64,51 @@ struct RobotView {
   bool in_organism() const { return controller->robot().in_organism(); }
 };
 
-/// Watches one property of model.md §4 on the concrete run.
+/// Watches one property of model.md §4 on the concrete run, from bodies,
+/// welds, latches, beacons and the messages heard: never from the trace.
+/// The liveness properties (no-deadlock, the lassos, always-assemblable)
+/// are the engine's: they need the protocol's progress and the trace's cycle.
 class PropertyMonitor {
  public:
-  explicit PropertyMonitor(std::string property) : property_(std::move(property)) {}
-  /// Does the property have a physical monitor here (otherwise the steps' agreement decides)?
-  bool physical() const;
+  PropertyMonitor(std::string property, const SceneGeometry& g, double period_s);
+  /// A safety property of §4 (a physical monitor here)?
+  bool safety() const;
   /// After each World::step: the violation, in words, if the property fails now.
   std::optional<std::string> check(const World& world, const std::vector<RobotView>& robots);
 
  private:
+  std::optional<std::string> double_docking(const World& world, const std::vector<RobotView>& robots) const;
+  std::optional<std::string> overlap(const World& world, const std::vector<RobotView>& robots) const;
+  std::optional<std::string> lock_on_sender(const World& world, const std::vector<RobotView>& robots);
+  std::optional<std::string> shape(const World& world, const std::vector<RobotView>& robots) const;
+  std::optional<std::string> beacons(const World& world, const std::vector<RobotView>& robots);
+  std::string name_of(const std::vector<RobotView>& robots, BodyId b) const;
+
   std::string property_;
+  const SceneGeometry& geo_;
+  double period_s_;
   struct FaceWatch {
     BodyId body = kNoBody;
     Face face = Face::back;
     LatchState last = LatchState::open;
     BodyId docking_ready_from = kNoBody;
+    int lit_filled_steps = 0;   // beacon-discipline: control steps the beacon has been lit on a filled face
   };
+  FaceWatch& watch(BodyId body, Face f, const World& world);
   std::vector<FaceWatch> faces_;
-  std::string name_of(const std::vector<RobotView>& robots, BodyId b) const;
 };
+
+/// The organism's shape as the welds make it: from the robot locked onto
+/// the socket (the seed, node 0), each robot locked on a face is its
+/// parent's child on that side. `wrong` says where the welds leave the
+/// target (a robot on a face the shape has no child at, or not at its
+/// node's cell and heading).
+struct WeldedShape {
+  std::vector<std::pair<BodyId, organisms::NodeId>> nodes;
+  std::optional<std::string> wrong;
+  std::optional<organisms::NodeId> node_of(BodyId b) const;
+};
+WeldedShape welded_shape(const World& world, const SceneGeometry& g);
 
 /// Why the concrete run left the trace at an expected input: what the
 /// physics did and the world rule the divergence points at.

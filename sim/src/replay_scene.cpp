@@ -61,11 +61,12 @@ std::string SceneGeometry::approach_blocker(organisms::NodeId recruiter, organis
 }
 
 Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organisms::Side side, int k,
-                      const std::vector<Pose>& placed) {
+                      const std::vector<Pose>& placed, const ReplayPlacement& placement) {
   const Pose face = g.face_pose(recruiter, side);
   const double nx = std::cos(face.heading), ny = std::sin(face.heading);
   // k = 0 straight out, then alternately to either side.
-  const double lateral = k == 0 ? 0.0 : kCompetitorSpacingM * ((k + 1) / 2) * (k % 2 == 1 ? 1.0 : -1.0);
+  const double first_side = placement.mirrored ? -1.0 : 1.0;
+  const double lateral = k == 0 ? 0.0 : kCompetitorSpacingM * ((k + 1) / 2) * (k % 2 == 1 ? first_side : -first_side);
   auto clear = [&](double x, double y) {
     if (std::hypot(x, y) < kClearanceM) return false;  // the socket
     for (const organisms::Placement& p : g.layout().placements()) {
@@ -77,7 +78,7 @@ Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organ
     }
     return true;
   };
-  double d = kStartDistanceM;
+  double d = kStartDistanceM * placement.distance_factor;
   double x = 0.0, y = 0.0;
   for (int attempt = 0; attempt < 40; ++attempt, d += kStepOutM) {
     x = face.x + d * nx - lateral * ny;

@@ -72,6 +72,24 @@ struct ProtocolCounters {
   int children_lost = 0;   // Disassembly, hardened: a face freed by T_u, its child's MSG-UnDocked lost
 };
 
+/// The controller's own sensing timers (ours, not the paper's: the Stage
+/// controller's are not published), in control steps. Public so that the
+/// replay derives its deadlock window from them (sim/replay.hpp).
+struct ControllerTimers {
+  static constexpr int recruitment_gone_periods = 3;   // LocateBeacon gives up after 3 missed MSG-Recruitment periods
+  static constexpr int beacon_lost_steps = 20;         // Alignment: 2 s without any beacon on the detectors
+  static constexpr int socket_forget_steps = 60;       // the socket's signal not heard for 6 s
+  // Hardened T_u: a child's docking unit open this long (10 s) with no
+  // MSG-UnDocked from it means the child left and its message was lost. A
+  // child that leaves normally says so about 2.4 s (its back-off) after the
+  // link opens.
+  static constexpr int child_gone_steps = 100;
+  // A newcomer pressed flush in Docking whose lock has not started closing in
+  // five docking times (10 s) is stuck: its stall detector fires (table 2, #11)
+  // even though its wheels are still, because the docking skill holds them.
+  static constexpr int docking_stuck_factor = 5;
+};
+
 class ProtocolController final : public RobotController {
  public:
   struct Shared {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "morphcheck/model/face_timers.hpp"
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/messages.hpp"
 #include "morphcheck/model/protocol.hpp"
@@ -62,6 +63,9 @@ struct ReplayScenario {
   int free_robots = 1;               // K
   bool socket = true;
   bool jostling = true;
+  /// The trace's faults include `jostle`: a competitor may knock a robot out
+  /// of the docking position (the replay injects it as a stall of that robot).
+  bool jostle_fault = false;
   std::string world = "exclusive";   // the world the trace was found in
   std::string property;              // the property the trace violates
   std::vector<std::string> initial_organism;  // node names docked at the start (the seed first)
@@ -72,6 +76,11 @@ struct ReplayScenario {
 struct ReplayOptions {
   std::uint64_t seed = 1;
   SimDef def = default_sim_def();
+  /// How many of the free robots' placements (ReplayPlacement) to try, in order.
+  int placements = 3;
+  /// Whether to try the settings the trace's model needs that `simulate`
+  /// does not have (the stuck-docking give-up off), once the plain tries fail.
+  bool named_settings = true;
   /// A trace step not followed within this much simulated time: the run diverged there.
   double step_timeout_s = 60.0;
   /// Safety properties: once every step is followed, how long the monitor may take to see it.
@@ -85,6 +94,39 @@ struct ReplayOptions {
 
 enum class ReplayOutcome : std::uint8_t { reproduced, not_reproduced, error };
 const char* to_string(ReplayOutcome o);
+
+/// Where the free robots start and when they are switched on: one of a small
+/// deterministic set the replay tries in order (replay_settings.cpp).
+///  0: 16 cm in front of the face each goes for, switched on when its first step is next;
+///  1: as 0, but switched on one trace step earlier (it reaches the face sooner);
+///  2: 24 cm out (still in the beacon's 25 cm), competitors for one face on the other side, switched on when its first step is next.
+struct ReplayPlacement {
+  int index = 0;
+  double distance_factor = 1.0;   // of the start distance in front of the face
+  bool mirrored = false;          // competitors for one face start on the other side first
+  int lead_steps = 0;             // switched on when the trace step this many before its first is next
+};
+ReplayPlacement replay_placement(int index);
+std::string describe(const ReplayPlacement& p);
+
+/// How the controller runs in one attempt. The default is `simulate`'s.
+struct ReplayControl {
+  bool docking_give_up = true;    // the stuck-docking give-up (ProtocolController::Shared)
+};
+
+/// The IR channel's latency: a message sent in a control step is delivered
+/// at the end of that step's physics and read at the next control step, one
+/// control period. The replay holds a delivery no longer than this.
+int ir_latency_steps(const SimDef& def);
+
+/// No core state change for longer than this, with the shape unfinished
+/// after the trace's last step, is a deadlock. The variant's longest timer
+/// (T_i; hardened T_g and T_u; the controller's sensing timers; the
+/// stuck-docking give-up when on) plus a margin for the slowest physical
+/// step with no core event in between: aligning across the beacon's reach
+/// at aligning speed, a lock closing, and two MSG-Recruitment periods.
+double deadlock_window_s(const SimDef& def, const model::ProtocolDef& protocol, const model::FaceTimerSteps& timers,
+                         bool docking_give_up);
 
 /// When a trace step was followed in the concrete run.
 struct ReplayMark {
@@ -117,6 +159,18 @@ struct ReplayResult {
   // error
   std::string error;
 
+  /// Every setting of the run that `simulate` does not have, and every fault
+  /// injected that the physics did not do, in words; empty: a plain run.
+  std::vector<std::string> settings;
+  ReplayPlacement placement;           // the placement of the run reported
+  int attempts = 1;                    // runs tried (placements x settings) up to the one reported
+  double deadlock_window_s = 0.0;
+  double max_hold_s = 0.0;             // the longest the channel may hold a delivery
+  std::string verification;            // how the trace was verified (set by the caller that verified it)
+  /// Receipts physics made that the trace leaves out (a message it keeps in
+  /// flight longer than IR does), in words; the run went on along the trace.
+  std::vector<std::string> extra_steps;
+
   int steps_followed = 0;              // trace steps followed in the first pass
   int rounds = 0;                      // lassos: times the cycle was seen again
   double simulated_s = 0.0;
@@ -126,8 +180,14 @@ struct ReplayResult {
   std::vector<std::pair<std::string, BodyId>> robots;  // trace names and the bodies that played them
 };
 
-/// Runs the scenario once. Never throws for a scenario it cannot build: that
-/// is outcome `error` with the reason.
+/// Runs the scenario with each placement (and then with the named settings
+/// the trace's model needs) until one run reproduces it; reports that run,
+/// or the first run when none does. Never throws for a scenario it cannot
+/// build: that is outcome `error` with the reason.
 ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options = {});
+
+/// One run with one placement and one controller setting.
+ReplayResult replay_once(const ReplayScenario& scenario, const ReplayOptions& options, const ReplayPlacement& placement,
+                         const ReplayControl& control);
 
 }  // namespace morphcheck::sim
