@@ -440,7 +440,11 @@ class Replayer {
         consume(*best);
         continue;
       }
-      if (!changed) continue;  // a self-loop the trace leaves out (a repeated MSG-InRange restarting T, say)
+      if (!changed) {
+        // A self-loop the trace leaves out (a repeated MSG-InRange restarting T, say); a receipt is remembered.
+        if (s.event.rfind("heard-", 0) == 0) last_receipt_[s.body] = {s.event, now};
+        continue;
+      }
       // After the trace, a safety property's run goes on: the monitor judges it.
       if (trace_done() && (open_ended() || monitor_.safety())) continue;
       const std::string observed = s.face.empty() ? s.event : s.event + " on its " + s.face + " face";
@@ -597,11 +601,12 @@ class Replayer {
       last_match_s_ = world_.time_s();
       complete(first_undone_);
     }
-    // A lock the trace lets fail, and a stall it injects, when that robot's step is next.
+    // A lock the trace lets fail, and a stall it injects, when that robot's
+    // own next input is that (the lock and the wheels are the robot's own:
+    // IR brings the trace's other steps about sooner than the trace's order).
     for (auto& [name, q] : queue_) {
       if (q.empty()) continue;
       const Expect& e = expects_[q.front()];
-      if (static_cast<std::size_t>(e.step) != first_undone_) continue;
       const BodyId b = body_of_.at(name);
       if (e.input->event == "lock-failed" && sc_.faults.dock_fail && !lock_failure_armed_.count(q.front())) {
         lock_failure_armed_.insert(q.front());
@@ -776,10 +781,31 @@ class Replayer {
     if (!st.site) {
       if (const auto it = site_of_.find(expected.robot); it != site_of_.end()) st.site = it->second;
     }
-    const Explanation x = explain(world_, geo_, sc_, views_, st, expected, body, observed);
+    Explanation x = explain(world_, geo_, sc_, views_, st, expected, body, observed);
+    if (const auto early = early_receipt(body)) x = *early;
     std::string exp = fmt::format("step {}: {}", step, st.text);
     if (!expected.event.empty()) exp += fmt::format(" ({} {})", expected.robot, expected.event);
     not_reproduced(step, exp, fmt::format("at {:.1f} s: {}", world_.time_s(), x.physics), x.rule);
+  }
+
+  // The robot heard, before it diverged, a message the trace has it hear
+  // only later: the trace keeps it in flight longer than IR does.
+  std::optional<Explanation> early_receipt(BodyId body) const {
+    const auto heard = last_receipt_.find(body);
+    if (heard == last_receipt_.end() || body >= names_of_.size()) return std::nullopt;
+    for (const std::string& name : names_of_[body]) {
+      const auto q = queue_.find(name);
+      if (q == queue_.end()) continue;
+      for (const std::size_t idx : q->second) {
+        const Expect& e = expects_[idx];
+        if (!same_event(e.input->event, heard->second.first)) continue;
+        return Explanation{fmt::format("{} took {} at {:.1f} s, which the trace has it take only at step {} (the trace "
+                                       "keeps the message in flight; IR delivers it within {:.1f} s)",
+                                       name, heard->second.first, heard->second.second, e.step, res_.max_hold_s),
+                           rule::kInFlight};
+      }
+    }
+    return std::nullopt;
   }
 
   void reproduce(const std::string& what) {
@@ -862,6 +888,7 @@ class Replayer {
   double deadlock_after_s_ = 0.0;
   int max_hold_steps_ = 1;
   std::map<std::tuple<BodyId, MessageKind, int, BodyId>, std::uint64_t> held_since_;   // deliveries held, since when
+  std::map<BodyId, std::pair<std::string, double>> last_receipt_;   // a receipt that changed nothing, and when
   std::set<std::size_t> knocked_;   // expects whose stall the replay injected for `jostle`
   double last_match_s_ = 0.0;
   double last_progress_s_ = 0.0;

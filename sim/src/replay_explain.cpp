@@ -133,7 +133,7 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
       }
       return {fmt::format("{}: nothing stalled {} at {} (the other free robots: {})", did, expected.robot, site,
                           others.empty() ? "none" : others),
-              rule::kJostling};
+              sc.faults.stall ? rule::kStallInDocking : rule::kJostling};
     }
     std::vector<std::string> docked;
     for (const RobotView& r : robots) {

@@ -138,6 +138,12 @@ inline constexpr const char* kOpenSite =
 inline constexpr const char* kJostling =
     "jostling (the model's option, not a rule of model.md §3): a competitor at one face stalls the robot there; in "
     "Box2D a robot in Docking stands flush against the face and only a body that pushes it stalls it";
+inline constexpr const char* kInFlight =
+    "none of model.md §3: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
+    "delivers it within one control period (0.1 s)";
+inline constexpr const char* kStallInDocking =
+    "none of model.md §3: the model lets a robot stall at any time; in Box2D a robot pressed flush in Docking has its "
+    "wheels held still, so its stall detector (3 s of stuck wheels) does not fire before the lock (2 s) closes";
 inline constexpr const char* kRecruitmentGone =
     "none of model.md §3: the model offers a robot in LocateBeacon `recruitment-gone` (table 2, #2: \"collision, or no "
     "docking message received\") at any time; physics needs the recruitment to stop, or a collision";
