@@ -156,6 +156,11 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
         }
       }
     }
+    if ((expected.event == "heard-docking-ready" || expected.event == "lock-closed") &&
+        observed.rfind("timer-expired", 0) == 0) {
+      return {fmt::format("{} at {}: the newcomer's alignment and lock took longer than T_i", did, site),
+              rule::kTimerRace};
+    }
     if (expected.event == "heard-docking-ready" || expected.event == "lock-closed") {
       return {fmt::format("{} at {}", did, site), rule::kOneBody};
     }

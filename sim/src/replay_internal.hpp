@@ -138,6 +138,10 @@ inline constexpr const char* kOpenSite =
 inline constexpr const char* kJostling =
     "jostling (the model's option, not a rule of model.md §3): a competitor at one face stalls the robot there; in "
     "Box2D a robot in Docking stands flush against the face and only a body that pushes it stalls it";
+inline constexpr const char* kTimerRace =
+    "none of model.md §3: the model lets a lock close at any time before the recruiter's T_i (15 s) runs out; in "
+    "Box2D a newcomer squaring up and creeping in takes about 12 s from the beacon to the docking position, and the "
+    "lock 2 s more, so T_i can run out first (the timing is the simulation's calibration, not a world rule)";
 inline constexpr const char* kInFlight =
     "none of model.md §3: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
     "delivers it within one control period (0.1 s)";

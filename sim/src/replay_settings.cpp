@@ -23,9 +23,9 @@ ReplayPlacement replay_placement(int index) {
   ReplayPlacement p;
   p.index = index;
   switch (index % kPlacements) {
-    case 1: p.lead_steps = 1; break;
+    case 1: p.distance_factor = 0.625; break;
     case 2:
-      p.distance_factor = 1.5;
+      p.lead_steps = 1;
       p.mirrored = true;
       break;
     default: break;

@@ -44,15 +44,31 @@ Replay replay(const std::string& trace, std::vector<std::string> more = {}) {
   return out;
 }
 
-TEST(ReplayCommand, PaperDeadlockAfterALostDockingReadyIsReproduced) {
+TEST(ReplayCommand, PaperDeadlockAfterALostDockingReadyIsReproducedOnlyWithTheGiveUpOffAndSaysSo) {
   const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
                                   "no-deadlock"},
                                  "f5.json");
   const Replay r = replay(t);
   ASSERT_EQ(r.exit_code, 0) << r.report.dump(2) << r.err;
   EXPECT_EQ(r.report["format"], "morphcheck-replay");
-  EXPECT_EQ(r.report["version"], 1);
+  EXPECT_EQ(r.report["version"], 2);
   EXPECT_EQ(r.report["outcome"], "reproduced");
+  // With the controller's give-up on (as `simulate` runs it), f1 recovers and
+  // docks: the deadlock needs the model's Docking, which has no give-up.
+  EXPECT_EQ(r.report["verdict"], "reproduced with named settings");
+  ASSERT_EQ(r.report["settings"].size(), 1u) << r.report.dump(2);
+  EXPECT_EQ(r.report["settings"][0],
+            "controller: stuck-docking give-up off (the model's Docking has no give-up)");
+  EXPECT_EQ(r.report["attempts"], 4);   // three placements with the give-up on, then the first with it off
+  // The configuration: the trace's instance, the seed, the replay's settings.
+  const json& c = r.report["configuration"];
+  EXPECT_EQ(c["instance"]["sequence"], "B0");
+  EXPECT_EQ(c["instance"]["faults"], "ir-loss:docking-ready");
+  EXPECT_EQ(c["instance"]["free_robots"], 1);
+  EXPECT_EQ(c["seed"], 1);
+  EXPECT_DOUBLE_EQ(c["replay"]["max_hold_s"].get<double>(), 0.1);
+  EXPECT_NEAR(c["replay"]["deadlock_window_s"].get<double>(), 15.0 + 0.25 / 0.019 + 4.0, 1e-9);
+  EXPECT_NE(r.report["verification"].get<std::string>().find("verified"), std::string::npos);
   EXPECT_EQ(r.report["property"], "no-deadlock");
   EXPECT_TRUE(r.report["failed_at_s"].is_number());
   EXPECT_NE(r.report["monitor"].get<std::string>().find("deadlock"), std::string::npos);
@@ -95,15 +111,21 @@ TEST(ReplayCommand, PhantomLockIsReproducedOrTheDivergenceIsNamed) {
   }
 }
 
-TEST(ReplayCommand, AClosedSiteIsReproducedAsADeadlockAtThatSite) {
-  // RBRR0000: the last robot's approach cell is the power socket.
+TEST(ReplayCommand, AClosedSitesTraceDivergesWhereTheRecruitersTimerRunsOutBeforeTheLock) {
+  // RBRR0000: the last robot's approach cell is the power socket. The trace
+  // has robot 1's lock close before its T_i runs out; in Box2D the newcomer
+  // needs about 12 s to square up and creep in, and the lock 2 s more, and
+  // the replay may hold the MSG-InRange that starts T only one IR period.
   const std::string t = trace_of({"RBRR0000", "--strategy", "single", "--property", "no-deadlock"}, "closed.json");
   const Replay r = replay(t);
-  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2) << r.err;
-  EXPECT_EQ(r.report["outcome"], "reproduced");
-  const std::string monitor = r.report["monitor"];
-  EXPECT_NE(monitor.find("deadlock"), std::string::npos) << monitor;
-  EXPECT_NE(monitor.find("robot 3's"), std::string::npos) << monitor;
+  ASSERT_EQ(r.exit_code, 1) << r.report.dump(2) << r.err;
+  EXPECT_EQ(r.report["outcome"], "not reproduced");
+  EXPECT_EQ(r.report["diverged_step"], 11) << r.report.dump(2);
+  EXPECT_NE(r.report["physics"].get<std::string>().find("took timer-expired on its back face"), std::string::npos)
+      << r.report.dump(2);
+  EXPECT_NE(r.report["world_rule"].get<std::string>().find("before the recruiter's T_i (15 s) runs out"),
+            std::string::npos)
+      << r.report.dump(2);
 }
 
 TEST(ReplayCommand, TheSameTraceAndSeedGiveTheSameOutcomeAndTrajectory) {
@@ -118,6 +140,68 @@ TEST(ReplayCommand, TheSameTraceAndSeedGiveTheSameOutcomeAndTrajectory) {
   EXPECT_EQ(a.report, b.report);
   const Replay c = replay(t, {"--seed", "8"});
   EXPECT_NE(a.report["trajectory_hash"], c.report["trajectory_hash"]);
+}
+
+TEST(ReplayCommand, ATraceEditedToBeInvalidIsRefusedAsTraceRefusesIt) {
+  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
+                                  "no-deadlock"},
+                                 "edited.json");
+  json trace = json::parse(read_text(t));
+  // Without the loss the run is not one of the model's: MSG-DockingReady arrives.
+  trace["configuration"]["faults"] = "none";
+  const std::filesystem::path no_loss = scratch("edited-faults.json");
+  write_text(no_loss, trace.dump(2));
+  const CommandResult a = run_morphcheck({"replay", no_loss.string()});
+  EXPECT_EQ(a.exit_code, 2) << a.out << a.err;
+  EXPECT_NE(a.err.find("edited-faults.json"), std::string::npos) << a.err;
+  EXPECT_TRUE(a.out.empty()) << a.out;
+  EXPECT_EQ(run_morphcheck({"trace", no_loss.string()}).exit_code, 2);
+  // A property the end does not violate.
+  trace = json::parse(read_text(t));
+  trace["configuration"]["property"] = "no-overlap";
+  const std::filesystem::path other = scratch("edited-property.json");
+  write_text(other, trace.dump(2));
+  const CommandResult b = run_morphcheck({"replay", other.string()});
+  EXPECT_EQ(b.exit_code, 2) << b.out << b.err;
+  EXPECT_NE(b.err.find("edited-property.json"), std::string::npos) << b.err;
+  EXPECT_TRUE(b.out.empty()) << b.out;
+}
+
+TEST(ReplayCommand, ABeaconLeftOnIsSeenLitOnTheFilledFace) {
+  // The planted bug: the recruiter never switches its beacon off after the lock.
+  const std::string t = trace_of({"B0", "--strategy", "single", "--mutant", "beacon-stays-on", "--property",
+                                  "beacon-discipline"},
+                                 "beacon.json");
+  const Replay r = replay(t);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2) << r.err;
+  EXPECT_EQ(r.report["verdict"], "reproduced");
+  EXPECT_EQ(r.report["monitor"], "robot 0's back face has its beacon lit 0.3 s after f1 locked on it");
+  // The same trace without the bug is no run of its model.
+  json edited = json::parse(read_text(t));
+  edited["configuration"]["mutation"] = "none";
+  const std::filesystem::path fixed = scratch("beacon-fixed.json");
+  write_text(fixed, edited.dump(2));
+  EXPECT_EQ(run_morphcheck({"replay", fixed.string()}).exit_code, 2);
+}
+
+TEST(ReplayCommand, ATwoFreeRobotDeadlockIsReproducedWithBothRobotsPlayingTheirParts) {
+  // B0L0, K = 2: f1 and f2 dock at robot 0's back and left faces, one dies
+  // on the way, and the shape is never finished. Every rule it takes is one
+  // physics takes: recruitment, alignment, locks, a death.
+  const std::string t = trace_of({"B0L0", "--strategy", "single", "-k", "2", "--no-jostling", "--faults", "death",
+                                  "--property", "no-deadlock"},
+                                 "k2.json");
+  const json trace = json::parse(read_text(t));
+  bool f2_steps = false;
+  for (const json& step : trace["steps"]) f2_steps = f2_steps || step["robot"] == "f2";
+  ASSERT_TRUE(f2_steps) << trace.dump(2);
+  const Replay r = replay(t);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2) << r.err;
+  EXPECT_EQ(r.report["verdict"], "reproduced");
+  EXPECT_TRUE(r.report["settings"].empty());
+  EXPECT_EQ(r.report["steps_followed"], r.report["steps"]);
+  EXPECT_NE(r.report["monitor"].get<std::string>().find("deadlock: no protocol progress"), std::string::npos);
+  EXPECT_EQ(r.report["configuration"]["instance"]["free_robots"], 2);
 }
 
 TEST(ReplayCommand, BadInputExitsTwoWithWhereAndWhat) {
@@ -160,8 +244,9 @@ TEST(ReplayCommand, CheckAndSweepReplayEachCounterexampleAndReportTheRate) {
   const CommandResult c = run_morphcheck({"check", "B0", "--strategy", "single", "--faults", "ir-loss:docking-ready",
                                           "--property", "no-deadlock", "--replay", "-q"});
   EXPECT_EQ(c.exit_code, 1) << c.err;  // the verdict's exit code, unchanged
-  EXPECT_NE(c.out.find("replay of no-deadlock: reproduced at"), std::string::npos) << c.out;
-  EXPECT_NE(c.out.find("replay: 1 of 1 counterexamples reproduced (100%)"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("replay of no-deadlock: reproduced with named settings at"), std::string::npos) << c.out;
+  EXPECT_NE(c.out.find("replay: 0 of 1 counterexamples reproduced (0%), 1 more with named settings"), std::string::npos)
+      << c.out;
 
   const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready",
                                           "--strategy", "single", "--replay", "--json", "-q"});
@@ -169,8 +254,21 @@ TEST(ReplayCommand, CheckAndSweepReplayEachCounterexampleAndReportTheRate) {
   const json j = json::parse(s.out);
   ASSERT_TRUE(j.contains("replay")) << s.out;
   EXPECT_GE(j["replay"]["replayed"].get<int>(), 1);
-  EXPECT_EQ(j["replay"]["reproduced"], j["replay"]["replayed"]) << j["replay"].dump(2);
-  EXPECT_EQ(j["replay"]["rate"], 1.0);
+  EXPECT_EQ(j["replay"]["reproduced_with_named_settings"], j["replay"]["replayed"]) << j["replay"].dump(2);
+  EXPECT_EQ(j["replay"]["rate"], 0.0);
+  for (const json& o : j["replay"]["outcomes"]) EXPECT_TRUE(o.contains("configuration")) << o.dump(2);
+}
+
+TEST(ReplayCommand, SweepOutcomesComeInOneOrderForAnyJobs) {
+  auto outcomes = [](const char* jobs) {
+    const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready", "--faults",
+                                            "death", "--replay", "--json", "-q", "-j", jobs});
+    EXPECT_EQ(s.exit_code, 1) << s.err;
+    return json::parse(s.out)["replay"]["outcomes"];
+  };
+  const json one = outcomes("1");
+  EXPECT_GE(one.size(), 4u);
+  EXPECT_EQ(one, outcomes("2"));
 }
 
 }  // namespace

@@ -10,6 +10,7 @@ morphcheck_add_test(sim_test
     alignment_skill_test.cpp
     random_faults_test.cpp
     protocol_scenario_test.cpp
+    replay_settings_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
 

@@ -98,8 +98,8 @@ const char* to_string(ReplayOutcome o);
 /// Where the free robots start and when they are switched on: one of a small
 /// deterministic set the replay tries in order (replay_settings.cpp).
 ///  0: 16 cm in front of the face each goes for, switched on when its first step is next;
-///  1: as 0, but switched on one trace step earlier (it reaches the face sooner);
-///  2: 24 cm out (still in the beacon's 25 cm), competitors for one face on the other side, switched on when its first step is next.
+///  1: 10 cm in front (it aligns and docks sooner: within the recruiter's T_i);
+///  2: as 0, competitors for one face on the other side first, switched on one trace step before its first.
 struct ReplayPlacement {
   int index = 0;
   double distance_factor = 1.0;   // of the start distance in front of the face
