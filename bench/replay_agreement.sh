@@ -53,7 +53,12 @@ for path in sorted(glob.glob(sys.argv[1] + "/k*.json")):
             r["named"] += 1
         elif v == "not reproduced":
             r["miss"] += 1
-            rule = o.get("world_rule", "?").split(":")[0].split(" (")[0]
+            rule = o.get("world_rule", "?")
+            if rule.startswith("none of model.md"):
+                # The model's own choice: the words after the colon say which.
+                rule = "model: " + rule.split(": ", 1)[-1].split(";")[0][:70]
+            else:
+                rule = rule.split(":")[0].split(" (")[0]
             misses[(key, rule)] += 1
         else:
             r["error"] += 1
