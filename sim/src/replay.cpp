@@ -454,6 +454,13 @@ class Replayer {
                                                now, names_of_[s.body].back(), observed, res_.max_hold_s));
         continue;
       }
+      if (!best && monitor_.safety()) {
+        // A robot the trace is done with goes on (a later step of the model's
+        // that the trace, a prefix, leaves out): the others follow the trace.
+        res_.extra_steps.push_back(fmt::format("{:.1f} s: {} took {} after its last step in the trace", now,
+                                               names_of_[s.body].back(), observed));
+        continue;
+      }
       if (best) {
         diverge(expects_[*best].step, *expects_[*best].input, s.body, observed);
       } else if (!trace_done()) {

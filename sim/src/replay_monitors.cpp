@@ -181,9 +181,21 @@ std::optional<std::string> PropertyMonitor::lock_on_sender(const World& world, c
   return std::nullopt;
 }
 
-std::optional<std::string> PropertyMonitor::shape(const World& world, const std::vector<RobotView>&) const {
+std::optional<std::string> PropertyMonitor::shape(const World& world, const std::vector<RobotView>& robots) const {
   const WeldedShape s = welded_shape(world, geo_);
   if (s.wrong) return "the welds leave the target: " + *s.wrong;
+  // Single entry: a robot's ID is its node id (model/strategy.hpp); the one
+  // the welds put at a node must hold that node's, once informed.
+  for (const auto& [body, node] : s.nodes) {
+    for (const RobotView& r : robots) {
+      if (r.body != body || !r.in_organism()) continue;
+      const model::OrganismRobot& o = r.controller->robot().organism();
+      if (o.informed && o.id != organisms::kNoNode && o.id != node) {
+        return fmt::format("{}, welded as node {}, holds ID {}", r.name, geo_.tree().display_name(node),
+                           geo_.tree().display_name(o.id));
+      }
+    }
+  }
   return std::nullopt;
 }
 

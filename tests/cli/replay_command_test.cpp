@@ -204,6 +204,17 @@ TEST(ReplayCommand, ATwoFreeRobotDeadlockIsReproducedWithBothRobotsPlayingTheirP
   EXPECT_EQ(r.report["configuration"]["instance"]["free_robots"], 2);
 }
 
+TEST(ReplayCommand, AWrongIdIsReadFromTheRobotTheWeldsPutAtTheNode) {
+  // The planted bug: a newcomer takes the ID one past the count it was handed.
+  const std::string t = trace_of({"BB00", "--strategy", "single", "--mutant", "id-off-by-one", "--property",
+                                  "shape-correct"},
+                                 "id.json");
+  const Replay r = replay(t);
+  ASSERT_EQ(r.exit_code, 0) << r.report.dump(2) << r.err;
+  EXPECT_EQ(r.report["verdict"], "reproduced");
+  EXPECT_EQ(r.report["monitor"], "1, welded as node 1, holds ID 2");
+}
+
 TEST(ReplayCommand, BadInputExitsTwoWithWhereAndWhat) {
   const std::filesystem::path bad = scratch("bad-trace.json");
   write_text(bad, "{\"format\": \"morphcheck-trace\", \"version\": 2,");
