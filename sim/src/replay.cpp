@@ -461,6 +461,7 @@ class Replayer {
                                                names_of_[s.body].back(), observed));
         continue;
       }
+      if (s.event.rfind("heard-", 0) == 0) last_receipt_[s.body] = {s.event, now};
       if (best) {
         diverge(expects_[*best].step, *expects_[*best].input, s.body, observed);
       } else if (!trace_done()) {

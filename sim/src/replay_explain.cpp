@@ -165,6 +165,10 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
       return {fmt::format("{} at {}", did, site), rule::kOneBody};
     }
   }
+  if (observed == "stalled" && !sc.faults.stall && state.rfind("Recover", 0) == 0) {
+    return {fmt::format("{}: the controller's stuck-docking give-up fired (ours: 10 s in Docking without a lock)", did),
+            rule::kGiveUp};
+  }
   if (observed == "heard-expelling") {
     return {fmt::format("{}: a competitor's MSG-Expelling reached it", did), "none of model.md §3 (the protocol's expelling)"};
   }

@@ -142,6 +142,9 @@ inline constexpr const char* kTimerRace =
     "none of model.md §3: the model lets a lock close at any time before the recruiter's T_i (15 s) runs out; in "
     "Box2D a newcomer squaring up and creeping in takes about 12 s from the beacon to the docking position, and the "
     "lock 2 s more, so T_i can run out first (the timing is the simulation's calibration, not a world rule)";
+inline constexpr const char* kGiveUp =
+    "none of model.md §3: the model's Docking has no give-up; our controller gives a docking whose lock has not "
+    "started up after 10 s (as `simulate` runs it; the replay tries the trace again with it off, a named setting)";
 inline constexpr const char* kInFlight =
     "none of model.md §3: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
     "delivers it within one control period (0.1 s)";

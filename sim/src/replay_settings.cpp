@@ -4,6 +4,7 @@
 // scheduler tries a small deterministic set of runs, the plain ones first
 // (the controller as `simulate` runs it), then those with a setting the
 // trace's model needs and `simulate` does not have, named in the outcome.
+// A miss is reported from the run that followed the trace furthest.
 #include <algorithm>
 #include <optional>
 
@@ -76,7 +77,8 @@ ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options
       r.attempts = attempts;
       if (r.outcome == ReplayOutcome::error && !first) return r;
       if (r.outcome == ReplayOutcome::reproduced) return r;
-      if (!first) first = std::move(r);
+      // A miss: the run that followed the trace furthest (the earliest of equals) says where physics left it.
+      if (!first || r.steps_followed > first->steps_followed) first = std::move(r);
     }
   }
   first->attempts = attempts;

@@ -182,7 +182,8 @@ struct ReplayResult {
 
 /// Runs the scenario with each placement (and then with the named settings
 /// the trace's model needs) until one run reproduces it; reports that run,
-/// or the first run when none does. Never throws for a scenario it cannot
+/// or, when none does, the run that followed the trace furthest (the
+/// earliest of equals). Never throws for a scenario it cannot
 /// build: that is outcome `error` with the reason.
 ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options = {});
 
