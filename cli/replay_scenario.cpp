@@ -67,11 +67,7 @@ sim::ReplayScenario replay_scenario(const reports::Trace& trace) {
   sc.free_robots = c.free_robots;
   sc.socket = c.socket;
   sc.jostling = c.jostling;
-  // The knock-out of a robot in Docking, a named fault (`--faults jostle`).
-  {
-    const std::string f = "," + c.faults + ",";
-    sc.jostle_fault = f.find(",jostle,") != std::string::npos || f.find(",jostle:") != std::string::npos;
-  }
+  sc.jostle_fault = sc.faults.jostle;   // the knock-out of a robot in Docking, a named fault
   sc.world = c.world;
   sc.property = c.property;
   for (const reports::TraceCell& cell : trace.initial_cells) sc.initial_organism.push_back(cell.robot);
