@@ -133,7 +133,7 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
       }
       return {fmt::format("{}: nothing stalled {} at {} (the other free robots: {})", did, expected.robot, site,
                           others.empty() ? "none" : others),
-              rule::kJostling};
+              sc.faults.stall ? rule::kStallInDocking : rule::kJostling};
     }
     std::vector<std::string> docked;
     for (const RobotView& r : robots) {
@@ -156,9 +156,18 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
         }
       }
     }
+    if ((expected.event == "heard-docking-ready" || expected.event == "lock-closed") &&
+        observed.rfind("timer-expired", 0) == 0) {
+      return {fmt::format("{} at {}: the newcomer's alignment and lock took longer than T_i", did, site),
+              rule::kTimerRace};
+    }
     if (expected.event == "heard-docking-ready" || expected.event == "lock-closed") {
       return {fmt::format("{} at {}", did, site), rule::kOneBody};
     }
+  }
+  if (observed == "stalled" && !sc.faults.stall && state.rfind("Recover", 0) == 0) {
+    return {fmt::format("{}: the controller's stuck-docking give-up fired (ours: 10 s in Docking without a lock)", did),
+            rule::kGiveUp};
   }
   if (observed == "heard-expelling") {
     return {fmt::format("{}: a competitor's MSG-Expelling reached it", did), "none of model.md §3 (the protocol's expelling)"};

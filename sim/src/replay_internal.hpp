@@ -42,6 +42,7 @@ class SceneGeometry {
   std::string approach_blocker(organisms::NodeId recruiter, organisms::Side side,
                                const std::vector<std::string>& docked) const;
   double cell_m() const { return cell_m_; }
+  const organisms::Tree& tree() const { return tree_; }
 
  private:
   const organisms::Tree& tree_;
@@ -53,7 +54,7 @@ class SceneGeometry {
 /// within its beacon's reach, turned towards it, clear of every cell the
 /// organism will fill and of the robots already placed.
 Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organisms::Side side, int k,
-                      const std::vector<Pose>& placed);
+                      const std::vector<Pose>& placed, const ReplayPlacement& placement);
 
 /// What the monitors look at, once a control step.
 struct RobotView {
@@ -63,26 +64,51 @@ struct RobotView {
   bool in_organism() const { return controller->robot().in_organism(); }
 };
 
-/// Watches one property of model.md §4 on the concrete run.
+/// Watches one property of model.md §4 on the concrete run, from bodies,
+/// welds, latches, beacons and the messages heard: never from the trace.
+/// The liveness properties (no-deadlock, the lassos, always-assemblable)
+/// are the engine's: they need the protocol's progress and the trace's cycle.
 class PropertyMonitor {
  public:
-  explicit PropertyMonitor(std::string property) : property_(std::move(property)) {}
-  /// Does the property have a physical monitor here (otherwise the steps' agreement decides)?
-  bool physical() const;
+  PropertyMonitor(std::string property, const SceneGeometry& g, double period_s);
+  /// A safety property of §4 (a physical monitor here)?
+  bool safety() const;
   /// After each World::step: the violation, in words, if the property fails now.
   std::optional<std::string> check(const World& world, const std::vector<RobotView>& robots);
 
  private:
+  std::optional<std::string> double_docking(const World& world, const std::vector<RobotView>& robots) const;
+  std::optional<std::string> overlap(const World& world, const std::vector<RobotView>& robots) const;
+  std::optional<std::string> lock_on_sender(const World& world, const std::vector<RobotView>& robots);
+  std::optional<std::string> shape(const World& world, const std::vector<RobotView>& robots) const;
+  std::optional<std::string> beacons(const World& world, const std::vector<RobotView>& robots);
+  std::string name_of(const std::vector<RobotView>& robots, BodyId b) const;
+
   std::string property_;
+  const SceneGeometry& geo_;
+  double period_s_;
   struct FaceWatch {
     BodyId body = kNoBody;
     Face face = Face::back;
     LatchState last = LatchState::open;
     BodyId docking_ready_from = kNoBody;
+    int lit_filled_steps = 0;   // beacon-discipline: control steps the beacon has been lit on a filled face
   };
+  FaceWatch& watch(BodyId body, Face f, const World& world);
   std::vector<FaceWatch> faces_;
-  std::string name_of(const std::vector<RobotView>& robots, BodyId b) const;
 };
+
+/// The organism's shape as the welds make it: from the robot locked onto
+/// the socket (the seed, node 0), each robot locked on a face is its
+/// parent's child on that side. `wrong` says where the welds leave the
+/// target (a robot on a face the shape has no child at, or not at its
+/// node's cell and heading).
+struct WeldedShape {
+  std::vector<std::pair<BodyId, organisms::NodeId>> nodes;
+  std::optional<std::string> wrong;
+  std::optional<organisms::NodeId> node_of(BodyId b) const;
+};
+WeldedShape welded_shape(const World& world, const SceneGeometry& g);
 
 /// Why the concrete run left the trace at an expected input: what the
 /// physics did and the world rule the divergence points at.
@@ -112,6 +138,19 @@ inline constexpr const char* kOpenSite =
 inline constexpr const char* kJostling =
     "jostling (the model's option, not a rule of model.md §3): a competitor at one face stalls the robot there; in "
     "Box2D a robot in Docking stands flush against the face and only a body that pushes it stalls it";
+inline constexpr const char* kTimerRace =
+    "none of model.md §3: the model lets a lock close at any time before the recruiter's T_i (15 s) runs out; in "
+    "Box2D a newcomer squaring up and creeping in takes about 12 s from the beacon to the docking position, and the "
+    "lock 2 s more, so T_i can run out first (the timing is the simulation's calibration, not a world rule)";
+inline constexpr const char* kGiveUp =
+    "none of model.md §3: the model's Docking has no give-up; our controller gives a docking whose lock has not "
+    "started up after 10 s (as `simulate` runs it; the replay tries the trace again with it off, a named setting)";
+inline constexpr const char* kInFlight =
+    "none of model.md §3: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
+    "delivers it within one control period (0.1 s)";
+inline constexpr const char* kStallInDocking =
+    "none of model.md §3: the model lets a robot stall at any time; in Box2D a robot pressed flush in Docking has its "
+    "wheels held still, so its stall detector (3 s of stuck wheels) does not fire before the lock (2 s) closes";
 inline constexpr const char* kRecruitmentGone =
     "none of model.md §3: the model offers a robot in LocateBeacon `recruitment-gone` (table 2, #2: \"collision, or no "
     "docking message received\") at any time; physics needs the recruitment to stop, or a collision";
