@@ -3,6 +3,7 @@
 // verdict (0 all hold, 1 a violation, 3 incomplete, 2 bad input).
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -376,8 +377,8 @@ void register_check_command(CLI::App& app) {
   cmd->add_flag("--no-jostling", opts->no_jostling,
                 "Robots competing at one face never stall each other (only the stall fault stalls)");
   cmd->add_option("--mutant", opts->mutant,
-                  "Plant a known bug (for testing the checker): beacon-stays-on, wrong-branch, id-off-by-one, "
-                  "missing-turn-guard, lock-on-in-range")->capture_default_str();
+                  fmt::format("Plant a known bug (for testing the checker; docs/protocol-variants.md): {}",
+                              fmt::join(model::mutation_names(), ", ")))->capture_default_str();
   cmd->add_option("--engine", opts->engine,
                   "explicit (breadth-first search at K); z3: prove for every K >= 1 (Spacer), or with --depth "
                   "bounded model checking at K; combined: the search at K beside z3's proof for every K, each "

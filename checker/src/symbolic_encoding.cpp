@@ -200,6 +200,8 @@ void SymbolicEncoding::build_facts() {
     all_informed.push_back(informed(node));
   }
   for (int s = 0; s < site_count_; ++s) {
+    // A robot handed another node's count ends the run too (AbstractModel::off_target).
+    off.push_back(site_is(s, [](const SiteState& st) { return st.child == ChildPhase::Misinformed; }));
     if (m_.sites()[static_cast<std::size_t>(s)].child != organisms::kNoNode) continue;
     off.push_back(site_is(s, [](const SiteState& st) { return st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom; }));
   }
@@ -560,11 +562,19 @@ void SymbolicEncoding::build_face_rules() {
           e.site.emplace(s, ctx_.int_val(m_.site_code(phantom)));
           add(g && !pose_[si], e, properties::bit(PropertyId::LockOnSender));
         });
+        // Single entry: the count handed over (the organism's, the new robot
+        // included) other than the node's gives the child another ID
+        // (organism_steps.cpp: Misinformed, the run ends).
+        const bool counted = !multiple && site.child != organisms::kNoNode;
         for (const auto& [target_code, top] : top_pose_[si]) skip_unknown([&, target = target_code, is_top = top] {
           SiteState awaiting = ns;
           awaiting.child = ChildPhase::AwaitInfo;
+          SiteState misinformed = ns;
+          misinformed.child = ChildPhase::Misinformed;
           Effect e;
-          e.site.emplace(s, ctx_.int_val(m_.site_code(awaiting)));
+          e.site.emplace(s, counted ? z3::ite(count_ + 1 == m_.node_handover_count(site.child), ctx_.int_val(m_.site_code(awaiting)),
+                                              ctx_.int_val(m_.site_code(misinformed)))
+                                    : ctx_.int_val(m_.site_code(awaiting)));
           FreeRobot latched = m_.free_robot(static_cast<std::uint16_t>(target));
           latched.locked = true;
           move(e, target, &latched);
@@ -791,6 +801,7 @@ void SymbolicEncoding::build_properties() {
     z3::expr_vector bad(ctx_);
     for (int s = 0; s < site_count_; ++s) {
       if (m_.sites()[static_cast<std::size_t>(s)].child == organisms::kNoNode) bad.push_back(site_is(s, filled_robot));
+      bad.push_back(site_is(s, [](const SiteState& st) { return st.child == ChildPhase::Misinformed; }));
     }
     for (NodeId c = 1; c < nodes; ++c) {
       const bool correct = inst.protocol.strategy == model::Strategy::MultipleEntries ? m_.node_sequence(c) == tree.subtree_sequence(c)

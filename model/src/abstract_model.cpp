@@ -214,11 +214,18 @@ void AbstractModel::build_codebooks() {
         // (its grant token is void once the face is open again).
         if (!paper && dr && st != FaceStatus::Reserved) continue;
         site_book_.push_back(SiteState{Face{st, true}, ir != 0, dr != 0, ChildPhase::None});
+        // beacon-off-on-pause: a paused face with its beacon off.
+        if (st == FaceStatus::Paused && instance_.protocol.mutation == Mutation::BeaconOffOnPause) {
+          site_book_.push_back(SiteState{Face{st, false}, ir != 0, dr != 0, ChildPhase::None});
+        }
       }
     }
   }
   std::vector<ChildPhase> phases{ChildPhase::AwaitInfo, ChildPhase::Informed, ChildPhase::Phantom};
   if (paper && instance_.faults.bus_loss) phases.push_back(ChildPhase::InfoLost);
+  // Single entry hands a child a count, from which it takes its ID: a count
+  // other than its node's (robots counted out of order) is a state of its own.
+  if (instance_.protocol.strategy == Strategy::SingleEntry) phases.push_back(ChildPhase::Misinformed);
   for (int beacon = 0; beacon < (instance_.protocol.mutation == Mutation::BeaconStaysOn ? 2 : 1); ++beacon) {
     for (ChildPhase p : phases) site_book_.push_back(SiteState{Face{FaceStatus::Filled, beacon != 0}, false, false, p});
   }
@@ -392,8 +399,9 @@ bool AbstractModel::finished(const Decoded& d) const { return present_nodes(d) =
 
 bool AbstractModel::off_target(const Decoded& d) const {
   for (std::size_t s = 0; s < sites_.size(); ++s) {
-    if (sites_[s].child != organisms::kNoNode) continue;
     const SiteState& st = site(d, static_cast<int>(s));
+    if (st.child == ChildPhase::Misinformed) return true;  // it holds another node's data
+    if (sites_[s].child != organisms::kNoNode) continue;
     if (st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom) return true;
   }
   return false;

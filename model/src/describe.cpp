@@ -26,6 +26,7 @@ std::optional<NewcomerEvent> newcomer_event(StepKind kind) {
 std::string face_word(const SiteState& st) {
   std::string w(to_string(st.face.status));
   if (st.face.status == FaceStatus::Filled && st.face.beacon) w += ", beacon still on";
+  if (recruiting(st.face) && !st.face.beacon) w += ", beacon off";
   return w;
 }
 

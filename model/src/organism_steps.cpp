@@ -176,11 +176,19 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
   const OrganismInput closed_in = c.face_input(s, FaceEvent::LockClosed, {});
   if (!closed.handled) throw std::logic_error("a lock started on a face that cannot close it");
 
-  if (c.def.strategy == Strategy::SingleEntry && site.child != organisms::kNoNode) {
-    if (closed.to_child.info.count != node_handover_count_[site.child] || ((c.d.out_of_sync >> site.recruiter) & 1u)) {
-      throw ModelLimitation("a newcomer would be handed a count that differs from the one its node gets in the "
-                            "fault-free order; the abstract model does not represent such runs");
+  // Single entry: the count handed over decides the newcomer's ID. One other
+  // than its node's (robots counted out of order, a lock on nobody counted)
+  // gives it another node's ID: the child is Misinformed and the run ends
+  // there, a violation of shape-correct. A recruiter that missed a
+  // MSG-NewRobotAttached lags by an amount the state does not keep, so what
+  // it hands over is not known: beyond the model.
+  bool misinformed = false;
+  if (c.def.strategy == Strategy::SingleEntry && site.child != organisms::kNoNode && target >= 0) {
+    if ((c.d.out_of_sync >> site.recruiter) & 1u) {
+      throw ModelLimitation("a robot that missed a MSG-NewRobotAttached would hand a newcomer its count; the abstract "
+                            "model does not keep by how much it lags");
     }
+    misinformed = closed.to_child.info.count != node_handover_count_[site.child];
   } else if (c.def.strategy == Strategy::MultipleEntries && site.child != organisms::kNoNode &&
              closed.to_child.sequence != node_sequence_[site.child]) {
     throw std::logic_error("the core handed over a sequence the model did not precompute");
@@ -194,7 +202,7 @@ void AbstractModel::lock_steps(StepContext& c, int s, const SiteState& base, Fac
     ns.face = closed.next.face(site.side);
     ns.in_range_pending = false;  // messages in flight to the face are dropped at the lock
     ns.ready_pending = false;
-    ns.child = target >= 0 ? ChildPhase::AwaitInfo : ChildPhase::Phantom;
+    ns.child = target < 0 ? ChildPhase::Phantom : misinformed ? ChildPhase::Misinformed : ChildPhase::AwaitInfo;
     c.b.set_site(s, ns);
     store_organism_robot(c, site.recruiter, recruiter_before, closed.next);
     Label l = label;

@@ -12,13 +12,15 @@ constexpr std::array<std::pair<Variant, std::string_view>, 2> kVariants{{
     {Variant::Hardened, "hardened"},
 }};
 
-constexpr std::array<std::pair<Mutation, std::string_view>, 6> kMutations{{
+constexpr std::array<std::pair<Mutation, std::string_view>, 8> kMutations{{
     {Mutation::None, "none"},
     {Mutation::BeaconStaysOn, "beacon-stays-on"},
     {Mutation::WrongBranch, "wrong-branch"},
     {Mutation::IdOffByOne, "id-off-by-one"},
     {Mutation::MissingTurnGuard, "missing-turn-guard"},
     {Mutation::LockOnInRange, "lock-on-in-range"},
+    {Mutation::DeafWhilePaused, "deaf-while-paused"},
+    {Mutation::BeaconOffOnPause, "beacon-off-on-pause"},
 }};
 
 template <class E, std::size_t N>

@@ -57,8 +57,10 @@ FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event, Fa
         // Algorithm 2 lines 15-17: pause MSG-Recruitment, (re)start T_i.
         step.handled = true;
         step.next.status = FaceStatus::Paused;
-        // The planted bug: lock as soon as a robot says it sees the beacon.
+        // The planted bugs: lock as soon as a robot says it sees the beacon;
+        // or pause the beacon along with MSG-Recruitment.
         step.try_lock = def.mutation == Mutation::LockOnInRange;
+        if (def.mutation == Mutation::BeaconOffOnPause) step.next.beacon = false;
       } else if (hardened && (face.status == FaceStatus::Broadcasting ||
                               (face.status == FaceStatus::Reserved && input.from_grantee))) {
         // The first MSG-InRange reserves the face; a grantee that repeats it
@@ -71,14 +73,16 @@ FaceStep face_step(const ProtocolDef& def, const Face& face, FaceEvent event, Fa
     case FaceEvent::TimerExpired:
       if (face.status == FaceStatus::Paused) {
         step.handled = true;
-        step.next.status = FaceStatus::Broadcasting;
+        step.next = {FaceStatus::Broadcasting, true};
       }
       break;
     case FaceEvent::DockingReadyReceived:
       // `paper` locks on any MSG-DockingReady heard on a recruiting face;
       // `hardened` only on its grantee's, and only when its own proximity
       // sensors see a robot in the docking position.
-      if ((!hardened && recruiting(face)) || (hardened && face.status == FaceStatus::Reserved && input.in_position)) {
+      // The planted bug deaf-while-paused: `paper` listens only while it broadcasts.
+      if ((!hardened && recruiting(face) && (def.mutation != Mutation::DeafWhilePaused || face.status == FaceStatus::Broadcasting)) ||
+          (hardened && face.status == FaceStatus::Reserved && input.in_position)) {
         step.handled = true;
         step.try_lock = true;
       }

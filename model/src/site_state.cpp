@@ -11,6 +11,7 @@ std::string_view to_string(ChildPhase p) {
     case ChildPhase::AwaitInfo: return "awaiting-info";
     case ChildPhase::Informed: return "informed";
     case ChildPhase::InfoLost: return "info-lost";
+    case ChildPhase::Misinformed: return "misinformed";
   }
   return "?";
 }

@@ -64,8 +64,9 @@ std::uint32_t Footprint::informed_mask(const Decoded& d) const {
 int Footprint::off_target(const Decoded& d) const {
   int off = 0;
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
-    if (m_.sites()[s].child != organisms::kNoNode) continue;
     const model::SiteState& st = m_.site(d, static_cast<int>(s));
+    off += st.child == ChildPhase::Misinformed;  // handed another node's count: the run ends too
+    if (m_.sites()[s].child != organisms::kNoNode) continue;
     off += st.face.status == FaceStatus::Filled && st.child != ChildPhase::Phantom;
   }
   return off;

@@ -120,6 +120,7 @@ bool Evaluator::shape_error(const Decoded& d, std::string* why) const {
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
     const auto& st = m_.site(d, static_cast<int>(s));
     if (st.face.status != FaceStatus::Filled || st.child == ChildPhase::Phantom) continue;
+    if (st.child == ChildPhase::Misinformed) return say(why, [&] { return misinformed(d, static_cast<int>(s)); });
     if (m_.sites()[s].child == organisms::kNoNode) {
       return say(why, [&] { return fmt::format("a robot docked at {}, which the target shape does not have", model::site_name(m_, static_cast<int>(s))); });
     }
@@ -134,6 +135,17 @@ bool Evaluator::shape_error(const Decoded& d, std::string* why) const {
     return say(why, [&] { return fmt::format("the robot at node {} took ID {}", t.display_name(c), t.display_name(m_.node_identity(c))); });
   }
   return false;
+}
+
+std::string Evaluator::misinformed(const Decoded& d, int s) const {
+  // The recruiter handed the organism's count, the new robot included (a
+  // recruiter that lags is beyond the model, which stops before its lock).
+  const organisms::Tree& t = m_.instance().target;
+  const int count = m_.organism_count(d);
+  const NodeId id = model::id_from_info(m_.protocol(), m_.plan(), model::info_for_child(count));
+  const NodeId child = m_.sites()[static_cast<std::size_t>(s)].child;
+  return fmt::format("the robot docked at node {} was handed count {}, from which it takes ID {}, not {}", t.display_name(child),
+                     count, id == organisms::kNoNode ? std::string("none") : t.display_name(id), t.display_name(m_.node_identity(child)));
 }
 
 bool Evaluator::beacon_error(const Decoded& d, std::uint64_t open, std::string* why) const {
@@ -183,7 +195,8 @@ void Evaluator::build_site_tables() {
       const model::SiteState& st = m_.site_record(static_cast<int>(code));
       const bool filled = st.face.status == FaceStatus::Filled;
       const bool stray = filled && st.child != ChildPhase::Phantom && child == organisms::kNoNode;
-      shape_error_at_[s * site_codes_ + code] = stray || (data_wrong[s] && st.child == ChildPhase::Informed);
+      shape_error_at_[s * site_codes_ + code] =
+          stray || st.child == ChildPhase::Misinformed || (data_wrong[s] && st.child == ChildPhase::Informed);
       if (st.face.beacon) beacon_at_[s * site_codes_ + code] = filled || child == organisms::kNoNode ? kBeaconWrong : kBeaconOn;
     }
   }

@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "morphcheck/model/faults.hpp"
+#include "morphcheck/properties/by_construction.hpp"
 #include "morphcheck/properties/property.hpp"
 
 namespace morphcheck::reports {
@@ -16,6 +17,14 @@ namespace {
 
 std::string property_name(int bit) {
   return std::string(properties::info(static_cast<properties::PropertyId>(bit)).name);
+}
+
+/// Why a property that holds could not have failed, when the instance's
+/// world rules every violation out (properties/by_construction.hpp); empty
+/// when the search decided it.
+std::string_view holds_by(const checker::ProtocolSystem& system, const checker::PropertyOutcome& o) {
+  if (o.verdict != Verdict::Holds || o.property >= properties::kPropertyCount) return {};
+  return properties::holds_by(system.model(), static_cast<properties::PropertyId>(o.property));
 }
 
 json configuration(const checker::ProtocolSystem& system, const checker::CheckResult& r, const CheckContext& ctx) {
@@ -66,6 +75,8 @@ std::string check_to_text(const checker::ProtocolSystem& system, const checker::
       detail = fmt::format("  ({})", r.incomplete_reason.empty() ? "search stopped" : r.incomplete_reason);
     } else if (o.verdict == Verdict::Bounded) {
       detail = fmt::format(" {}", o.depth);
+    } else if (const std::string_view by = holds_by(system, o); !by.empty()) {
+      detail = fmt::format(": by {}", properties::holds_by_words(by));
     }
     out += fmt::format("  {:<20} {}{}\n", property_name(o.property), checker::to_string(o.verdict), detail);
   }
@@ -90,6 +101,8 @@ std::string check_to_json(const checker::ProtocolSystem& system, const checker::
     json v{{"property", property_name(o.property)}, {"verdict", checker::to_string(o.verdict)}};
     v["trace_length"] = o.trace ? json(o.trace->length()) : json(nullptr);
     v["depth"] = o.verdict == Verdict::Violated || o.verdict == Verdict::Bounded ? json(o.depth) : json(nullptr);
+    const std::string_view by = holds_by(system, o);
+    v["holds_by"] = by.empty() ? json(nullptr) : json(std::string(by));
     verdicts.push_back(std::move(v));
   }
   const auto& s = r.stats;

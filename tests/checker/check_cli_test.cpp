@@ -118,6 +118,31 @@ TEST(CheckCli, JsonHasTheDocumentedKeys) {
   EXPECT_EQ(doc["stats"]["states"], 15);  // the 12 fault-free states and 3 with the message lost
 }
 
+TEST(CheckCli, SaysWhichVerdictsTheWorldMakesTrueByConstruction) {
+  // The exclusive world rules out double docking and overlap on B0: the
+  // report says so; the permissive world never claims it.
+  const auto text = run_morphcheck({"check", "B0", "-q"});
+  EXPECT_NE(text.out.find("no-double-docking    holds: by the exclusive world's occupancy\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("no-overlap           holds: by the exclusive world's occupancy\n"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("lock-on-sender       holds\n"), std::string::npos) << text.out;
+  for (const char* world : {"exclusive", "permissive"}) {
+    SCOPED_TRACE(world);
+    const auto r = run_morphcheck({"check", "B0", "--world", world, "--json", "-q"});
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const json doc = json::parse(r.out);
+    for (const json& v : doc["verdicts"]) {
+      SCOPED_TRACE(v["property"].get<std::string>());
+      const bool claimed = std::string(world) == "exclusive" && (v["property"] == "no-double-docking" || v["property"] == "no-overlap");
+      ASSERT_TRUE(v.contains("holds_by"));
+      if (claimed) {
+        EXPECT_EQ(v["holds_by"], "exclusive-world occupancy");
+      } else {
+        EXPECT_TRUE(v["holds_by"].is_null());
+      }
+    }
+  }
+}
+
 // stats.store says how the visited set kept the states: organism 2 with
 // four free robots has 70-bit states (two words), short enough for a key,
 // so --store compact keeps them in one compact table per shard; plain

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "check_fixture.hpp"
+#include "morphcheck/checker/liveness.hpp"
 
 namespace morphcheck::testing {
 namespace {
@@ -33,6 +34,114 @@ TEST(Mutations, EachPlantedBugIsCaught) {
     const auto& o = run.outcome(c.caught_by);
     EXPECT_EQ(o.verdict, Verdict::Violated);
     EXPECT_TRUE(o.trace.has_value());
+  }
+}
+
+/// One planted bug per property, caught in the default world (exclusive,
+/// no faults), on an instance that does not depend on jostling: the verdict
+/// and the length of the shortest counterexample are pinned
+/// (docs/checker.md, "Planted bugs").
+struct Catch {
+  Mutation mutation;
+  const char* shape;
+  model::Strategy strategy;
+  int k;
+  PropertyId property;
+  std::size_t length;
+};
+
+TEST(Mutations, EverySafetyPropertyHasAMutantThatIsCaught) {
+  const Catch cases[] = {
+      {Mutation::BeaconStaysOn, "B0", kMultiple, 2, PropertyId::NoDoubleDocking, 9},
+      {Mutation::BeaconStaysOn, "B0", kMultiple, 2, PropertyId::NoOverlap, 9},
+      {Mutation::LockOnInRange, "B0", kMultiple, 1, PropertyId::LockOnSender, 4},
+      {Mutation::MissingTurnGuard, "organism2", kSingle, 1, PropertyId::ShapeCorrect, 5},
+      {Mutation::BeaconStaysOn, "B0", kMultiple, 1, PropertyId::BeaconDiscipline, 5},
+      {Mutation::DeafWhilePaused, "B0", kMultiple, 1, PropertyId::NoDeadlock, 7},
+  };
+  for (const Catch& c : cases) {
+    const std::string name = std::string(properties::info(c.property).name);
+    SCOPED_TRACE(name + ": " + std::string(model::to_string(c.mutation)) + " on " + c.shape);
+    const RunSpec spec{.shape = c.shape, .strategy = c.strategy, .free_robots = c.k, .properties = properties::bit(c.property)};
+    ASSERT_EQ(run_check(spec).verdict(c.property), Verdict::Holds);
+    RunSpec mutant = spec;
+    mutant.mutation = c.mutation;
+    const CheckRun run = run_check(mutant);
+    const auto& o = run.outcome(c.property);
+    ASSERT_EQ(o.verdict, Verdict::Violated);
+    ASSERT_TRUE(o.trace.has_value());
+    EXPECT_EQ(o.trace->length(), c.length);
+  }
+}
+
+TEST(Mutations, DeafWhilePausedIsCaughtByBothLivenessProperties) {
+  // Paper: the recruiter hears MSG-DockingReady only while it broadcasts.
+  // Alone, the newcomer waits in Docking for ever (a deadlock: a run of
+  // eventually-assembled that stops); with a competitor (no jostling), it
+  // keeps hearing MSG-Recruitment and giving up at the blocked site, so no
+  // state is a deadlock but none reaches the finished shape.
+  struct Live {
+    int k;
+    std::string_view property;
+    std::size_t length;
+    bool lasso;
+  };
+  const Live cases[] = {
+      {1, checker::kEventuallyAssembled, 7, false},
+      {2, checker::kAlwaysAssemblable, 6, false},
+  };
+  for (const Live& c : cases) {
+    SCOPED_TRACE(std::string(c.property) + " K=" + std::to_string(c.k));
+    for (const Mutation m : {Mutation::None, Mutation::DeafWhilePaused}) {
+      const CheckRun run = run_check({.shape = "B0", .mutation = m, .free_robots = c.k, .max_states = 1, .jostling = false});
+      checker::LivenessDef what;
+      what.metrics = false;
+      const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
+      for (const checker::LivenessOutcome& o : r.outcomes) {
+        if (o.property != c.property) continue;
+        if (m == Mutation::None) {
+          EXPECT_EQ(o.verdict, Verdict::Holds);
+          continue;
+        }
+        ASSERT_EQ(o.verdict, Verdict::Violated);
+        ASSERT_TRUE(o.trace.has_value());
+        EXPECT_EQ(o.trace->length(), c.length);
+        EXPECT_EQ(o.trace->loop_start.has_value(), c.lasso);
+      }
+    }
+  }
+  // At K = 2 nothing deadlocks: only always-assemblable sees the bug there
+  // (without jostling, whose stalls would let the waiting newcomer go).
+  EXPECT_EQ(run_check({.shape = "B0", .mutation = Mutation::DeafWhilePaused, .free_robots = 2,
+                       .properties = properties::bit(PropertyId::NoDeadlock), .jostling = false})
+                .verdict(PropertyId::NoDeadlock),
+            Verdict::Holds);
+}
+
+TEST(Mutations, BeaconOffOnPauseIsALivelockOnlyEventuallyAssembledSees) {
+  // Paper: the beacon goes off with MSG-Recruitment when MSG-InRange pauses
+  // the face. A newcomer that has not aligned by then loses the beacon and
+  // starts again when T_i runs out, for ever; it could have aligned each
+  // time, so completion stays reachable and nothing deadlocks: every safety
+  // property and always-assemblable hold, and eventually-assembled fails
+  // under weak fairness only (the aligning step is enabled infinitely often
+  // but never continuously).
+  const CheckRun run = run_check({.shape = "B0", .mutation = Mutation::BeaconOffOnPause});
+  EXPECT_TRUE(run.all_hold());
+  for (const checker::Fairness fairness : {checker::Fairness::Weak, checker::Fairness::Strong}) {
+    checker::LivenessDef what;
+    what.metrics = false;
+    what.fairness = fairness;
+    const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
+    for (const checker::LivenessOutcome& o : r.outcomes) {
+      SCOPED_TRACE(o.property);
+      const bool caught = o.property == checker::kEventuallyAssembled && fairness == checker::Fairness::Weak;
+      ASSERT_EQ(o.verdict, caught ? Verdict::Violated : Verdict::Holds);
+      if (!caught) continue;
+      ASSERT_TRUE(o.trace.has_value());
+      EXPECT_EQ(o.trace->length(), 6);
+      EXPECT_TRUE(o.trace->loop_start.has_value());
+    }
   }
 }
 

@@ -28,17 +28,18 @@ struct Config {
   std::string faults;
   int k;
   bool jostling = true;
+  model::Mutation mutation = model::Mutation::None;
 };
 
 std::string name(const Config& c) {
-  return fmt::format("{} {} {} {} {} K={}", c.shape, model::to_string(c.strategy), model::to_string(c.variant),
-                     model::to_string(c.world), c.faults, c.k);
+  return fmt::format("{} {} {} {} {} K={} mutant {}", c.shape, model::to_string(c.strategy), model::to_string(c.variant),
+                     model::to_string(c.world), c.faults, c.k, model::to_string(c.mutation));
 }
 
 model::Instance instance(const Config& c) {
   model::Instance inst;
   inst.target = organisms::resolve_shape(c.shape).tree;
-  inst.protocol = {c.strategy, c.variant, model::Mutation::None};
+  inst.protocol = {c.strategy, c.variant, c.mutation};
   inst.free_robots = c.k;
   inst.faults = model::faults_for(inst.protocol, model::parse_faults(c.faults));
   inst.world = c.world;
@@ -118,7 +119,14 @@ INSTANTIATE_TEST_SUITE_P(
                       Config{"BB00", kS, kH, kX, "stall,dock-fail", 2}, Config{"BB00", kM, kP, kW, "death", 2},
                       Config{"BB00", kM, kH, kX, "death,bus-loss", 2}, Config{"BB0L00", kM, kP, kX, "crosstalk", 2},
                       Config{"BB0L00", kM, kH, kX, "crosstalk,ir-loss", 2}, Config{"BB0L00", kS, kP, kX, "ir-loss", 2},
-                      Config{"BB0L00", kS, kH, kW, "none", 3}, Config{"BB00", kM, kP, kX, "bus-loss", 2}));
+                      Config{"BB0L00", kS, kH, kW, "none", 3}, Config{"BB00", kM, kP, kX, "bus-loss", 2},
+                      // Planted bugs the encoding supports: a face that is deaf while
+                      // paused, a beacon paused with MSG-Recruitment, and robots
+                      // handed another node's count (docs/checker.md, "Planted bugs").
+                      Config{"B0", kM, kP, kX, "none", 2, true, model::Mutation::DeafWhilePaused},
+                      Config{"B0", kS, kP, kX, "ir-loss", 2, true, model::Mutation::BeaconOffOnPause},
+                      Config{"BB0L00", kS, kP, kX, "none", 2, true, model::Mutation::MissingTurnGuard},
+                      Config{"BB0L00", kS, kH, kX, "none", 2, true, model::Mutation::MissingTurnGuard}));
 
 TEST(SymbolicDriftGuard, CatchesAnEncodingOfAnotherInstance) {
   // The encoding of B0 with jostling, against the explicit model without:

@@ -99,6 +99,9 @@ class AbstractModel {
   const std::string& node_sequence(NodeId node) const { return node_sequence_[node]; }
   /// Single entry: the ID robot `node` takes once informed.
   NodeId node_identity(NodeId node) const { return node_identity_[node]; }
+  /// Single entry: the count robot `node`'s recruiter hands it in the
+  /// fault-free order (any other gives it another ID: ChildPhase::Misinformed).
+  int node_handover_count(NodeId node) const { return node_handover_count_[node]; }
   const SingleEntryPlan& plan() const { return plan_; }
 
   int words() const { return codec_.words(); }
@@ -145,7 +148,9 @@ class AbstractModel {
   bool finished(const Decoded& d) const;
   /// Every target face filled and every robot informed.
   bool complete(const Decoded& d) const;
-  /// A robot locked at a face the target does not have: the model stops there.
+  /// The organism has left its target, and the model stops there: a robot
+  /// locked at a face the target does not have, or (single entry) handed a
+  /// count other than its node's (ChildPhase::Misinformed).
   bool off_target(const Decoded& d) const;
 
   /// The recruiting face's core step (face_step), looked up in a table

@@ -26,6 +26,8 @@ enum class Mutation {
   IdOffByOne,        // single entry: a newcomer takes sortedNodeList[count], not [count - 1]
   MissingTurnGuard,  // single entry: a robot opens every face it is listed for, ignoring the count
   LockOnInRange,     // paper: the recruiter locks on MSG-InRange, before the robot is in the docking position
+  DeafWhilePaused,   // paper: the recruiter locks on MSG-DockingReady only while broadcasting, not while T_i pauses it
+  BeaconOffOnPause,  // paper: pausing MSG-Recruitment on MSG-InRange switches the beacon off too, until T_i runs out
 };
 
 struct ProtocolDef {

@@ -19,6 +19,9 @@ enum class ChildPhase : std::uint8_t {
   AwaitInfo,  // a robot is latched; its organism info is on the bus once it has noticed
   Informed,   // it has its organism info (and, multiple entries, opened its faces)
   InfoLost,   // the organism info was lost on the bus (bus-loss)
+  /// Single entry: the lock handed the robot a count other than its node's,
+  /// so it takes another node's ID; the run ends here (off its target).
+  Misinformed,
 };
 std::string_view to_string(ChildPhase p);
 

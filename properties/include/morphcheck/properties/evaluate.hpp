@@ -32,6 +32,8 @@ class Evaluator {
   bool overlap(const model::Decoded& d, std::string* why) const;
   bool bodies_overlap(const model::Decoded& d, std::string* why) const;
   bool shape_error(const model::Decoded& d, std::string* why) const;
+  /// Why the robot docked at site s (ChildPhase::Misinformed) holds another node's ID.
+  std::string misinformed(const model::Decoded& d, int s) const;
   bool beacon_error(const model::Decoded& d, std::uint64_t open, std::string* why) const;
   // The same two verdicts, without the why, from per-site tables of the
   // site codes (the search asks for them in every state it expands).
