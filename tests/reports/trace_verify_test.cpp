@@ -63,6 +63,12 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
       {"organism2 single beacon-stays-on K=2 ir-loss",
        {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2,
         .faults = "ir-loss"}, 5},
+      // Planted bugs of docs/checker.md: a child handed another node's
+      // count (shape-correct at run time), docking into a filled face, a
+      // recruiter deaf while paused.
+      {"organism2 single missing-turn-guard", {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::MissingTurnGuard}, 2},
+      {"B0 beacon-stays-on K=2", {.shape = "B0", .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2}, 5},
+      {"B0 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused}, 1},
       {"RBRR0000 single hardened bus-loss",
        {.shape = "RBRR0000", .strategy = kSingle, .variant = model::Variant::Hardened, .faults = "bus-loss"}, 2},
   };
@@ -84,14 +90,18 @@ TEST(TraceVerify, LivenessCounterexamplesVerify) {
       {"BL00 hardened K=2 (stalls for ever)", {.shape = "BL00", .variant = model::Variant::Hardened, .free_robots = 2},
        checker::Fairness::Weak},
       {"B0 K=2 no fairness", {.shape = "B0", .free_robots = 2, .jostling = false}, checker::Fairness::None},
+      {"B0 K=2 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused, .free_robots = 2, .jostling = false},
+       checker::Fairness::Weak},
+      {"B0 beacon-off-on-pause", {.shape = "B0", .mutation = model::Mutation::BeaconOffOnPause}, checker::Fairness::Weak},
   };
   int lassos = 0;
   int paths = 0;
   for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     // The safety search is not wanted, only the model: one state of it.
-    CheckRun run = run_check({.shape = c.spec.shape, .variant = c.spec.variant, .free_robots = c.spec.free_robots,
-                              .faults = c.spec.faults, .max_states = 1, .jostling = c.spec.jostling});
+    CheckRun run = run_check({.shape = c.spec.shape, .variant = c.spec.variant, .mutation = c.spec.mutation,
+                              .free_robots = c.spec.free_robots, .faults = c.spec.faults, .max_states = 1,
+                              .jostling = c.spec.jostling});
     checker::LivenessDef what;
     what.fairness = c.fairness;
     const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
@@ -105,8 +115,8 @@ TEST(TraceVerify, LivenessCounterexamplesVerify) {
       EXPECT_TRUE(v.summary.starts_with("verified: ")) << v.summary;
     }
   }
-  EXPECT_GE(lassos, 2);
-  EXPECT_GE(paths, 2);
+  EXPECT_GE(lassos, 3);
+  EXPECT_GE(paths, 3);
 }
 
 TEST(TraceVerify, AValidTraceIsNeverRefusedForWantOfCandidateRuns) {
