@@ -126,7 +126,21 @@ INSTANTIATE_TEST_SUITE_P(
                       Config{"B0", kM, kP, kX, "none", 2, true, model::Mutation::DeafWhilePaused},
                       Config{"B0", kS, kP, kX, "ir-loss", 2, true, model::Mutation::BeaconOffOnPause},
                       Config{"BB0L00", kS, kP, kX, "none", 2, true, model::Mutation::MissingTurnGuard},
-                      Config{"BB0L00", kS, kH, kX, "none", 2, true, model::Mutation::MissingTurnGuard}));
+                      Config{"BB0L00", kS, kH, kX, "none", 2, true, model::Mutation::MissingTurnGuard},
+                      Config{"B0", kM, kP, kX, "jostle", 2}, Config{"BB00", kS, kH, kX, "jostle,ir-loss", 2},
+                      Config{"BL00", kM, kP, kW, "jostle", 3}));
+
+TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheKnockOut) {
+  // The encoding of B0 with the fault `jostle`, against the explicit model
+  // without it: a robot in Docking stalls in one and not in the other.
+  Config with{"B0", kM, kP, kX, "jostle", 2};
+  Config without = with;
+  without.faults = "none";
+  const model::AbstractModel encoded(instance(with));
+  const model::AbstractModel explored(instance(without));
+  const SymbolicModel z(encoded);
+  EXPECT_GT(mismatches(explored, z, 6, 30, 20261213), 0);
+}
 
 TEST(SymbolicDriftGuard, CatchesAnEncodingOfAnotherInstance) {
   // The encoding of B0 with jostling, against the explicit model without:
