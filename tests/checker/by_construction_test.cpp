@@ -59,7 +59,9 @@ TEST(ByConstruction, AShapeWhoseDockingWallsASiteInIsNotClaimedAndOverlaps) {
   for (std::size_t robots = 2; robots <= 6; ++robots) {
     for (const std::string& shape : organisms::all_sequences(robots)) {
       const model::AbstractModel m(instance_for({.shape = shape}));
-      if (m.layout().embeddable()) EXPECT_EQ(properties::holds_by(m, PropertyId::NoOverlap), kOccupancy) << shape;
+      if (m.layout().embeddable()) {
+        EXPECT_EQ(properties::holds_by(m, PropertyId::NoOverlap), kOccupancy) << shape;
+      }
     }
   }
   const RunSpec walled{.shape = "BBBLBL000000LR00", .free_robots = 2, .properties = properties::bit(PropertyId::NoOverlap),

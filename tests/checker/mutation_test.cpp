@@ -77,7 +77,7 @@ TEST(Mutations, EverySafetyPropertyHasAMutantThatIsCaught) {
 TEST(Mutations, DeafWhilePausedIsCaughtByBothLivenessProperties) {
   // Paper: the recruiter hears MSG-DockingReady only while it broadcasts.
   // Alone, the newcomer waits in Docking for ever (a deadlock: a run of
-  // eventually-assembled that stops); with a competitor (no jostling), it
+  // eventually-assembled that stops); with a competitor, the competitor
   // keeps hearing MSG-Recruitment and giving up at the blocked site, so no
   // state is a deadlock but none reaches the finished shape.
   struct Live {
@@ -93,7 +93,7 @@ TEST(Mutations, DeafWhilePausedIsCaughtByBothLivenessProperties) {
   for (const Live& c : cases) {
     SCOPED_TRACE(std::string(c.property) + " K=" + std::to_string(c.k));
     for (const Mutation m : {Mutation::None, Mutation::DeafWhilePaused}) {
-      const CheckRun run = run_check({.shape = "B0", .mutation = m, .free_robots = c.k, .max_states = 1, .jostling = false});
+      const CheckRun run = run_check({.shape = "B0", .mutation = m, .free_robots = c.k, .max_states = 1});
       checker::LivenessDef what;
       what.metrics = false;
       const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
@@ -110,10 +110,9 @@ TEST(Mutations, DeafWhilePausedIsCaughtByBothLivenessProperties) {
       }
     }
   }
-  // At K = 2 nothing deadlocks: only always-assemblable sees the bug there
-  // (without jostling, whose stalls would let the waiting newcomer go).
+  // At K = 2 nothing deadlocks: only always-assemblable sees the bug there.
   EXPECT_EQ(run_check({.shape = "B0", .mutation = Mutation::DeafWhilePaused, .free_robots = 2,
-                       .properties = properties::bit(PropertyId::NoDeadlock), .jostling = false})
+                       .properties = properties::bit(PropertyId::NoDeadlock)})
                 .verdict(PropertyId::NoDeadlock),
             Verdict::Holds);
 }

@@ -70,7 +70,7 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
       // count (shape-correct at run time), docking into a filled face, a
       // recruiter deaf while paused.
       {"organism2 single missing-turn-guard", {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::MissingTurnGuard}, 2},
-      {"B0 beacon-stays-on K=2", {.shape = "B0", .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2}, 5},
+      {"B0 beacon-stays-on K=2", {.shape = "B0", .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2}, 3},
       {"B0 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused}, 1},
       {"RBRR0000 single hardened bus-loss",
        {.shape = "RBRR0000", .strategy = kSingle, .variant = model::Variant::Hardened, .faults = "bus-loss"}, 2},
@@ -93,7 +93,7 @@ TEST(TraceVerify, LivenessCounterexamplesVerify) {
       {"BL00 hardened K=2 (stalls for ever)", {.shape = "BL00", .variant = model::Variant::Hardened, .free_robots = 2},
        checker::Fairness::Weak},
       {"B0 K=2 no fairness", {.shape = "B0", .free_robots = 2, .jostling = false}, checker::Fairness::None},
-      {"B0 K=2 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused, .free_robots = 2, .jostling = false},
+      {"B0 K=2 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused, .free_robots = 2},
        checker::Fairness::Weak},
       {"B0 beacon-off-on-pause", {.shape = "B0", .mutation = model::Mutation::BeaconOffOnPause}, checker::Fairness::Weak},
   };
