@@ -135,7 +135,7 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   // At K = 1 only (no deadlock there): searched to the end, nothing found,
   // so after Spacer's 2 s and BMC's the property is incomplete, never holds.
   std::vector<std::string> k1 = deadlock;
-  k1[11] = "2";
+  k1[13] = "2";  // --time-limit
   k1.insert(k1.end(), {"--explicit-k", "1"});
   const auto open = run_morphcheck(k1);
   ASSERT_EQ(open.exit_code, 3) << open.err;
@@ -147,7 +147,7 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   // searched to the end and K = 2 stops long before the deadlock (at depth
   // 15, 1,070 states), so nothing is found.
   std::vector<std::string> few = deadlock;
-  few[11] = "2";
+  few[13] = "2";
   few.insert(few.end(), {"--max-states", "100"});
   const auto bounded = run_morphcheck(few);
   ASSERT_EQ(bounded.exit_code, 3) << bounded.err;
