@@ -10,7 +10,6 @@ namespace {
 // The conformance report's JSON; bump the version when a key changes meaning.
 constexpr const char* kFormat = "morphcheck-conformance";
 constexpr int kFormatVersion = 1;
-constexpr int kExitIncomplete = 3;
 }  // namespace
 
 void print_conformance(const sim::ConformanceReport& r, std::ostream& out) {
