@@ -14,10 +14,14 @@ namespace morphcheck::checker::detail {
 namespace {
 
 /// The fairness classes of the steps enabled in v (in the whole system, so
-/// steps into the goal or out of the component count as enabled).
+/// steps into the goal or out of the component count as enabled). Steps no
+/// constraint covers (faults: TransitionSystem::kUnconstrained) are left out,
+/// so no fairness ever owes one.
 std::vector<std::uint32_t> enabled_classes(const ExploredGraph& g, VertexId v) {
   std::vector<std::uint32_t> out;
-  for (const auto& e : boost::make_iterator_range(boost::out_edges(v, g.graph))) out.push_back(g.graph[e].fairness);
+  for (const auto& e : boost::make_iterator_range(boost::out_edges(v, g.graph))) {
+    if (g.graph[e].fairness != TransitionSystem::kUnconstrained) out.push_back(g.graph[e].fairness);
+  }
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;

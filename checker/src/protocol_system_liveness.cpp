@@ -13,14 +13,23 @@ bool ProtocolSystem::is_goal(const std::uint64_t* state) const {
   return model_.complete(d);
 }
 
-// One class per process and kind of step: an organism robot's face (node,
-// site) or a free robot (its local-state code: free robots are anonymous in
-// the counter abstraction, so "a robot in this local state" stands for the
-// robot), and the kind of step. What the environment decides in a step (a
-// message delivered or lost, a lock that closes or fails) is not part of the
-// class: fairness never forces a lossy channel to deliver.
+// Fairness ranges over the robots' own protocol steps and the channels'
+// deliveries, never over faults (docs/checker.md, "Liveness"). One class per
+// process and kind of step: an organism robot's face (node, site) or a free
+// robot (its local-state code: free robots are anonymous in the counter
+// abstraction, so "a robot in this local state" stands for the robot), and
+// the kind of step. A step that is only a fault (a stall, a death, a copy
+// lost or ignored, the organism info lost, a lock that fails, a robot giving
+// up because every MSG-Recruitment was lost) is in no class: fairness never
+// owes it, so no fair run is made to stall, die or lose, and taking it serves
+// nothing, so losing or failing for ever while the delivery stays enabled is
+// not fair. A robot's step whose message the environment loses or also
+// carries to a neighbouring face (a one-shot lost, crosstalk, MSG-NewRobotAttached
+// lost on one link) is still that robot's step: its fault-free twin is enabled
+// alongside it, so owing the class never forces the fault.
 std::uint32_t ProtocolSystem::fairness_class(std::uint64_t label) const {
   const model::Label l = model::Label::unpack(label);
+  if (model::is_fault_step(l)) return kUnconstrained;
   return (static_cast<std::uint32_t>(l.kind) << 24) | (static_cast<std::uint32_t>(l.site) << 16) | l.actor;
 }
 

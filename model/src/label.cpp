@@ -28,4 +28,16 @@ Label Label::unpack(std::uint64_t bits) {
   return l;
 }
 
+bool is_fault_step(const Label& l) {
+  switch (l.kind) {
+    case StepKind::Stall:
+    case StepKind::Die:
+    case StepKind::CopyLost: return true;
+    case StepKind::ReceiveDockingReady: return !l.lock_closed;  // dock-fail
+    case StepKind::ReceiveInfo:                                  // bus-loss
+    case StepKind::LeaveLocate: return !l.delivered;             // ir-loss:recruitment, and nothing else made it leave
+    default: return false;
+  }
+}
+
 }  // namespace morphcheck::model

@@ -530,7 +530,7 @@ class Verifier {
       std::set<std::uint32_t> here;
       for (const auto& [label, violations] : e.successors.steps) {
         const std::uint32_t c = system_.fairness_class(label);
-        if (!here.insert(c).second) continue;
+        if (c == checker::TransitionSystem::kUnconstrained || !here.insert(c).second) continue;  // a fault is never owed
         Enabled& en = enabled.try_emplace(c, Enabled{0, i, label}).first->second;
         ++en.states;
       }

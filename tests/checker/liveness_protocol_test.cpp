@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -73,14 +74,25 @@ void expect_model_run(const ProtocolSystem& sys, const Counterexample& cx) {
   for (const auto& s : cx.states) EXPECT_FALSE(sys.is_goal(s.data()));
 }
 
-/// The fairness classes of the steps enabled in a state.
-std::set<std::uint32_t> enabled_classes(const ProtocolSystem& sys, const std::vector<std::uint64_t>& state) {
+/// A step's fairness class: the system's, or (to show what the rule was
+/// before faults left the classes) the kind, site and actor of any step.
+using ClassOf = std::function<std::uint32_t(std::uint64_t)>;
+
+std::uint32_t class_counting_faults(std::uint64_t label) {
+  const model::Label l = model::Label::unpack(label);
+  return (static_cast<std::uint32_t>(l.kind) << 24) | (static_cast<std::uint32_t>(l.site) << 16) | l.actor;
+}
+
+/// The fairness classes of the steps enabled in a state (faults, in no class, left out).
+std::set<std::uint32_t> enabled_classes(const ProtocolSystem& sys, const std::vector<std::uint64_t>& state, const ClassOf& of) {
   struct Classes final : SuccessorVisitor {
-    const ProtocolSystem& sys;
+    const ClassOf& of;
     std::set<std::uint32_t> out;
-    explicit Classes(const ProtocolSystem& s) : sys(s) {}
-    void operator()(const std::uint64_t*, std::uint64_t label, PropertyMask) override { out.insert(sys.fairness_class(label)); }
-  } c(sys);
+    explicit Classes(const ClassOf& o) : of(o) {}
+    void operator()(const std::uint64_t*, std::uint64_t label, PropertyMask) override {
+      if (of(label) != TransitionSystem::kUnconstrained) out.insert(of(label));
+    }
+  } c(of);
   sys.make_expander()->expand(state.data(), c, 0);
   return c.out;
 }
@@ -88,11 +100,13 @@ std::set<std::uint32_t> enabled_classes(const ProtocolSystem& sys, const std::ve
 /// The classes the fairness owes on the cycle states[from..] and which of
 /// them the cycle never takes: weak, a class enabled in every state of the
 /// cycle; strong, in some state. Empty: the cycle repeated for ever is fair.
-std::set<std::uint32_t> starved_classes(const ProtocolSystem& sys, const Counterexample& cx, std::size_t from, Fairness f) {
+std::set<std::uint32_t> starved_classes(const ProtocolSystem& sys, const Counterexample& cx, std::size_t from, Fairness f,
+                                        ClassOf of = {}) {
+  if (!of) of = [&](std::uint64_t label) { return sys.fairness_class(label); };
   std::set<std::uint32_t> taken, owed;
-  for (std::size_t i = from; i < cx.labels.size(); ++i) taken.insert(sys.fairness_class(cx.labels[i]));
+  for (std::size_t i = from; i < cx.labels.size(); ++i) taken.insert(of(cx.labels[i]));
   for (std::size_t i = from; i < cx.labels.size(); ++i) {
-    const auto here = enabled_classes(sys, cx.states[i]);
+    const auto here = enabled_classes(sys, cx.states[i], of);
     if (f == Fairness::Strong || i == from) {
       owed.insert(here.begin(), here.end());
     } else {
@@ -124,8 +138,9 @@ std::size_t count_kind(const Counterexample& cx, std::size_t from, model::StepKi
 /// steps of `kind` on it, found by a breadth-first search over (state, how
 /// many such steps so far) from every state with such a step; as a
 /// counterexample whose states[0] is where the cycle starts (not the
-/// initial state), loop_start 0.
-std::optional<Counterexample> shortest_cycle_with(const ProtocolSystem& sys, model::StepKind kind, int times) {
+/// initial state), loop_start 0. With `keep`, only through states it keeps.
+std::optional<Counterexample> shortest_cycle_with(const ProtocolSystem& sys, model::StepKind kind, int times,
+                                                  const std::function<bool(const std::vector<std::uint64_t>&)>& keep = {}) {
   using State = std::vector<std::uint64_t>;
   std::map<State, std::vector<std::pair<State, std::uint64_t>>> graph;
   std::deque<State> queue;
@@ -140,6 +155,10 @@ std::optional<Counterexample> shortest_cycle_with(const ProtocolSystem& sys, mod
     if (sys.is_goal(u.data())) continue;
     for (const auto& [w, label] : test::successors_of(sys, *ex, u)) {
       if (sys.is_goal(w.data())) continue;
+      if (keep && !(keep(u) && keep(w))) {  // still explored, but no step of the cycle leaves the kept states
+        if (!graph.count(w)) { graph[w]; queue.push_back(w); }
+        continue;
+      }
       if (!graph.count(w)) { graph[w]; queue.push_back(w); }
       graph[u].emplace_back(w, label);
     }
@@ -321,6 +340,80 @@ TEST(LivenessProtocol, LostDockingReadyWithJostlingPinnedFigures) {
     EXPECT_EQ(o.trace->length(), length);
     EXPECT_EQ(*o.trace->loop_start, 1u);
   }
+}
+
+TEST(LivenessProtocol, WeakFairnessNeverForcesAStall) {
+  // Paper, B0, K = 2, MSG-DockingReady may be lost and robots may stall, no
+  // jostling. Fairness ranges over robots' steps and deliveries, never over
+  // faults (docs/checker.md, "Liveness").
+  const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready,stall", .jostling = false});
+  ASSERT_TRUE(r.result.exhausted);
+  // The lasso is the stall cycle: a robot hears the face, sees the beacon,
+  // stalls and recovers, for ever; it stalls because the run chooses to.
+  const auto& o = r.outcome(kEventuallyAssembled);
+  expect_fair_lasso(*r.system, o, Fairness::Weak);
+  EXPECT_EQ(o.trace->length(), 4u);
+  EXPECT_EQ(*o.trace->loop_start, 1u);
+  EXPECT_EQ(count_kind(*o.trace, 1, model::StepKind::Stall), 1u);
+  // The livelock of a lost MSG-DockingReady: one robot waits in Docking for
+  // ever while the other hears the face and gives up. Its stall is enabled
+  // in every state of that cycle and never taken. It stays weakly fair: a
+  // stall is a fault, owed by no fairness. (When fairness counted faults,
+  // that stall was owed and the livelock was excluded.)
+  const model::AbstractModel& m = *r.model;
+  auto waits_in_docking = [&](const std::vector<std::uint64_t>& state) {
+    model::Decoded d;
+    m.decode(state.data(), d);
+    for (int k = 0; k < m.free_slots(); ++k) {
+      const model::FreeRobot& f = m.free_robot(d.free_code[k]);
+      if (d.free_code[k] != 0 && f.robot.state == model::SwarmState::Docking && !f.locked) return true;
+    }
+    return false;
+  };
+  const auto cycle = shortest_cycle_with(*r.system, model::StepKind::LeaveLocate, 1, waits_in_docking);
+  ASSERT_TRUE(cycle);
+  EXPECT_EQ(cycle->length(), 2u);  // the competitor hears MSG-Recruitment and gives up
+  test::expect_transitions(*r.system, *cycle);
+  EXPECT_EQ(count_kind(*cycle, 0, model::StepKind::Stall), 0u);
+  auto ex = r.system->make_expander();
+  for (std::size_t i = 0; i < cycle->labels.size(); ++i) {
+    const auto steps = test::successors_of(*r.system, *ex, cycle->states[i]);
+    EXPECT_TRUE(std::any_of(steps.begin(), steps.end(), [](const test::Step& st) {
+      return model::Label::unpack(st.second).kind == model::StepKind::Stall;
+    })) << "a stall is enabled in state " << i << " of the cycle";
+  }
+  EXPECT_TRUE(starved_classes(*r.system, *cycle, 0, Fairness::Weak).empty());
+  const auto starved_before = starved_classes(*r.system, *cycle, 0, Fairness::Weak, class_counting_faults);
+  ASSERT_EQ(starved_before.size(), 1u);
+  EXPECT_EQ(*starved_before.begin() >> 24, static_cast<std::uint32_t>(model::StepKind::Stall));
+}
+
+TEST(LivenessProtocol, NoFairnessForcesADeathOrLetsAFailedLockServe) {
+  // Hardened, B0, K = 1, dock-fail: the lock may fail each time the
+  // grantee's repeated MSG-DockingReady arrives. A lock failing for ever
+  // while the grantee keeps repeating is a fault repeated for ever, which
+  // serves no class: weak fairness excludes it, as it excludes losing every
+  // copy, so eventually-assembled holds (it was violated by that one-step
+  // cycle, 6 steps from step 5, while a failed lock served the face's class).
+  for (Fairness f : {Fairness::Weak, Fairness::Strong}) {
+    const LiveRun r = run({.variant = model::Variant::Hardened, .faults = "dock-fail", .fairness = f, .jostling = false});
+    ASSERT_TRUE(r.result.exhausted);
+    EXPECT_EQ(r.outcome(kEventuallyAssembled).verdict, Verdict::Holds) << to_string(f);
+    EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds) << to_string(f);
+  }
+  // Hardened, B0, K = 2, stall and death, no jostling, strong fairness: the
+  // fair lasso has no death on it; the robots stall and release for ever
+  // (73 steps from step 1). While a death was owed (enabled whenever a robot
+  // aligns, and never on a cycle), every strongly fair cycle came after one:
+  // 12 steps from step 4, a robot dying at step 3.
+  const LiveRun r = run({.variant = model::Variant::Hardened, .free_robots = 2, .faults = "stall,death",
+                         .fairness = Fairness::Strong, .jostling = false});
+  const auto& o = r.outcome(kEventuallyAssembled);
+  expect_fair_lasso(*r.system, o, Fairness::Strong);
+  EXPECT_EQ(o.trace->length(), 73u);
+  EXPECT_EQ(*o.trace->loop_start, 1u);
+  EXPECT_EQ(count_kind(*o.trace, 0, model::StepKind::Die), 0u);
+  EXPECT_GE(count_kind(*o.trace, 1, model::StepKind::Stall), 1u);
 }
 
 TEST(LivenessProtocol, MutualExpellingCyclesExistButAreUnfairWithoutJostling) {

@@ -10,10 +10,12 @@
 // counts only with a self-loop). So an unfinished fair run exists iff some
 // reachable dead end or some such S is fair: weak, every class enabled in
 // every state of S is taken inside S; strong, every class enabled in some
-// state of S is. 2^7 subsets: exact and cheap.
+// state of S is. Fault steps (class kFaultClass) are in no class: never owed,
+// and taking one serves nothing. 2^7 subsets: exact and cheap.
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -44,7 +46,9 @@ Random make_random(std::mt19937& rng) {
     const auto from = static_cast<std::uint64_t>(state(rng));
     // Self-loops on purpose, often: they are the cases that went wrong.
     const auto to = std::bernoulli_distribution(0.25)(rng) ? from : static_cast<std::uint64_t>(state(rng));
-    const std::uint64_t label = static_cast<std::uint64_t>(cls(rng)) * 100 + static_cast<std::uint64_t>(i % 50);
+    // About one step in six a fault, which no fairness constraint covers.
+    const std::uint64_t c = std::bernoulli_distribution(1.0 / 6)(rng) ? testing::kFaultClass : static_cast<std::uint64_t>(cls(rng));
+    const std::uint64_t label = c * 100 + static_cast<std::uint64_t>(i % 50);
     if (seen.insert({from, label}).second) r.edges.push_back({from, to, label});
   }
   for (int v = 1; v < r.states; ++v) {
@@ -55,10 +59,15 @@ Random make_random(std::mt19937& rng) {
   return r;
 }
 
+/// The classes fairness may owe in v: those of its steps, faults left out.
 std::vector<std::uint64_t> classes_of(const Random& r, std::uint64_t v) {
   std::vector<std::uint64_t> out;
-  for (const ToyEdge& e : r.edges) if (e.from == v) out.push_back(e.label / 100);
+  for (const ToyEdge& e : r.edges) if (e.from == v && e.label / 100 != testing::kFaultClass) out.push_back(e.label / 100);
   return out;
+}
+
+bool has_steps(const Random& r, std::uint64_t v) {
+  return std::any_of(r.edges.begin(), r.edges.end(), [&](const ToyEdge& e) { return e.from == v; });
 }
 
 /// States reachable from 0 without passing a goal state (goals excluded).
@@ -120,7 +129,7 @@ bool fair_set(const Random& r, unsigned set, Fairness f) {
 bool brute_unfinished_fair_run(const Random& r, Fairness f) {
   const auto live = before_goal(r);
   for (int v = 0; v < r.states; ++v) {
-    if (live[static_cast<std::size_t>(v)] && classes_of(r, static_cast<std::uint64_t>(v)).empty()) return true;
+    if (live[static_cast<std::size_t>(v)] && !has_steps(r, static_cast<std::uint64_t>(v))) return true;
   }
   for (unsigned set = 1; set < (1u << r.states); ++set) {
     bool inside = true;
@@ -183,7 +192,7 @@ TEST(LivenessRandom, AgreesWithBruteForceAndEveryLassoIsARealFairCycle) {
         if (cx.labels.size() - *cx.loop_start == 1) ++self_loop_lassos;
       } else {
         ++dead_ends;
-        ASSERT_TRUE(classes_of(r, cx.states.back()[0]).empty())
+        ASSERT_FALSE(has_steps(r, cx.states.back()[0]))
             << "round " << round << ": a finite run must end in a state without steps";
       }
     }

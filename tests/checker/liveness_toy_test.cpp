@@ -88,6 +88,29 @@ TEST(LivenessToy, SelfLoopBesideTheGoalIsUnfairUnderWeakFairness) {
   EXPECT_NEAR(r.metrics.expected_steps, 2.0, 1e-6);
 }
 
+TEST(LivenessToy, NoFairnessForcesAFault) {
+  // 0 -a-> 0 and 0 -fault-> 1 (goal): the only way to the goal is a fault,
+  // enabled all along the self-loop. Fairness owes no fault, so the self-loop
+  // is fair under weak and strong fairness alike.
+  const std::uint64_t fault = testing::kFaultClass * 100;
+  const ToySystem forced({{0, 0, 100}, {0, 1, fault}}, {1});
+  for (Fairness f : {Fairness::Weak, Fairness::Strong}) {
+    const LivenessResult r = check(forced, f);
+    const auto& o = outcome(r, kEventuallyAssembled);
+    ASSERT_EQ(o.verdict, Verdict::Violated) << to_string(f);
+    ASSERT_TRUE(o.trace && o.trace->loop_start);
+    expect_real_run(forced, *o.trace);
+    EXPECT_EQ(o.trace->length(), 1u);  // the self-loop, the fault never taken
+  }
+  // 0 -fault-> 0 and 0 -b-> 1 (goal): a fault repeated for ever serves no
+  // class, so b, enabled all along and never taken, makes the cycle unfair
+  // (a copy lost for ever while the delivery stays enabled).
+  const ToySystem lossy({{0, 0, fault}, {0, 1, 200}}, {1});
+  EXPECT_EQ(outcome(check(lossy, Fairness::None), kEventuallyAssembled).verdict, Verdict::Violated);
+  EXPECT_EQ(outcome(check(lossy, Fairness::Weak), kEventuallyAssembled).verdict, Verdict::Holds);
+  EXPECT_EQ(outcome(check(lossy, Fairness::Strong), kEventuallyAssembled).verdict, Verdict::Holds);
+}
+
 TEST(LivenessToy, IntermittentlyEnabledStepSeparatesWeakFromStrong) {
   // 0 -a-> 1 -a-> 0, and 0 -b-> 2 (goal): b is enabled in 0 but not in 1, so
   // the cycle is weakly fair (b is not continuously enabled) but not

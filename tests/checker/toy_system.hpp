@@ -1,8 +1,9 @@
 #pragma once
 // A hand-made TransitionSystem for the liveness tests: states are small
 // numbers, edges are listed by hand, and a label carries its fairness class
-// (label / 100) and its docking-round weight (label % 100 == 99), so every
-// answer can be worked out on paper.
+// (label / 100; class kFaultClass stands for a fault, a step no fairness
+// constraint covers) and its docking-round weight (label % 100 == 99), so
+// every answer can be worked out on paper.
 
 #include <cstdint>
 #include <memory>
@@ -13,6 +14,9 @@
 #include "morphcheck/checker/transition_system.hpp"
 
 namespace morphcheck::testing {
+
+/// label / 100 == kFaultClass: a fault step (TransitionSystem::kUnconstrained).
+inline constexpr std::uint64_t kFaultClass = 9;
 
 struct ToyEdge {
   std::uint64_t from;
@@ -30,7 +34,9 @@ class ToySystem final : public checker::TransitionSystem {
   checker::PropertyMask properties() const override { return 0; }
   checker::PropertyMask deadlock_property() const override { return 0; }
   bool is_goal(const std::uint64_t* s) const override { return goals_.count(s[0]) != 0; }
-  std::uint32_t fairness_class(std::uint64_t label) const override { return static_cast<std::uint32_t>(label / 100); }
+  std::uint32_t fairness_class(std::uint64_t label) const override {
+    return label / 100 == kFaultClass ? kUnconstrained : static_cast<std::uint32_t>(label / 100);
+  }
   std::uint32_t round_weight(const std::uint64_t*, std::uint64_t label, const std::uint64_t*) const override {
     return label % 100 == 99 ? 1 : 0;
   }

@@ -75,8 +75,11 @@ class TransitionSystem {
   /// The state is the goal of the liveness properties (the finished shape).
   virtual bool is_goal(const std::uint64_t* /*state*/) const { return false; }
   /// The fairness class of a step: weak and strong fairness are imposed per
-  /// class (e.g. one class per robot and kind of step).
+  /// class (e.g. one class per robot and kind of step). kUnconstrained: no
+  /// fairness constraint covers the step (an environment fault): it is never
+  /// owed, and taking it serves no class.
   virtual std::uint32_t fairness_class(std::uint64_t /*label*/) const { return 0; }
+  static constexpr std::uint32_t kUnconstrained = 0xffffffffu;
   /// 1 when the step from `source` to `target` closes a parallel docking
   /// round, else 0 (docs/checker.md, "Liveness"). A step with weight 1 must
   /// never lie on a cycle.

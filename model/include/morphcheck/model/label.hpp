@@ -36,4 +36,10 @@ struct Label {
   static Label unpack(std::uint64_t bits);
 };
 
+/// The step is only a fault, no process's protocol step or channel's
+/// delivery: a stall, a death, a copy lost or ignored, the organism info
+/// lost, a lock that fails to close, or a robot giving up because every
+/// MSG-Recruitment was lost. No fairness constraint covers it.
+bool is_fault_step(const Label& l);
+
 }  // namespace morphcheck::model
