@@ -60,9 +60,9 @@ void AbstractModel::face_steps(StepContext& c) const {
       base.ready_pending = false;
       face_only(FaceEvent::DockingReadyReceived, FaceInput{in_position, false}, base, ready);
     }
-    if (!c.paper && c.pose_slot[s] >= 0) {
+    if (c.pose_slot[s] >= 0) {
       const FreeRobot& f = free_book_[c.d.free_code[c.pose_slot[s]]];
-      if (f.robot.state == SwarmState::Docking && f.robot.granted && !f.dead) {
+      if (newcomer_repeats(c.def, f.robot).docking_ready && !f.dead) {
         face_only(FaceEvent::DockingReadyReceived, FaceInput{true, true}, st, ready);
         if (c.faults.loses(Message::DockingReady)) {
           Label l{StepKind::CopyLost, site8, c.d.free_code[c.pose_slot[s]]};
@@ -94,13 +94,17 @@ void AbstractModel::face_steps(StepContext& c) const {
           if (single) {
             // The MSG-NewRobotAttached copies that queued behind the info on
             // the bus (robots that docked meanwhile), unless a lost copy
-            // left this robot behind.
+            // left this robot behind. Each is the one the parent passed on
+            // when one of them docked: hardened, it carries the organism's
+            // count then, one more than the copy before.
             const int queued = c.count - static_cast<int>((c.d.out_of_sync >> child) & 1u) - os.next.count;
             OrganismInput nra;
             nra.event = OrganismEvent::NewRobotAttached;
             nra.from_parent = true;
             for (int k = 0; k < queued; ++k) {
+              if (c.def.variant == Variant::Hardened) nra.attached_count = os.next.count + 1;
               os = organism_step(c.def, plan_, os.next, nra);
+              if (!os.handled) throw std::logic_error("the core refused a MSG-NewRobotAttached queued behind the organism info");
               c.note_robot(child, nra, os);
             }
           }

@@ -7,6 +7,48 @@
 
 namespace morphcheck::model {
 
+namespace {
+
+/// Where the state keeps a copy of message m in flight to a face; throws for
+/// a message the model has no channel record for.
+bool SiteState::*in_flight_record(Message m) {
+  switch (m) {
+    case Message::InRange: return &SiteState::in_range_pending;
+    case Message::DockingReady: return &SiteState::ready_pending;
+    default:
+      throw std::logic_error(fmt::format("the core sent {} as a one-shot, and the model has no channel record for it",
+                                         wire_name(m)));
+  }
+}
+
+bool repeated(const Repeats& r, Message m) {
+  return (m == Message::Expelling && r.expelling) || (m == Message::InRange && r.in_range) ||
+         (m == Message::DockingReady && r.docking_ready) || (m == Message::Release && r.release);
+}
+
+/// The message the core's step sent that the robot does not go on
+/// repeating: a one-shot (None if it sent nothing, or repeats what it sent).
+Message one_shot(const ProtocolDef& def, const NewcomerStep& step) {
+  if (step.sent == Message::None || repeated(newcomer_repeats(def, step.next), step.sent)) return Message::None;
+  return step.sent;
+}
+
+/// The record for the last copy of a message the robot repeated before the
+/// step and stops repeating as it leaves its state, when the face would
+/// still act on it: MSG-InRange to a recruiting face, MSG-DockingReady to a
+/// reserved one (a copy of an earlier grant carries its token and is
+/// ignored, so it is not modelled). nullptr: none.
+bool SiteState::*stale_copy_record(const ProtocolDef& def, const Newcomer& before, const NewcomerStep& step,
+                                   const Face& face) {
+  if (step.joins_organism || step.next.state == before.state) return nullptr;
+  const Repeats was = newcomer_repeats(def, before), now = newcomer_repeats(def, step.next);
+  if (was.in_range && !now.in_range && recruiting(face)) return &SiteState::in_range_pending;
+  if (was.docking_ready && !now.docking_ready && face.status == FaceStatus::Reserved) return &SiteState::ready_pending;
+  return nullptr;
+}
+
+}  // namespace
+
 FreeRobot AbstractModel::free_robot_after(const FreeRobot& f, const Newcomer& next, NewcomerEvent event, int site) const {
   Spot spot = Spot::Away;
   switch (event) {
@@ -41,7 +83,6 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
     Label label{kind, static_cast<std::uint8_t>(site), c.d.free_code[slot]};
     extra(step, label, start);
   };
-  auto plain = [&](const NewcomerStep&, Label& label, auto&&) { c.b.emit(label); };
   auto lost_copy = [&](int slot, int s, Message kind) {
     if (!c.faults.loses(kind)) return;
     Label l{StepKind::CopyLost, static_cast<std::uint8_t>(s), c.d.free_code[slot]};
@@ -60,49 +101,50 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
       c.b.emit_unchanged(l);
     }
   };
-  // `paper`'s one-shot messages (MSG-InRange, MSG-DockingReady) are in
-  // flight to the face for a later step to receive, maybe also heard on a
-  // neighbouring face (crosstalk), or lost; `hardened` repeats them, so they
-  // need no record while the sender repeats.
-  auto send_one_shot = [&](int s, bool SiteState::*pending, Message kind) {
-    return [&, s, pending, kind](const NewcomerStep&, Label& label, auto&& start) {
-      if (!c.paper) { c.b.emit(label); return; }
-      auto put = [&](int t) {
-        SiteState ns = c.b.site(t);
-        if (ns.face.status == FaceStatus::Filled) return;
-        ns.*pending = true;
-        c.b.set_site(t, ns);
-      };
-      put(s);
-      c.b.emit(label);
-      for (Side side : c.crosstalk_faces(s)) {
-        const int t = face_site(sites_[s].recruiter, side);
-        start();
-        put(s);
-        put(t);
-        Label l = label;
-        l.crosstalk = true;
-        l.crosstalk_site = static_cast<std::uint8_t>(t);
-        c.b.emit(l);
-      }
-      if (c.faults.loses(kind)) {
-        start();
-        Label l = label;
-        l.delivered = false;
-        c.b.emit(l);
-      }
-    };
-  };
-  // Hardened: a robot that stops repeating a message may leave one copy in
-  // flight (model.md: the same rules as the paper's one-shot messages).
-  auto with_stale_copy = [&](int s, bool SiteState::*pending, bool applies) {
-    return [&, s, pending, applies](const NewcomerStep&, Label& label, auto&& start) {
-      c.b.emit(label);
+  // What a step puts on the channel is the core's output (NewcomerStep::sent,
+  // newcomer_repeats). A message the robot repeats in its next state needs
+  // no record: the repeated step is the channel. Any other is a one-shot,
+  // in flight to the face for a later step to receive, maybe also heard on a
+  // neighbouring face (crosstalk), or lost. A repeated message the robot
+  // stops sending as it leaves its state may leave one copy in flight
+  // (model.md: the same rules as one-shot messages).
+  auto carried = [&](const FreeRobot& f, int s) {
+    return [&, s](const NewcomerStep& step, Label& label, auto&& start) {
       const SiteState& st = site(c.d, s);
-      if (!applies || st.*pending) return;
+      if (const Message sent = one_shot(c.def, step); sent != Message::None) {
+        bool SiteState::*pending = in_flight_record(sent);
+        auto put = [&](int t) {
+          SiteState ns = c.b.site(t);
+          if (ns.face.status == FaceStatus::Filled) return;
+          ns.*pending = true;
+          c.b.set_site(t, ns);
+        };
+        put(s);
+        c.b.emit(label);
+        for (Side side : c.crosstalk_faces(s)) {
+          const int t = face_site(sites_[s].recruiter, side);
+          start();
+          put(s);
+          put(t);
+          Label l = label;
+          l.crosstalk = true;
+          l.crosstalk_site = static_cast<std::uint8_t>(t);
+          c.b.emit(l);
+        }
+        if (c.faults.loses(sent)) {
+          start();
+          Label l = label;
+          l.delivered = false;
+          c.b.emit(l);
+        }
+        return;
+      }
+      c.b.emit(label);
+      bool SiteState::*stale = stale_copy_record(c.def, f.robot, step, st.face);
+      if (stale == nullptr || st.*stale) return;
       start();
       SiteState ns = st;
-      ns.*pending = true;
+      ns.*stale = true;
       c.b.set_site(s, ns);
       Label l = label;
       l.stale = true;
@@ -125,7 +167,8 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
     if (f.dead) continue;
     const int s = f.site;
     const SiteState& st = site(c.d, s);
-    const bool hardened = !c.paper;
+    // What the robot keeps repeating, as the core says: the steps that hear it.
+    const Repeats repeats = newcomer_repeats(c.def, f.robot);
     // Death: the robot stops where it stands, and another joins the swarm.
     auto die = [&] {
       if (!c.faults.death || c.anyone_dead || (f.spot == Spot::Away) ||
@@ -145,7 +188,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
       case SwarmState::Flocking:
         for (int t = 0; t < c.sites; ++t) {
           if (recruits(site(c.d, t).face) && c.is_open(t)) {
-            robot_step(slot, f, NewcomerEvent::HeardRecruitment, StepKind::HearRecruitment, t, plain);
+            robot_step(slot, f, NewcomerEvent::HeardRecruitment, StepKind::HearRecruitment, t, carried(f, t));
           }
         }
         break;
@@ -153,19 +196,23 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
         // A collision with another robot heading the same way, or no
         // MSG-Recruitment: it stopped, the site closed, or (ir-loss) every
         // copy was lost until the robot gave up.
-        if (!recruits(st.face) || !c.is_open(s) || c.heading[s] >= 2 || c.faults.loses(Message::Recruitment)) {
-          robot_step(slot, f, NewcomerEvent::RecruitmentGone, StepKind::LeaveLocate, s, plain);
+        const bool gone = !recruits(st.face) || !c.is_open(s) || c.heading[s] >= 2;
+        if (gone || c.faults.loses(Message::Recruitment)) {
+          // Given up only because the copies were lost: a fault (label.delivered false).
+          robot_step(slot, f, NewcomerEvent::RecruitmentGone, StepKind::LeaveLocate, s,
+                     [&](const NewcomerStep& step, Label& label, auto&& start) {
+                       label.delivered = gone;
+                       carried(f, s)(step, label, start);
+                     });
         }
         if (st.face.beacon && c.is_open(s) && !c.is_obstructed(s)) {
-          robot_step(slot, f, NewcomerEvent::BeaconSeen, StepKind::SeeBeacon, s,
-                     send_one_shot(s, &SiteState::in_range_pending, Message::InRange));
+          robot_step(slot, f, NewcomerEvent::BeaconSeen, StepKind::SeeBeacon, s, carried(f, s));
         }
-        if (c.faults.stall) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, plain);
+        if (c.faults.stall) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, carried(f, s));
         break;
       }
       case SwarmState::Alignment: {
-        const bool leaves_stale_in_range = hardened && !f.robot.granted && recruiting(st.face);
-        const auto leave = with_stale_copy(s, &SiteState::in_range_pending, leaves_stale_in_range);
+        const auto leave = carried(f, s);
         // Occlusion and blocking: a body in the docking position, or a
         // foreign body in the way, hides the beacon (table 2, #7).
         if (!st.face.beacon || c.is_obstructed(s)) robot_step(slot, f, NewcomerEvent::BeaconLost, StepKind::LoseBeacon, s, leave);
@@ -176,7 +223,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           robot_step(slot, f, NewcomerEvent::HeardExpelling, StepKind::HearExpelling, s, leave);
           lost_copy(slot, s, Message::Expelling);
         }
-        if (hardened && !f.robot.granted) {
+        if (repeats.in_range) {
           // The recruiter hears the repeated MSG-InRange: the first reserves
           // the face; a face reserved for a grantee nobody here knows to be
           // granted (its MSG-Grant was lost) grants again.
@@ -208,8 +255,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           ignored_crosstalk(slot, s, Message::InRange);
         }
         if (st.face.beacon && !c.is_obstructed(s)) {
-          robot_step(slot, f, NewcomerEvent::Aligned, StepKind::Align, s,
-                     send_one_shot(s, &SiteState::ready_pending, Message::DockingReady));
+          robot_step(slot, f, NewcomerEvent::Aligned, StepKind::Align, s, carried(f, s));
         }
         if (c.may_stall(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, leave);
         die();
@@ -221,10 +267,9 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           break;
         }
         if (c.may_stall(s)) {
-          robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s,
-                     with_stale_copy(s, &SiteState::ready_pending, hardened && st.face.status == FaceStatus::Reserved));
+          robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, carried(f, s));
         }
-        if (hardened) ignored_crosstalk(slot, s, Message::DockingReady);
+        if (repeats.docking_ready) ignored_crosstalk(slot, s, Message::DockingReady);
         die();
         break;
       case SwarmState::Recover:
@@ -234,9 +279,9 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           die();
           break;
         }
-        if (!f.robot.releasing) {
-          robot_step(slot, f, NewcomerEvent::Recovered, StepKind::Recover, 0, plain);
-        } else {
+        // The core recovers only a robot that is not telling its recruiter it gave up.
+        robot_step(slot, f, NewcomerEvent::Recovered, StepKind::Recover, 0, carried(f, 0));
+        if (repeats.release) {
           const FaceInput heard{true, st.face.status == FaceStatus::Reserved && !c.grantee[s]};
           const OrganismStep os = c.face_event(s, FaceEvent::ReleaseReceived, heard);
           if (os.handled && os.face.ack_release) {
