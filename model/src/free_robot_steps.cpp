@@ -257,7 +257,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
         if (st.face.beacon && !c.is_obstructed(s)) {
           robot_step(slot, f, NewcomerEvent::Aligned, StepKind::Align, s, carried(f, s));
         }
-        if (c.may_stall(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, leave);
+        if (c.may_stall_aligning(s)) robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, leave);
         die();
         break;
       }
@@ -266,7 +266,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
           robot_step(slot, f, NewcomerEvent::LockSensed, StepKind::SenseLock, s, joined(slot));
           break;
         }
-        if (c.may_stall(s)) {
+        if (c.may_stall_docking(s)) {
           robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, carried(f, s));
         }
         if (repeats.docking_ready) ignored_crosstalk(slot, s, Message::DockingReady);

@@ -278,8 +278,10 @@ std::string name_of(const RunSpec& s) {
 
 TEST(CoreOutputs, HardenedSingleEntryQueuedCopiesCarryTheirCount) {
   // The instance where the copies queued behind the organism info used to
-  // carry no count, and the core refused every one of them.
-  const RunSpec spec{.shape = "B0L0R0", .strategy = kSingle, .variant = model::Variant::Hardened, .free_robots = 2};
+  // carry no count, and the core refused every one of them (729, with the
+  // knock-out from the docking position, then the default; 507 without it).
+  const RunSpec spec{.shape = "B0L0R0", .strategy = kSingle, .variant = model::Variant::Hardened, .free_robots = 2,
+                     .faults = "jostle"};
   const Tally t = check_everywhere(spec);
   EXPECT_EQ(t.refused, 0u);
   EXPECT_EQ(t.queued_with_count, 729u);
