@@ -7,19 +7,13 @@
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/sim/conformance.hpp"
 #include "morphcheck/sim/experiment.hpp"
+#include "small_experiment.hpp"
 
 namespace morphcheck::sim {
 namespace {
 
 ExperimentConfig small(model::Strategy strategy, std::uint64_t seed = 7) {
-  ExperimentConfig c;
-  c.target = organisms::resolve_shape("BB00").tree;  // three robots in a line
-  c.protocol.strategy = strategy;
-  c.robots = 8;
-  c.seed = seed;
-  c.def.arena_side_m = 3.0;  // a small arena, so the few free robots find the organism soon
-  c.time_limit_s = 1200.0;
-  return c;
+  return small_experiment(strategy, seed, 1200.0);
 }
 
 // Runs until the shape is finished (the monitor's part ends there) or time is up.

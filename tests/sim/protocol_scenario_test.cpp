@@ -6,19 +6,13 @@
 
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/sim/experiment.hpp"
+#include "small_experiment.hpp"
 
 namespace morphcheck::sim {
 namespace {
 
 ExperimentConfig small(model::Strategy strategy, std::uint64_t seed = 7) {
-  ExperimentConfig c;
-  c.target = organisms::resolve_shape("BB00").tree;  // three robots in a line
-  c.protocol.strategy = strategy;
-  c.robots = 8;
-  c.seed = seed;
-  c.def.arena_side_m = 3.0;  // a small arena, so the few free robots find the organism soon
-  c.time_limit_s = 3600.0;
-  return c;
+  return small_experiment(strategy, seed, 3600.0);
 }
 
 TEST(ProtocolScenario, ThreeRobotsAssembleBySingleEntry) {
