@@ -195,6 +195,7 @@ void run(const SimulateOptions& o) {
     interrupted = InterruptGuard::flag()->load();
   } while (!interrupted && experiment.step());
   if (monitor) monitor->observe();
+  const sim::ConformanceReport* conformance = monitor ? &monitor->finish() : nullptr;
   for (; printed < experiment.events().size(); ++printed) {
     if (!o.json) std::cout << event_text(experiment.events()[printed], experiment, shapes) << '\n';
   }
@@ -255,7 +256,7 @@ void run(const SimulateOptions& o) {
     out["trajectory_hash"] = fmt::format("{:016x}", world.trajectory_hash());
     out["svg"] = svg_files;
     out["interrupted"] = interrupted;
-    if (monitor) out["conformance"] = conformance_json(monitor->finish());
+    if (conformance) out["conformance"] = conformance_json(*conformance);
     std::cout << out.dump(2) << '\n';
   } else {
     std::cout << "summary\n";
@@ -283,12 +284,12 @@ void run(const SimulateOptions& o) {
                              totals.children_lost ? fmt::format(", by T_u: {}", totals.children_lost) : std::string());
     std::cout << fmt::format("  simulated {:.1f} s in {:.2f} s of wall time ({:.0f}x real time)\n", world.time_s(), wall_s,
                              wall_s > 0 ? world.time_s() / wall_s : 0.0);
-    if (monitor) print_conformance(monitor->finish(), std::cout);
+    if (conformance) print_conformance(*conformance, std::cout);
     if (interrupted) std::cout << fmt::format("  interrupted at {:.1f} s: the run is incomplete\n", world.time_s());
   }
   // A missing step is a finding even in an interrupted run; otherwise an
   // interrupted run is incomplete.
-  if (monitor) set_exit_code(conformance_exit_code(monitor->finish()));
+  if (conformance) set_exit_code(conformance_exit_code(*conformance));
   if (interrupted && exit_code() != 1) set_exit_code(kExitIncomplete);
 }
 
