@@ -3,7 +3,9 @@
 // faults), in the permissive world (the first checker's instances, state
 // for state) and in the exclusive world with bodies (the default). Reported as
 // counters: distinct states per second, transitions per second, bytes per
-// stored state. The second argument is the visited set (state_store.hpp):
+// stored state. Every instance has the fault `jostle` (the knock-out of a
+// robot in Docking), so that they stay the instances docs/performance.md
+// measured before it left the default. The second argument is the visited set (state_store.hpp):
 // store:0 is the default layout (automatic), store:2 the plain table of whole
 // states, so the compact set's price in time is measured, not guessed.
 // Run a release build:
@@ -55,11 +57,11 @@ constexpr auto kMultiple = model::Strategy::MultipleEntries;
 constexpr auto kPermissive = model::WorldKind::Permissive;
 constexpr auto kExclusive = model::WorldKind::Exclusive;
 
-void Organism2SingleK3IrLoss(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss", kPermissive); }
-void Organism2MultipleK3IrLoss(benchmark::State& s) { explore(s, kMultiple, "organism2", 3, "ir-loss", kPermissive); }
-void Organism2MultipleK2(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "none", kPermissive); }
-void Organism2SingleK3IrLossBodies(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss", kExclusive); }
-void Organism2MultipleK2Bodies(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "none", kExclusive); }
+void Organism2SingleK3IrLoss(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss,jostle", kPermissive); }
+void Organism2MultipleK3IrLoss(benchmark::State& s) { explore(s, kMultiple, "organism2", 3, "ir-loss,jostle", kPermissive); }
+void Organism2MultipleK2(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "jostle", kPermissive); }
+void Organism2SingleK3IrLossBodies(benchmark::State& s) { explore(s, kSingle, "organism2", 3, "ir-loss,jostle", kExclusive); }
+void Organism2MultipleK2Bodies(benchmark::State& s) { explore(s, kMultiple, "organism2", 2, "jostle", kExclusive); }
 
 // Threads 1 and 2; the default visited set, and the plain one.
 void arguments(benchmark::internal::Benchmark* b) {
