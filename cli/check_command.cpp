@@ -72,6 +72,7 @@ struct CheckOptions {
   std::string fairness = "weak";
   std::string world = "exclusive";
   bool stalled_leave_cell = false;
+  std::string docking_give_up = std::string(model::to_string(model::kDefaultDockingGiveUp));
   bool replay = false;   // replay each counterexample in Box2D (replay_option.hpp)
   std::string engine = "explicit";  // or z3 (check_z3.hpp)
   int depth = 0;                     // --engine z3: BMC to this depth; 0: prove for all K
@@ -83,7 +84,8 @@ struct CheckOptions {
 model::Instance make_instance(const CheckOptions& o, const organisms::Shape& shape, model::Strategy strategy) {
   // The same instance `sweep` builds (instance_options.hpp).
   const std::optional<int> k = parse_free_robots(o.free_robots);
-  model::Instance inst = build_instance({o.variant, o.mutant, k.value_or(1), o.faults, !o.no_socket, !o.no_jostling, o.world, !o.stalled_leave_cell},
+  model::Instance inst = build_instance({o.variant, o.mutant, k.value_or(1), o.faults, !o.no_socket, !o.no_jostling, o.world, !o.stalled_leave_cell,
+                                         o.docking_give_up},
                                         shape.tree, strategy);
   if (!o.order_file.empty()) {
     try {
@@ -381,6 +383,7 @@ void register_check_command(CLI::App& app) {
                   "permissive: no bodies, nothing occludes")->capture_default_str();
   cmd->add_flag("--stalled-leave-cell", opts->stalled_leave_cell,
                 "Exclusive world: a stalled robot backs out of its cell at once, instead of keeping it until it recovers");
+  cmd->add_option("--docking-give-up", opts->docking_give_up, kDockingGiveUpHelp)->capture_default_str();
   cmd->add_flag("--replay", opts->replay,
                 "Replay each counterexample with the real controller in Box2D and report the reproduction rate");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");

@@ -50,7 +50,8 @@ nlohmann::ordered_json options_json(const ExportOptions& o) {
   return {{"shape", o.shape},          {"strategy", o.strategy},         {"variant", o.instance.variant},
           {"mutant", o.instance.mutant}, {"free_robots", o.instance.free_robots}, {"faults", o.instance.faults},
           {"properties", o.properties}, {"world", o.instance.world},    {"stalled_leave_cell", o.stalled_leave_cell},
-          {"no_socket", o.no_socket},   {"no_jostling", o.no_jostling}, {"from", o.from}};
+          {"no_socket", o.no_socket},   {"no_jostling", o.no_jostling}, {"from", o.from},
+          {"docking_give_up", o.instance.docking_give_up}};
 }
 
 /// The model of an instance from the options (shared with import-trail, which reads them back from the map).
@@ -83,8 +84,9 @@ Built build(ExportOptions o) {
 }
 
 std::string instance_text(const ExportOptions& o) {
-  return fmt::format("{} --strategy {} --variant {} -k {} --faults {} --world {}{}{}{} --mutant {} --property {}", o.shape,
+  return fmt::format("{} --strategy {} --variant {} -k {} --faults {} --world {} --docking-give-up {}{}{}{} --mutant {} --property {}", o.shape,
                      o.strategy, o.instance.variant, o.instance.free_robots, o.instance.faults, o.instance.world,
+                     o.instance.docking_give_up,
                      o.stalled_leave_cell ? " --stalled-leave-cell" : "", o.no_socket ? " --no-socket" : "",
                      o.no_jostling ? " --no-jostling" : "", o.instance.mutant, o.properties);
 }
@@ -158,6 +160,8 @@ int run_import(const ImportOptions& o) {
     eo.stalled_leave_cell = j.at("stalled_leave_cell").get<bool>();
     eo.no_socket = j.at("no_socket").get<bool>();
     eo.no_jostling = j.at("no_jostling").get<bool>();
+    // Maps written before the give-up was a rule of the model had none.
+    eo.instance.docking_give_up = j.value("docking_give_up", std::string("off"));
   } catch (const nlohmann::json::exception& e) {
     throw InputError(fmt::format("{}: not a morphcheck-promela-map (its options): {}", o.map_file, e.what()));
   }
@@ -206,6 +210,7 @@ void register_export_command(CLI::App& app) {
   cmd->add_flag("--stalled-leave-cell", opts->stalled_leave_cell, "As for check");
   cmd->add_flag("--no-socket", opts->no_socket, "No power socket north of the seed");
   cmd->add_flag("--no-jostling", opts->no_jostling, "As for check");
+  cmd->add_option("--docking-give-up", opts->instance.docking_give_up, kDockingGiveUpHelp)->capture_default_str();
   cmd->add_option("--mutant", opts->instance.mutant, "Plant a known bug, as for check")->capture_default_str();
   cmd->add_option("--from", opts->from,
                   "rules: from the Z3 engine's transition system (nothing explored; refuses what that encoding refuses); "

@@ -11,6 +11,10 @@
 
 namespace morphcheck::cli {
 
+const char* const kDockingGiveUpHelp =
+    "The controller's stuck-docking give-up (a robot in Docking with no lock recovers): after-delivery (once its "
+    "MSG-DockingReady can start no lock any more), any-time (at any moment in Docking), off (the paper's FSM)";
+
 model::Instance build_instance(const InstanceOptions& o, const organisms::Tree& target, model::Strategy strategy) {
   model::Instance inst;
   inst.target = target;
@@ -37,6 +41,11 @@ model::Instance build_instance(const InstanceOptions& o, const organisms::Tree& 
   inst.stalled_keep_cell = o.stalled_keep_cell;
   inst.grid.socket = o.socket;
   inst.jostling = o.jostling;
+  const auto give_up = model::parse_docking_give_up(o.docking_give_up);
+  if (!give_up) {
+    throw InputError(fmt::format("unknown --docking-give-up '{}': expected after-delivery, any-time or off", o.docking_give_up));
+  }
+  inst.docking_give_up = *give_up;
   return inst;
 }
 

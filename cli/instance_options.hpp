@@ -19,7 +19,11 @@ struct InstanceOptions {
   bool jostling = true;
   std::string world = "exclusive";  // model.md §3: bodies on the grid, or the permissive world without them
   bool stalled_keep_cell = true;    // exclusive world: a stalled robot keeps its cell until it has recovered
+  std::string docking_give_up = std::string(model::to_string(model::kDefaultDockingGiveUp));
 };
+
+/// The help text of --docking-give-up (check, sweep, export).
+extern const char* const kDockingGiveUpHelp;
 
 /// Throws InputError naming the bad option.
 model::Instance build_instance(const InstanceOptions& o, const organisms::Tree& target, model::Strategy strategy);

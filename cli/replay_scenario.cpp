@@ -68,6 +68,9 @@ sim::ReplayScenario replay_scenario(const reports::Trace& trace) {
   sc.socket = c.socket;
   sc.jostling = c.jostling;
   sc.jostle_fault = sc.faults.jostle;   // the knock-out of a robot in Docking, a named fault
+  const auto give_up = model::parse_docking_give_up(c.docking_give_up);
+  if (!give_up) throw InputError(fmt::format("trace configuration: unknown docking give-up \"{}\"", c.docking_give_up));
+  sc.docking_give_up = *give_up;
   sc.world = c.world;
   sc.property = c.property;
   for (const reports::TraceCell& cell : trace.initial_cells) sc.initial_organism.push_back(cell.robot);
@@ -83,6 +86,7 @@ sim::ReplayScenario replay_scenario(const reports::Trace& trace) {
     for (const reports::TraceInput& in : t.inputs) s.inputs.push_back({in.robot, in.event, in.face, in.after});
     s.becomes = t.becomes;
     s.site = site_in(t.event);
+    s.give_up = t.event.rfind(model::kGiveUpEvent, 0) == 0;
     sc.steps.push_back(std::move(s));
   }
   if (trace.version < 2) throw InputError("trace version 1 has no core inputs per step; the replay needs version 2");
@@ -101,7 +105,7 @@ nlohmann::ordered_json replay_configuration(const reports::TraceConfig& c, const
                    {"variant", c.variant},     {"mutation", c.mutation.empty() ? "none" : c.mutation},
                    {"free_robots", c.free_robots}, {"faults", c.faults.empty() ? "none" : c.faults},
                    {"socket", c.socket},       {"jostling", c.jostling}, {"world", c.world},
-                   {"property", c.property}};
+                   {"docking_give_up", c.docking_give_up}, {"property", c.property}};
   j["seed"] = o.seed;
   j["replay"] = {{"placements", o.placements},
                  {"named_settings", o.named_settings},

@@ -66,6 +66,7 @@ void run_sweep_case(const organisms::Tree& tree, const SweepCaseDef& sd, checker
   io.free_robots = c.config.free_robots;
   io.faults = c.config.faults;
   io.world = c.config.world;
+  io.docking_give_up = sd.docking_give_up;
   std::unique_ptr<model::AbstractModel> model;
   try {
     model = std::make_unique<model::AbstractModel>(build_instance(io, tree, *strategy));

@@ -10,6 +10,7 @@
 #include "replay_option.hpp"
 #include "morphcheck/checker/check_def.hpp"
 #include "morphcheck/checker/sweep.hpp"
+#include "morphcheck/model/docking_give_up.hpp"
 #include "morphcheck/organisms/tree.hpp"
 
 namespace morphcheck::cli {
@@ -21,6 +22,7 @@ struct SweepCaseDef {
   ReplayTally* replays = nullptr; // --replay: each counterexample replayed in Box2D
   bool explore_all = false;       // --explore-all: no early decisions (docs/checker.md, "Sweeps")
   bool symmetry = true;           // search self-mirror shapes up to the mirror image; --no-symmetry: every state
+  std::string docking_give_up = std::string(model::to_string(model::kDefaultDockingGiveUp));  // as for check
 };
 
 /// Fills status, verdicts, property, reason, trace_file, states, seconds of

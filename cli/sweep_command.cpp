@@ -54,6 +54,7 @@ struct SweepOptions {
   std::string strategies = "single,multiple";
   std::string variants = "paper";
   std::string worlds = "exclusive";
+  std::string docking_give_up = std::string(model::to_string(model::kDefaultDockingGiveUp));
   std::string ks = "1";
   std::vector<std::string> faults{"none"};
   std::string properties = "all";
@@ -151,7 +152,8 @@ std::vector<checker::SweepConfig> config_matrix(const SweepOptions& o) {
   if (out.empty()) throw InputError("the configuration matrix is empty");
   // Bad words fail here, once, not in every case.
   for (const auto& c : out) {
-    build_instance({c.variant, "none", c.free_robots, c.faults, true, true, c.world}, organisms::parse_sequence(""),
+    build_instance({c.variant, "none", c.free_robots, c.faults, true, true, c.world, true, o.docking_give_up},
+                   organisms::parse_sequence(""),
                    *model::parse_strategy(c.strategy));
   }
   return out;
@@ -247,6 +249,7 @@ int run_sweep(const SweepOptions& o) {
   sd.traces_dir = o.traces_dir;
   sd.explore_all = o.explore_all;
   sd.symmetry = !o.no_symmetry;
+  sd.docking_give_up = o.docking_give_up;
   ReplayTally replays;
   if (o.replay) sd.replays = &replays;
   if (!o.traces_dir.empty()) make_traces_dir(o.traces_dir);
@@ -370,6 +373,7 @@ void register_sweep_command(CLI::App& app) {
   cmd->add_option("--strategy", opts->strategies, "Comma-separated: single, multiple (or both)")->capture_default_str()->check(comma_list());
   cmd->add_option("--variant", opts->variants, "Comma-separated: paper, hardened")->capture_default_str()->check(comma_list());
   cmd->add_option("--world", opts->worlds, "Comma-separated: exclusive, permissive")->capture_default_str()->check(comma_list());
+  cmd->add_option("--docking-give-up", opts->docking_give_up, kDockingGiveUpHelp)->capture_default_str();
   cmd->add_option("--free-robots,-k", opts->ks, "Comma-separated K values")->capture_default_str()->check(comma_list());
   cmd->add_option("--faults", opts->faults,
                   "A fault set as for check (e.g. ir-loss,stall); repeat the option for several sets")

@@ -10,6 +10,7 @@ morphcheck_add_library(model
     src/robot.cpp
     src/disassembly.cpp
     src/face_timers.cpp
+    src/docking_give_up.cpp
     src/world.cpp
     src/site_state.cpp
     src/label.cpp

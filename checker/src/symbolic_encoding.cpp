@@ -468,17 +468,24 @@ void SymbolicEncoding::build_free_rules() {
         die();
         break;
       }
-      case SwarmState::Docking:
+      case SwarmState::Docking: {
         if (f.locked) {
           robot_step(NewcomerEvent::LockSensed, s, has, joined);
           break;
         }
-        robot_step(NewcomerEvent::Stalled, s, has && may_stall(faults.jostle),
-                   with_stale_copy(&SiteState::ready_pending,
-                                   [hardened](const SiteState& st) { return hardened && st.face.status == FaceStatus::Reserved; }));
+        auto leave_docking = with_stale_copy(&SiteState::ready_pending, [hardened](const SiteState& st) {
+          return hardened && st.face.status == FaceStatus::Reserved;
+        });
+        robot_step(NewcomerEvent::Stalled, s, has && may_stall(faults.jostle), leave_docking);
+        // As StepContext::may_give_up_docking: the controller's give-up, the core's Stalled.
+        const model::DockingGiveUp give_up = m_.instance().docking_give_up;
+        const z3::expr gives_up =
+            site_is(s, [&](const SiteState& st) { return model::may_give_up_docking(def, faults, give_up, st); });
+        robot_step(NewcomerEvent::Stalled, s, has && gives_up, leave_docking);
         if (hardened) ignored_crosstalk(has);
         die();
         break;
+      }
       case SwarmState::Recover:
         if (f.locked) {
           robot_step(NewcomerEvent::LockSensed, s, has, joined);

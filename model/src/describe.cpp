@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "morphcheck/model/docking_give_up.hpp"
+
 namespace morphcheck::model {
 
 namespace {
@@ -16,6 +18,7 @@ std::optional<NewcomerEvent> newcomer_event(StepKind kind) {
     case StepKind::Align: return NewcomerEvent::Aligned;
     case StepKind::SenseLock: return NewcomerEvent::LockSensed;
     case StepKind::Stall: return NewcomerEvent::Stalled;
+    case StepKind::GiveUp: return NewcomerEvent::Stalled;
     case StepKind::Recover: return NewcomerEvent::Recovered;
     case StepKind::Grant: return NewcomerEvent::Granted;
     case StepKind::ReceiveRelease: return NewcomerEvent::ReleaseAcked;
@@ -125,6 +128,9 @@ StepNote describe_step(const AbstractModel& m, const Decoded& before, const Labe
         break;
       case StepKind::LoseBeacon:
         note.event = fmt::format("lost the beacon of {}", where);
+        break;
+      case StepKind::GiveUp:
+        note.event = fmt::format("{} at {}: no lock within the give-up time", kGiveUpEvent, where);
         break;
       case StepKind::HearExpelling:
         note.messages.push_back({Message::Expelling, def.variant == Variant::Paper ? "a competitor at " + where : recruiter,

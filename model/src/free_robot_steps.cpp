@@ -269,6 +269,11 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
         if (c.may_stall_docking(s)) {
           robot_step(slot, f, NewcomerEvent::Stalled, StepKind::Stall, s, carried(f, s));
         }
+        // The controller's stuck-docking give-up: the core's Stalled, as the
+        // controller feeds it, under its own rule name (not a fault).
+        if (c.may_give_up_docking(s, st)) {
+          robot_step(slot, f, NewcomerEvent::Stalled, StepKind::GiveUp, s, carried(f, s));
+        }
         if (repeats.docking_ready) ignored_crosstalk(slot, s, Message::DockingReady);
         die();
         break;

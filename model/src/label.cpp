@@ -23,6 +23,7 @@ std::string_view step_kind_name(StepKind kind) {
     case StepKind::ReceiveInfo: return "receive-info";
     case StepKind::GrantTimeout: return "grant-timeout";
     case StepKind::CopyLost: return "copy-lost";
+    case StepKind::GiveUp: return "give-up";
   }
   return "?";
 }

@@ -31,6 +31,7 @@ bool is_free_kind(StepKind k) {
     case StepKind::HearRecruitment: case StepKind::LeaveLocate: case StepKind::SeeBeacon: case StepKind::LoseBeacon:
     case StepKind::HearExpelling: case StepKind::Align: case StepKind::SenseLock: case StepKind::Stall:
     case StepKind::Recover: case StepKind::Die: case StepKind::Grant: case StepKind::ReceiveRelease:
+    case StepKind::GiveUp:  // reads its own site's record (the copy in flight), as a face step of its cluster writes it
       return true;
     default:
       return false;

@@ -216,6 +216,11 @@ struct StepContext {
   /// the `jostle` fault, knocked out of the docking position by a competitor
   /// there: it stands flush against the face, out of the others' way.
   bool may_stall_docking(int s) const { return faults.stall || (faults.jostle && close[s] >= 2); }
+  /// A robot in Docking at s, no latch closed on it, may give up docking
+  /// (the controller's timer, docking_give_up.hpp).
+  bool may_give_up_docking(int s, const SiteState& st) const {
+    return model::may_give_up_docking(def, faults, m.instance().docking_give_up, st);
+  }
   /// The recruiting neighbour faces a crosstalk copy of a message to s can reach.
   SideList crosstalk_faces(int s) const;
   /// The core's input for one event on site s's face, and the recruiter's step for it.

@@ -139,6 +139,7 @@ std::string any_k_to_json(const checker::AnyKResult& r, const CheckContext& ctx)
              {"socket", inst.grid.socket},
              {"jostling", inst.jostling},
              {"world", model::to_string(inst.world)},
+             {"docking_give_up", model::to_string(inst.docking_give_up)},
              {"properties", props},
              {"threads", ctx.threads}}},
            {"verdicts", verdicts},

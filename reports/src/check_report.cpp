@@ -42,6 +42,7 @@ json configuration(const checker::ProtocolSystem& system, const checker::CheckRe
           {"socket", inst.grid.socket},
           {"jostling", inst.jostling},
           {"world", model::to_string(inst.world)},
+          {"docking_give_up", model::to_string(inst.docking_give_up)},
           {"properties", props},
           {"threads", ctx.threads}};
 }

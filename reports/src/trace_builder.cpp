@@ -50,6 +50,7 @@ Trace build_trace(const checker::ProtocolSystem& system, const checker::Countere
   c.jostling = m.instance().jostling;
   c.stalled_keep_cell = m.instance().stalled_keep_cell;
   c.world = std::string(model::to_string(m.instance().world));
+  c.docking_give_up = std::string(model::to_string(m.instance().docking_give_up));
   c.property = std::string(properties::info(property).name);
 
   model::Decoded d;

@@ -24,6 +24,7 @@ namespace {
 constexpr std::array<std::string_view, 2> kStrategies{"single", "multiple"};
 constexpr std::array<std::string_view, 2> kVariants{"paper", "hardened"};
 constexpr std::array<std::string_view, 2> kWorlds{"exclusive", "permissive"};
+constexpr std::array<std::string_view, 3> kGiveUps{"off", "after-delivery", "any-time"};
 constexpr std::array<std::string_view, 8> kProperties{
     "no-double-docking", "no-overlap",  "lock-on-sender",     "shape-correct",
     "beacon-discipline", "no-deadlock", "always-assemblable", "eventually-assembled"};
@@ -217,6 +218,7 @@ std::string trace_to_json(const Trace& t) {
               {"jostling", t.config.jostling},
               {"stalled_keep_cell", t.config.stalled_keep_cell},
               {"world", t.config.world},
+              {"docking_give_up", t.config.docking_give_up},
               {"property", t.config.property}};
   json steps = json::array();
   for (const TraceStep& s : t.steps) {
@@ -297,6 +299,9 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
   t.config.stalled_keep_cell = r.optional_boolean(c, cp, "stalled_keep_cell", true);
   // Version 1 traces were all written in the world now called permissive.
   t.config.world = version >= 2 ? r.word(r.member(c, cp, "world"), cp + "/world", kWorlds) : "permissive";
+  // Versions 1 to 3 were written by a model whose Docking had no give-up.
+  t.config.docking_give_up =
+      version >= 4 ? r.word(r.member(c, cp, "docking_give_up"), cp + "/docking_give_up", kGiveUps) : "off";
   t.config.property = r.word(r.member(c, cp, "property"), cp + "/property", kProperties);
   if (const auto it = doc.find("initial_cells"); it != doc.end()) t.initial_cells = cells_from(r, *it, "/initial_cells");
 

@@ -147,6 +147,9 @@ model::Instance instance_of(const TraceConfig& c, const Failer& f) {
   inst.grid.socket = c.socket;
   inst.jostling = c.jostling;
   inst.stalled_keep_cell = c.stalled_keep_cell;
+  const auto give_up = model::parse_docking_give_up(c.docking_give_up);
+  if (!give_up) f.fail(cp + "/docking_give_up", fmt::format("unknown docking give-up {}", quoted(c.docking_give_up)));
+  inst.docking_give_up = *give_up;
   return inst;
 }
 

@@ -622,7 +622,9 @@ class Replayer {
           if (organisms::side_name(s) == e.input->face) faults_.arm_lock_failure(b, face_of(s));
         }
       }
-      faults_.set_stalled(b, e.input->event == "stalled" && (sc_.faults.stall || knock_out(q.front(), name, b)));
+      // The model's give-up is the controller's own timer: it runs out by itself.
+      const bool give_up = sc_.steps[static_cast<std::size_t>(e.step)].give_up;
+      faults_.set_stalled(b, e.input->event == "stalled" && !give_up && (sc_.faults.stall || knock_out(q.front(), name, b)));
     }
   }
 

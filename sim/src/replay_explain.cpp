@@ -165,7 +165,8 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
       return {fmt::format("{} at {}", did, site), rule::kOneBody};
     }
   }
-  if (observed == "stalled" && !sc.faults.stall && state.rfind("Recover", 0) == 0) {
+  if (observed == "stalled" && !sc.faults.stall && sc.docking_give_up == model::DockingGiveUp::Off &&
+      state.rfind("Recover", 0) == 0) {
     return {fmt::format("{}: the controller's stuck-docking give-up fired (ours: 10 s in Docking without a lock)", did),
             rule::kGiveUp};
   }

@@ -63,9 +63,12 @@ double deadlock_window_s(const SimDef& def, const model::ProtocolDef& protocol, 
 
 ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options) {
   std::vector<ReplayControl> controls{ReplayControl{}};
-  // The model's Docking leaves only by the lock or by a stall, a fault the
-  // trace's model may not have; our controller gives up after 10 s.
-  if (options.named_settings && !scenario.faults.stall) controls.push_back(ReplayControl{false});
+  // A model without the give-up (`off`, and every trace before version 4)
+  // leaves Docking only by the lock or by a stall, a fault it may not have;
+  // our controller gives up after 10 s. A model with it needs no setting.
+  if (options.named_settings && !scenario.faults.stall && scenario.docking_give_up == model::DockingGiveUp::Off) {
+    controls.push_back(ReplayControl{false});
+  }
   const int placements = std::max(1, options.placements);
   std::optional<ReplayResult> first;
   int attempts = 0;

@@ -1,7 +1,7 @@
 morphcheck_add_test(checker_test
   SOURCES fault_free_test.cpp competition_test.cpp faults_test.cpp mutation_test.cpp closed_site_test.cpp
           engine_test.cpp trace_test.cpp world_test.cpp mirror_symmetry_test.cpp property_tables_test.cpp
-          by_construction_test.cpp core_outputs_test.cpp
+          by_construction_test.cpp core_outputs_test.cpp docking_give_up_test.cpp
   LIBS morphcheck::checker morphcheck::reports morphcheck::organisms morphcheck::properties
   LABELS checker)
 

@@ -26,9 +26,21 @@ TEST(CheckCli, AllHoldExitsZero) {
 }
 
 TEST(CheckCli, ViolationExitsOne) {
-  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss", "-q"});
+  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.out.find("no-deadlock          violated  (counterexample of 4 steps)"), std::string::npos) << r.out;
+}
+
+TEST(CheckCli, TheGiveUpIsAnOptionWithItsDefaultInTheReport) {
+  // F5: the default give-up recovers a lost MSG-DockingReady; `off` is the paper's FSM.
+  const auto on = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "-q"});
+  EXPECT_EQ(on.exit_code, 0) << on.out;
+  EXPECT_NE(on.out.find("no-deadlock          holds"), std::string::npos) << on.out;
+  const auto bad = run_morphcheck({"check", "B0", "--docking-give-up", "sometimes", "-q"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("unknown --docking-give-up 'sometimes': expected after-delivery, any-time or off"), std::string::npos)
+      << bad.err;
+  EXPECT_EQ(bad.out, "");
 }
 
 TEST(CheckCli, LimitExitsThreeAndNeverSaysHolds) {
@@ -93,12 +105,14 @@ TEST(CheckCli, BadInputExitsTwoWithTheReason) {
 }
 
 TEST(CheckCli, JsonHasTheDocumentedKeys) {
-  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "--json", "-q"});
+  const auto r =
+      run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--json", "-q"});
   ASSERT_EQ(r.exit_code, 1);
   const json doc = json::parse(r.out);
   EXPECT_EQ(doc["format"], "morphcheck-check");
   EXPECT_EQ(doc["version"], 1);
   EXPECT_EQ(doc["configuration"]["faults"], "ir-loss:docking-ready");
+  EXPECT_EQ(doc["configuration"]["docking_give_up"], "off");
   EXPECT_EQ(doc["configuration"]["free_robots"], 1);
   ASSERT_EQ(doc["verdicts"].size(), 6u);
   EXPECT_EQ(doc["configuration"]["world"], "exclusive");
@@ -170,12 +184,14 @@ TEST(CheckCli, JsonSaysHowTheVisitedSetKeptTheStates) {
 
 TEST(CheckCli, TraceFileIsWrittenAndPrinted) {
   const auto file = temp_path("trace.json");
-  const auto r = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "-q", "--trace", file.string()});
+  const auto r = run_morphcheck(
+      {"check", "B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "-q", "--trace", file.string()});
   ASSERT_EQ(r.exit_code, 1) << r.err;
   std::ifstream in(file);
   const json doc = json::parse(in);
   EXPECT_EQ(doc["format"], "morphcheck-trace");
-  EXPECT_EQ(doc["version"], 3);  // 2: configuration.world, steps[].inputs; 3: the fault jostle
+  // 2: configuration.world, steps[].inputs; 3: the fault jostle; 4: configuration.docking_give_up
+  EXPECT_EQ(doc["version"], 4);
   EXPECT_EQ(doc["configuration"]["property"], "no-deadlock");
   EXPECT_EQ(doc["steps"].size(), 6u);
   const auto t = run_morphcheck({"trace", file.string()});
@@ -190,7 +206,7 @@ TEST(CheckCli, TraceRejectsAFileOfAnotherVersion) {
   std::ofstream(file) << R"({"format": "morphcheck-trace", "version": 99, "steps": []})";
   const auto t = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(t.exit_code, 2);
-  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 3"), std::string::npos) << t.err;
+  EXPECT_NE(t.err.find("trace version 99 is not supported: expected 1 to 4"), std::string::npos) << t.err;
   std::ofstream(file) << "{\n  \"format\": \"morphcheck-trace\",\n  \"version\": 1,,\n}";
   const auto bad = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(bad.exit_code, 2);

@@ -30,6 +30,7 @@ struct RunSpec {
   checker::StoreKind store = checker::StoreKind::automatic;
   std::size_t plain_store_bytes = 0;  // CheckDef::plain_store_bytes
   bool reduction = false;  // partial-order reduction (CheckDef::reduction)
+  model::DockingGiveUp docking_give_up = model::kDefaultDockingGiveUp;
 };
 
 struct CheckRun {
@@ -58,6 +59,7 @@ inline model::Instance instance_for(const RunSpec& spec) {
   inst.jostling = spec.jostling;
   inst.world = spec.world;
   inst.stalled_keep_cell = spec.stalled_keep_cell;
+  inst.docking_give_up = spec.docking_give_up;
   return inst;
 }
 

@@ -74,7 +74,7 @@ TEST(Engine, CounterexamplesReplayFromTheInitialState) {
 TEST(Engine, ShortestCounterexample) {
   // No path to a deadlock shorter than the one reported exists: the search
   // is breadth-first, so the violation depth is the trace length.
-  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss"});
+  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss", .docking_give_up = model::DockingGiveUp::Off});
   const auto& o = run.outcome(PropertyId::NoDeadlock);
   ASSERT_EQ(o.verdict, Verdict::Violated);
   EXPECT_EQ(o.trace->length(), 4u);  // open, hear, beacon (InRange lost), align (DockingReady lost)

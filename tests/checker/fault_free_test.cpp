@@ -54,6 +54,7 @@ struct Golden {
   std::uint64_t states;
   std::uint64_t transitions;
   std::uint32_t depth;
+  model::DockingGiveUp give_up = model::kDefaultDockingGiveUp;
 };
 
 TEST(FaultFree, GoldenStateCounts) {
@@ -62,16 +63,19 @@ TEST(FaultFree, GoldenStateCounts) {
       {"B0", kMultiple, 1, "none", 12, 15, 7},
       {"organism2", kSingle, 1, "none", 371, 888, 77},
       {"organism2", kMultiple, 1, "none", 10336, 27675, 67},
-      {"organism2", kSingle, 2, "none", 10408, 34367, 80},
-      // The first checker's model: no bodies, and a jostle that also
-      // knocked robots out of Docking (the fault `jostle` now): its counts, unchanged.
-      {"organism2", kSingle, 2, "jostle", 19253, 63867, 91},
+      // Without bodies two robots may dock at one face, and the one whose
+      // MSG-DockingReady went into the other's copy may give up: more transitions, no new state.
+      {"organism2", kSingle, 2, "none", 10408, 37194, 80},
+      {"organism2", kSingle, 2, "none", 10408, 34367, 80, model::DockingGiveUp::Off},
+      // The first checker's model: no bodies, no give-up, and a jostle that
+      // also knocked robots out of Docking (the fault `jostle` now): its counts, unchanged.
+      {"organism2", kSingle, 2, "jostle", 19253, 63867, 91, model::DockingGiveUp::Off},
   };
   for (const Golden& g : cases) {
     const CheckRun run = run_check({.shape = g.shape, .strategy = g.strategy, .free_robots = g.k, .faults = g.faults,
-                                    .world = kPermissive});
+                                    .world = kPermissive, .docking_give_up = g.give_up});
     SCOPED_TRACE(std::string(g.shape) + " " + std::string(model::to_string(g.strategy)) + " K=" + std::to_string(g.k) + " " +
-                 g.faults);
+                 g.faults + " give-up " + std::string(model::to_string(g.give_up)));
     EXPECT_TRUE(run.result.exhausted);
     EXPECT_EQ(run.result.stats.states, g.states);
     EXPECT_EQ(run.result.stats.transitions, g.transitions);

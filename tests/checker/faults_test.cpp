@@ -23,9 +23,11 @@ bool trace_has(const checker::Counterexample& cx, model::StepKind kind, bool del
   });
 }
 
-TEST(Faults, LostDockingReadyLeavesTheNewcomerWaitingForEver) {
+TEST(Faults, LostDockingReadyLeavesTheNewcomerWaitingForEverWithoutTheGiveUp) {
+  // F5, in the paper's FSM (the default give-up recovers: docking_give_up_test.cpp).
   for (model::Strategy s : {kSingle, kMultiple}) {
-    const CheckRun run = run_check({.shape = "B0", .strategy = s, .faults = "ir-loss:docking-ready"});
+    const CheckRun run = run_check({.shape = "B0", .strategy = s, .faults = "ir-loss:docking-ready",
+                                    .docking_give_up = model::DockingGiveUp::Off});
     const auto& o = run.outcome(PropertyId::NoDeadlock);
     ASSERT_EQ(o.verdict, Verdict::Violated);
     EXPECT_EQ(o.trace->length(), 6u);
@@ -54,8 +56,8 @@ TEST(Faults, LostNewRobotAttachedLeavesARobotOutOfStep) {
   EXPECT_EQ(run.verdict(PropertyId::ShapeCorrect), Verdict::Holds);
 }
 
-TEST(Faults, FailedLockDeadlocksThePaperVariant) {
-  const CheckRun run = run_check({.shape = "B0", .faults = "dock-fail"});
+TEST(Faults, FailedLockDeadlocksThePapersFsm) {
+  const CheckRun run = run_check({.shape = "B0", .faults = "dock-fail", .docking_give_up = model::DockingGiveUp::Off});
   EXPECT_EQ(run.verdict(PropertyId::NoDeadlock), Verdict::Violated);
 }
 

@@ -31,6 +31,7 @@ struct Spec {
   Fairness fairness = Fairness::Weak;
   bool jostling = true;
   model::WorldKind world = model::WorldKind::Exclusive;
+  model::DockingGiveUp give_up = model::kDefaultDockingGiveUp;
 };
 
 struct LiveRun {
@@ -52,6 +53,7 @@ LiveRun run(const Spec& s) {
   inst.faults = model::faults_for(inst.protocol, model::parse_faults(s.faults));  // as check builds it
   inst.jostling = s.jostling;
   inst.world = s.world;
+  inst.docking_give_up = s.give_up;
   LiveRun r;
   r.model = std::make_unique<model::AbstractModel>(std::move(inst));
   r.system = std::make_unique<ProtocolSystem>(*r.model);
@@ -226,8 +228,8 @@ TEST(LivenessProtocol, WithoutFairnessTwoRobotsCanTakeTurnsForEver) {
   EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds);
 }
 
-TEST(LivenessProtocol, LostDockingReadyLeavesB0UnassemblableInThePaperVariant) {
-  const LiveRun r = run({.faults = "ir-loss:docking-ready"});
+TEST(LivenessProtocol, LostDockingReadyLeavesB0UnassemblableInThePapersFsm) {
+  const LiveRun r = run({.faults = "ir-loss:docking-ready", .give_up = model::DockingGiveUp::Off});
   const auto& always = r.outcome(kAlwaysAssemblable);
   ASSERT_EQ(always.verdict, Verdict::Violated);
   ASSERT_TRUE(always.trace);
@@ -279,12 +281,38 @@ TEST(LivenessProtocol, MultipleEntriesDockInFewerRoundsThanSingleEntry) {
   EXPECT_EQ(*multiple.result.metrics.fewest_rounds, 1u);
 }
 
+TEST(LivenessProtocol, WithTheGiveUpALostDockingReadyIsRetriedAndOnlyAFairLossForEverStopsIt) {
+  // B0, paper, MSG-DockingReady may be lost, the default give-up: the robot
+  // whose message was lost gives up, recovers and tries again. Completion
+  // stays reachable from every state, K = 1 and 2, and nothing deadlocks;
+  // eventually-assembled fails only on the lasso that loses the message on
+  // every try (the lossy twin of the aligning step serves its class).
+  struct Figure {
+    int k;
+    Fairness fairness;
+    std::size_t lasso;
+  };
+  for (const Figure& fig : {Figure{1, Fairness::Weak, 8}, Figure{1, Fairness::Strong, 17}, Figure{2, Fairness::Weak, 8},
+                            Figure{2, Fairness::Strong, 23}}) {
+    SCOPED_TRACE("K=" + std::to_string(fig.k) + " " + std::string(to_string(fig.fairness)));
+    const LiveRun r = run({.free_robots = fig.k, .faults = "ir-loss:docking-ready", .fairness = fig.fairness, .jostling = false});
+    ASSERT_TRUE(r.result.exhausted);
+    EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds);
+    const auto& o = r.outcome(kEventuallyAssembled);
+    expect_fair_lasso(*r.system, o, fig.fairness);
+    EXPECT_EQ(o.trace->length(), fig.lasso);
+    EXPECT_EQ(*o.trace->loop_start, 1u);
+    EXPECT_GE(count_kind(*o.trace, 1, model::StepKind::GiveUp), 1u);
+  }
+}
+
 TEST(LivenessProtocol, LostDockingReadyWithACompetitorIsALivelockInTheWorldWithBodies) {
-  // B0, paper, K = 2, MSG-DockingReady may be lost. The robot whose message
-  // was lost waits in Docking at the docking position for ever; its body
-  // blocks the site, so the competitor keeps hearing MSG-Recruitment and
-  // giving up (a collision): a livelock, not a deadlock.
-  const Spec lost{.free_robots = 2, .faults = "ir-loss:docking-ready", .jostling = false};
+  // F11, in the paper's FSM (give-up off). B0, paper, K = 2, MSG-DockingReady
+  // may be lost. The robot whose message was lost waits in Docking at the
+  // docking position for ever; its body blocks the site, so the competitor
+  // keeps hearing MSG-Recruitment and giving up (a collision): a livelock,
+  // not a deadlock.
+  const Spec lost{.free_robots = 2, .faults = "ir-loss:docking-ready", .jostling = false, .give_up = model::DockingGiveUp::Off};
   for (Fairness f : {Fairness::Weak, Fairness::Strong}) {
     SCOPED_TRACE(to_string(f));
     Spec spec = lost;
@@ -325,7 +353,7 @@ TEST(LivenessProtocol, LostDockingReadyWithACompetitorIsALivelockInTheWorldWithB
 }
 
 TEST(LivenessProtocol, LostDockingReadyWithTheJostleFaultPinnedFigures) {
-  // The same instance with the knock-out (the fault `jostle`): always-assemblable fails
+  // F10 in the paper's FSM: the same instance with the knock-out (the fault `jostle`): always-assemblable fails
   // in 4 steps; the fair lassos are 11 steps (weak) and 30 steps (strong),
   // both from step 1. (no-deadlock fails too here, for another reason: a
   // lock may close on a robot that stalled at the docking position, and the
@@ -333,7 +361,8 @@ TEST(LivenessProtocol, LostDockingReadyWithTheJostleFaultPinnedFigures) {
   const std::pair<Fairness, std::size_t> figures[] = {{Fairness::Weak, 11}, {Fairness::Strong, 30}};
   for (const auto& [f, length] : figures) {
     SCOPED_TRACE(to_string(f));
-    const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready,jostle", .fairness = f});
+    const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready,jostle", .fairness = f,
+                           .give_up = model::DockingGiveUp::Off});
     EXPECT_EQ(r.outcome(kAlwaysAssemblable).trace->length(), 4u);
     const auto& o = r.outcome(kEventuallyAssembled);
     expect_fair_lasso(*r.system, o, f);
@@ -346,7 +375,9 @@ TEST(LivenessProtocol, WeakFairnessNeverForcesAStall) {
   // Paper, B0, K = 2, MSG-DockingReady may be lost and robots may stall, no
   // jostling. Fairness ranges over robots' steps and deliveries, never over
   // faults (docs/checker.md, "Liveness").
-  const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready,stall", .jostling = false});
+  // The paper's FSM (give-up off): the robot in Docking waits there for ever.
+  const LiveRun r = run({.free_robots = 2, .faults = "ir-loss:docking-ready,stall", .jostling = false,
+                         .give_up = model::DockingGiveUp::Off});
   ASSERT_TRUE(r.result.exhausted);
   // The lasso is the stall cycle: a robot hears the face, sees the beacon,
   // stalls and recovers, for ever; it stalls because the run chooses to.
@@ -396,7 +427,11 @@ TEST(LivenessProtocol, NoFairnessForcesADeathOrLetsAFailedLockServe) {
   // copy, so eventually-assembled holds (it was violated by that one-step
   // cycle, 6 steps from step 5, while a failed lock served the face's class).
   for (Fairness f : {Fairness::Weak, Fairness::Strong}) {
-    const LiveRun r = run({.variant = model::Variant::Hardened, .faults = "dock-fail", .fairness = f, .jostling = false});
+    // The paper's FSM (give-up off); with the give-up the grantee gives up
+    // between failed locks, and the cycle of failing and giving up is weakly
+    // fair (a lasso of 8 steps), not strongly (measured with check).
+    const LiveRun r = run({.variant = model::Variant::Hardened, .faults = "dock-fail", .fairness = f, .jostling = false,
+                           .give_up = model::DockingGiveUp::Off});
     ASSERT_TRUE(r.result.exhausted);
     EXPECT_EQ(r.outcome(kEventuallyAssembled).verdict, Verdict::Holds) << to_string(f);
     EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds) << to_string(f);

@@ -207,6 +207,7 @@ TEST(LivenessSinglePass, TheMirrorQuotientKeepsEveryVerdict) {
   spec.shape = "organism2";
   spec.free_robots = 1;
   spec.faults = "ir-loss";
+  spec.docking_give_up = model::DockingGiveUp::Off;  // 249,877 states with the give-up: a smaller instance
   const testing::CheckRun bfs = testing::run_check(spec);
   std::string why;
   const auto g = mirror_symmetry(*bfs.model, why);

@@ -75,8 +75,8 @@ TEST(MirrorSymmetry, SingleEntryIsNotSymmetric) {
   // Its recruitment order takes the left branch before the right one.
   const CheckRun a = run_check({.shape = "LB00R0", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss"});
   const CheckRun b = run_check({.shape = "L0RB00", .strategy = kSingle, .free_robots = 2, .faults = "ir-loss"});
-  EXPECT_EQ(a.result.stats.states, 395u);
-  EXPECT_EQ(b.result.stats.states, 542u);
+  EXPECT_EQ(a.result.stats.states, 651u);  // 395 and 542 without the stuck-docking give-up
+  EXPECT_EQ(b.result.stats.states, 904u);
 }
 
 }  // namespace

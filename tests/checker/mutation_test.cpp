@@ -57,7 +57,8 @@ TEST(Mutations, EverySafetyPropertyHasAMutantThatIsCaught) {
       {Mutation::LockOnInRange, "B0", kMultiple, 1, PropertyId::LockOnSender, 4},
       {Mutation::MissingTurnGuard, "organism2", kSingle, 1, PropertyId::ShapeCorrect, 5},
       {Mutation::BeaconStaysOn, "B0", kMultiple, 1, PropertyId::BeaconDiscipline, 5},
-      {Mutation::DeafWhilePaused, "B0", kMultiple, 1, PropertyId::NoDeadlock, 7},
+      // deaf-while-paused deadlocked B0 only in the paper's FSM: the give-up recovers it.
+      {Mutation::LockOnInRange, "B0", kMultiple, 1, PropertyId::NoDeadlock, 5},
   };
   for (const Catch& c : cases) {
     const std::string name = std::string(properties::info(c.property).name);
@@ -74,26 +75,32 @@ TEST(Mutations, EverySafetyPropertyHasAMutantThatIsCaught) {
   }
 }
 
-TEST(Mutations, DeafWhilePausedIsCaughtByBothLivenessProperties) {
+TEST(Mutations, DeafWhilePausedIsAFairLivelockWithTheGiveUpAndADeadlockWithout) {
   // Paper: the recruiter hears MSG-DockingReady only while it broadcasts.
-  // Alone, the newcomer waits in Docking for ever (a deadlock: a run of
-  // eventually-assembled that stops); with a competitor, the competitor
-  // keeps hearing MSG-Recruitment and giving up at the blocked site, so no
-  // state is a deadlock but none reaches the finished shape.
+  // With the stuck-docking give-up (the default) the newcomer whose
+  // MSG-DockingReady went unheard gives up and tries again, and may be
+  // unheard again, for ever: nothing deadlocks, completion stays reachable,
+  // and eventually-assembled fails on a lasso. In the paper's FSM (give-up
+  // off) it waits in Docking for ever (a run of eventually-assembled that
+  // stops); with a competitor, the competitor keeps hearing MSG-Recruitment
+  // and giving up at the blocked site, so completion is out of reach.
   struct Live {
     int k;
+    model::DockingGiveUp give_up;
     std::string_view property;
     std::size_t length;
     bool lasso;
   };
   const Live cases[] = {
-      {1, checker::kEventuallyAssembled, 7, false},
-      {2, checker::kAlwaysAssemblable, 6, false},
+      {1, model::DockingGiveUp::AfterDelivery, checker::kEventuallyAssembled, 9, true},
+      {1, model::DockingGiveUp::Off, checker::kEventuallyAssembled, 7, false},
+      {2, model::DockingGiveUp::Off, checker::kAlwaysAssemblable, 6, false},
   };
   for (const Live& c : cases) {
-    SCOPED_TRACE(std::string(c.property) + " K=" + std::to_string(c.k));
+    SCOPED_TRACE(std::string(c.property) + " K=" + std::to_string(c.k) + " give-up " + std::string(model::to_string(c.give_up)));
     for (const Mutation m : {Mutation::None, Mutation::DeafWhilePaused}) {
-      const CheckRun run = run_check({.shape = "B0", .mutation = m, .free_robots = c.k, .max_states = 1});
+      const CheckRun run = run_check({.shape = "B0", .mutation = m, .free_robots = c.k, .max_states = 1,
+                                      .docking_give_up = c.give_up});
       checker::LivenessDef what;
       what.metrics = false;
       const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
@@ -110,11 +117,26 @@ TEST(Mutations, DeafWhilePausedIsCaughtByBothLivenessProperties) {
       }
     }
   }
-  // At K = 2 nothing deadlocks: only always-assemblable sees the bug there.
-  EXPECT_EQ(run_check({.shape = "B0", .mutation = Mutation::DeafWhilePaused, .free_robots = 2,
-                       .properties = properties::bit(PropertyId::NoDeadlock)})
-                .verdict(PropertyId::NoDeadlock),
-            Verdict::Holds);
+  // With the give-up nothing deadlocks, at K = 1 or 2.
+  for (int k : {1, 2}) {
+    EXPECT_EQ(run_check({.shape = "B0", .mutation = Mutation::DeafWhilePaused, .free_robots = k,
+                         .properties = properties::bit(PropertyId::NoDeadlock)})
+                  .verdict(PropertyId::NoDeadlock),
+              Verdict::Holds);
+  }
+}
+
+TEST(Mutations, LockOnInRangeLeavesB0Unassemblable) {
+  // The lock closes on MSG-InRange, before the newcomer docks: always-assemblable's catch in the default world.
+  const CheckRun run = run_check({.shape = "B0", .mutation = Mutation::LockOnInRange, .max_states = 1});
+  checker::LivenessDef what;
+  what.metrics = false;
+  for (const checker::LivenessOutcome& o : checker::check_liveness(*run.system, checker::CheckDef{}, what).outcomes) {
+    if (o.property != checker::kAlwaysAssemblable) continue;
+    ASSERT_EQ(o.verdict, Verdict::Violated);
+    ASSERT_TRUE(o.trace.has_value());
+    EXPECT_EQ(o.trace->length(), 4u);
+  }
 }
 
 TEST(Mutations, BeaconOffOnPauseIsALivelockOnlyEventuallyAssembledSees) {

@@ -92,10 +92,10 @@ TEST(PartialOrder, SameVerdictsAsTheFullSearchOnEveryPinnedInstance) {
       }
     }
   }
-  // Golden: the sums over the 672 instances.
+  // Golden: the sums over the 672 instances (554,488 and 554,084 without the stuck-docking give-up).
   EXPECT_EQ(instances, 672);
-  EXPECT_EQ(full, 554488u);
-  EXPECT_EQ(reduced, 554084u);
+  EXPECT_EQ(full, 657679u);
+  EXPECT_EQ(reduced, 657116u);
 }
 
 TEST(PartialOrder, SameVerdictsOnTheOrganisms) {
@@ -126,9 +126,11 @@ TEST(PartialOrder, SameVerdictsOnTheOrganisms) {
       }
     }
   }
-  // Golden sums (the next test says why so few states are saved).
-  EXPECT_EQ(full, 694493u);
-  EXPECT_EQ(reduced, 694493u);
+  // Golden sums (the next test says why so few states are saved); 694,493
+  // without the stuck-docking give-up, with which a lost or failed
+  // MSG-DockingReady no longer ends the run.
+  EXPECT_EQ(full, 1867510u);
+  EXPECT_EQ(reduced, 1867510u);
 }
 
 TEST(PartialOrder, ReducedStateCountsArePinned) {

@@ -29,11 +29,13 @@ struct Config {
   int k;
   bool jostling = true;
   model::Mutation mutation = model::Mutation::None;
+  model::DockingGiveUp give_up = model::kDefaultDockingGiveUp;
 };
 
 std::string name(const Config& c) {
-  return fmt::format("{} {} {} {} {} K={} mutant {}", c.shape, model::to_string(c.strategy), model::to_string(c.variant),
-                     model::to_string(c.world), c.faults, c.k, model::to_string(c.mutation));
+  return fmt::format("{} {} {} {} {} K={} mutant {} give-up {}", c.shape, model::to_string(c.strategy),
+                     model::to_string(c.variant), model::to_string(c.world), c.faults, c.k, model::to_string(c.mutation),
+                     model::to_string(c.give_up));
 }
 
 model::Instance instance(const Config& c) {
@@ -44,6 +46,7 @@ model::Instance instance(const Config& c) {
   inst.faults = model::faults_for(inst.protocol, model::parse_faults(c.faults));
   inst.world = c.world;
   inst.jostling = c.jostling;
+  inst.docking_give_up = c.give_up;
   return inst;
 }
 
@@ -110,6 +113,8 @@ constexpr auto kP = Variant::Paper;
 constexpr auto kH = Variant::Hardened;
 constexpr auto kX = WorldKind::Exclusive;
 constexpr auto kW = WorldKind::Permissive;
+constexpr auto kOff = model::DockingGiveUp::Off;
+constexpr auto kAnyTime = model::DockingGiveUp::AnyTime;
 
 INSTANTIATE_TEST_SUITE_P(
     Instances, SymbolicDrift,
@@ -128,7 +133,27 @@ INSTANTIATE_TEST_SUITE_P(
                       Config{"BB0L00", kS, kP, kX, "none", 2, true, model::Mutation::MissingTurnGuard},
                       Config{"BB0L00", kS, kH, kX, "none", 2, true, model::Mutation::MissingTurnGuard},
                       Config{"B0", kM, kP, kX, "jostle", 2}, Config{"BB00", kS, kH, kX, "jostle,ir-loss", 2},
-                      Config{"BL00", kM, kP, kW, "jostle", 3}));
+                      Config{"BL00", kM, kP, kW, "jostle", 3},
+                      // The stuck-docking give-up in each form, where it fires: a lost or
+                      // failed MSG-DockingReady (after delivery), any moment (any-time).
+                      Config{"B0", kM, kP, kX, "ir-loss:docking-ready", 2}, Config{"BB00", kS, kP, kX, "dock-fail", 2},
+                      Config{"BB00", kM, kH, kX, "dock-fail,ir-loss", 2}, Config{"BB0L00", kS, kH, kX, "stall,ir-loss", 2},
+                      Config{"B0", kM, kP, kX, "none", 2, true, model::Mutation::None, kAnyTime},
+                      Config{"BB0L00", kS, kH, kX, "none", 2, true, model::Mutation::None, kAnyTime},
+                      Config{"BB00", kM, kP, kW, "ir-loss", 2, true, model::Mutation::None, kAnyTime},
+                      Config{"BB00", kS, kP, kX, "ir-loss,dock-fail", 2, true, model::Mutation::None, kOff}));
+
+TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheGiveUp) {
+  // The encoding of B0 with the give-up off, against the explicit model
+  // with it: a robot whose MSG-DockingReady was lost gives up in one only.
+  Config with{"B0", kM, kP, kX, "ir-loss:docking-ready", 1};
+  Config without = with;
+  without.give_up = kOff;
+  const model::AbstractModel encoded(instance(without));
+  const model::AbstractModel explored(instance(with));
+  const SymbolicModel z(encoded);
+  EXPECT_GT(mismatches(explored, z, 6, 30, 20261213), 0);
+}
 
 TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheKnockOut) {
   // The encoding of B0 with the fault `jostle`, against the explicit model

@@ -258,9 +258,11 @@ TEST(SymmetryReduction, MirrorIsAnAutomorphismAndBurnsideCountsTheOrbits) {
 TEST(SymmetryReduction, BurnsideGoldenCountsOfOrganism2) {
   // Golden: the full count, the mirror-fixed count, the quotient's count.
   const Counts a = compare({"organism2", model::Strategy::MultipleEntries, model::Variant::Paper, model::Mutation::None, 1, "ir-loss"}, true, 16);
-  EXPECT_EQ(a.full, 13921u);
-  EXPECT_EQ(a.fixed, 221u);
-  EXPECT_EQ(a.reduced, 7071u);
+  // 13,921, 221 and 7,071 without the stuck-docking give-up: a lost
+  // MSG-DockingReady no longer ends the run, so the organism grows on.
+  EXPECT_EQ(a.full, 249877u);
+  EXPECT_EQ(a.fixed, 947u);
+  EXPECT_EQ(a.reduced, 125412u);
   const Counts b = compare({"organism2", model::Strategy::MultipleEntries, model::Variant::Hardened, model::Mutation::None, 1, "none"}, true, 16);
   EXPECT_EQ(b.full, 6751u);
   EXPECT_EQ(b.fixed, 131u);

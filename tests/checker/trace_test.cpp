@@ -14,7 +14,9 @@ namespace {
 using properties::PropertyId;
 
 reports::Trace deadlock_trace(int threads) {
-  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss:docking-ready", .threads = threads});
+  // F5 in the paper's FSM (the default give-up recovers from it).
+  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss:docking-ready", .threads = threads,
+                                  .docking_give_up = model::DockingGiveUp::Off});
   const auto& o = run.outcome(PropertyId::NoDeadlock);
   EXPECT_TRUE(o.trace.has_value());
   return reports::build_trace(*run.system, *o.trace, PropertyId::NoDeadlock, "B0");
@@ -45,6 +47,7 @@ TEST(Trace, LostDockingReadyReadsLikeTheWorkedRun) {
   EXPECT_TRUE(t.steps[2].messages[0].delivered);
   EXPECT_EQ(t.config.property, "no-deadlock");
   EXPECT_EQ(t.config.faults, "ir-loss:docking-ready");
+  EXPECT_EQ(t.config.docking_give_up, "off");
   EXPECT_EQ(t.violation, "no transition is enabled and the shape is not finished");
 }
 

@@ -82,8 +82,8 @@ TEST(World, GoldenStateCountsWithBodies) {
   }
 }
 
-TEST(World, ALostDockingReadyStillDeadlocksAlone) {
-  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss:docking-ready"});
+TEST(World, ALostDockingReadyStillDeadlocksAloneWithoutTheGiveUp) {
+  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss:docking-ready", .docking_give_up = model::DockingGiveUp::Off});
   const auto& o = run.outcome(PropertyId::NoDeadlock);
   ASSERT_EQ(o.verdict, Verdict::Violated);
   EXPECT_EQ(o.trace->length(), 6u);

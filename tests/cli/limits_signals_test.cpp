@@ -19,9 +19,10 @@ namespace morphcheck::testing {
 namespace {
 
 // Organism 2, multiple entries, three competitors and lossy IR: far more
-// states than any test waits for.
+// states than any test waits for; without the stuck-docking give-up a lost
+// MSG-DockingReady deadlocks at once, so violations are found early.
 const std::vector<std::string> kLong{"check", "organism2", "--strategy", "multiple", "-k", "3", "--faults", "ir-loss",
-                                     "-q"};
+                                     "--docking-give-up", "off", "-q"};
 
 struct Child {
   pid_t pid = -1;
@@ -94,8 +95,8 @@ TEST(Limits, MemoryLimitHoldsPeakResidentMemory) {
 }
 
 TEST(Limits, TimeLimitCoversBothStrategies) {
-  const Ended e = run({"check", "organism2", "--strategy", "both", "-k", "3", "--faults", "ir-loss", "-q",
-                       "--time-limit", "2"},
+  const Ended e = run({"check", "organism2", "--strategy", "both", "-k", "3", "--faults", "ir-loss", "--docking-give-up",
+                       "off", "-q", "--time-limit", "2"},
                       "time");
   EXPECT_EQ(exit_code(e), 1) << e.err;
   EXPECT_LT(e.seconds, 3.5);  // one budget of 2 s, plus start-up and the reports

@@ -24,7 +24,7 @@ TEST(LivenessCli, HoldsAndViolatedGiveTheExitCodes) {
   EXPECT_EQ(ok.exit_code, 0) << ok.out << ok.err;
   EXPECT_NE(ok.out.find("eventually-assembled (strong) holds"), std::string::npos) << ok.out;
   EXPECT_NE(ok.out.find("completion: fewest"), std::string::npos) << ok.out;
-  const CommandResult bad = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "--property",
+  const CommandResult bad = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property",
                                             "always-assemblable", "--json", "-q"});
   EXPECT_EQ(bad.exit_code, 1);
   const json doc = json::parse(bad.out);

@@ -27,7 +27,7 @@ const std::string kNoSpace = "cannot write standard output: No space left on dev
 
 TEST(OutputErrors, AFullStandardOutputIsExitTwoForEveryCommand) {
   const fs::path trace = scratch("full-stdout-trace.json");
-  ASSERT_EQ(run_morphcheck({"check", "B0", "--faults", "ir-loss", "-q", "--trace", trace.string()}).exit_code, 1);
+  ASSERT_EQ(run_morphcheck({"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", trace.string()}).exit_code, 1);
   const std::vector<std::vector<std::string>> commands{
       {"check", "BB00", "--json", "-q"},
       {"sweep", "-n", "2", "-k", "1", "--json", "-q"},
@@ -49,7 +49,7 @@ TEST(OutputErrors, AClosedStandardOutputIsExitTwo) {
 
 TEST(OutputErrors, AClosedStandardOutputNeverSendsTheReportIntoAnOutputFile) {
   const fs::path trace = scratch("closed-stdout-trace.json");
-  const CommandResult r = run_morphcheck_with_stdout({"check", "B0", "--faults", "ir-loss", "-q", "--trace", trace.string()}, "");
+  const CommandResult r = run_morphcheck_with_stdout({"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", trace.string()}, "");
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(nlohmann::json::parse(read_text(trace)).at("format"), "morphcheck-trace");  // the trace alone
 }
@@ -59,7 +59,7 @@ TEST(OutputErrors, ATracePathThatIsStandardOutputIsWrittenThroughIt) {
   const fs::path link = scratch("stdout-link");
   fs::create_symlink("/proc/self/fd/1", link);
   for (const std::string& target : {std::string("/dev/stdout"), link.string()}) {
-    const CommandResult r = run_morphcheck_with_stdout({"check", "B0", "--faults", "ir-loss", "-q", "--trace", target}, out.string());
+    const CommandResult r = run_morphcheck_with_stdout({"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", target}, out.string());
     EXPECT_EQ(r.exit_code, 1) << r.err;
     const std::string text = read_text(out);
     EXPECT_NE(text.find("no-deadlock"), std::string::npos) << text;                 // the report
@@ -74,7 +74,7 @@ TEST(OutputErrors, UnwritableOutputsAreExitTwoNeverOne) {
   write_text(afile, "not a folder\n");
   const fs::path shapes = dir / "shapes.txt";
   write_text(shapes, "B0\n");
-  const std::vector<std::string> violated{"sweep", "--shapes", shapes.string(), "--strategy", "multiple", "--faults", "ir-loss", "-q"};
+  const std::vector<std::string> violated{"sweep", "--shapes", shapes.string(), "--strategy", "multiple", "--faults", "ir-loss", "--docking-give-up", "off", "-q"};
   auto with = [](std::vector<std::string> a, const std::vector<std::string>& more) {
     a.insert(a.end(), more.begin(), more.end());
     return a;
@@ -121,7 +121,7 @@ TEST(OutputErrors, AnOutputThatIsAnInputOrAnotherOutputIsRefused) {
   EXPECT_FALSE(fs::exists(model));
   const fs::path shape = dir / "i.shape";
   write_text(shape, "morphcheck-shape 1\nname: i\nsequence: B0\n");
-  r = run_morphcheck({"check", shape.string(), "--faults", "ir-loss", "-q", "--trace", shape.string()});
+  r = run_morphcheck({"check", shape.string(), "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", shape.string()});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--trace '" + shape.string() + "' is the input SHAPE"), std::string::npos) << r.err;
   EXPECT_EQ(read_text(shape), "morphcheck-shape 1\nname: i\nsequence: B0\n");

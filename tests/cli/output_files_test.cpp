@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // B0 with lossy IR deadlocks: one counterexample, quickly.
-const std::vector<std::string> kViolating{"check", "B0", "--faults", "ir-loss", "-q"};
+const std::vector<std::string> kViolating{"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q"};
 
 std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
   args.insert(args.end(), more.begin(), more.end());

@@ -45,7 +45,7 @@ Replay replay(const std::string& trace, std::vector<std::string> more = {}) {
 }
 
 TEST(ReplayCommand, PaperDeadlockAfterALostDockingReadyIsReproducedOnlyWithTheGiveUpOffAndSaysSo) {
-  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
+  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property",
                                   "no-deadlock"},
                                  "f5.json");
   const Replay r = replay(t);
@@ -130,7 +130,7 @@ TEST(ReplayCommand, AClosedSitesTraceDivergesWhereTheRecruitersTimerRunsOutBefor
 }
 
 TEST(ReplayCommand, TheSameTraceAndSeedGiveTheSameOutcomeAndTrajectory) {
-  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
+  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property",
                                   "no-deadlock"},
                                  "same.json");
   const Replay a = replay(t, {"--seed", "7"});
@@ -144,7 +144,7 @@ TEST(ReplayCommand, TheSameTraceAndSeedGiveTheSameOutcomeAndTrajectory) {
 }
 
 TEST(ReplayCommand, ATraceEditedToBeInvalidIsRefusedAsTraceRefusesIt) {
-  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
+  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property",
                                   "no-deadlock"},
                                  "edited.json");
   json trace = json::parse(read_text(t));
@@ -228,7 +228,7 @@ TEST(ReplayCommand, BadInputExitsTwoWithWhereAndWhat) {
 
 TEST(ReplayCommand, AScenarioItCannotBuildIsAnErrorExitThree) {
   // Without the socket the replay has no seed to start from: nothing claimed.
-  const std::string t = trace_of({"B0", "--strategy", "single", "--no-socket", "--faults", "ir-loss:docking-ready",
+  const std::string t = trace_of({"B0", "--strategy", "single", "--no-socket", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off",
                                   "--property", "no-deadlock"},
                                  "nosocket.json");
   const Replay r = replay(t);
@@ -238,7 +238,7 @@ TEST(ReplayCommand, AScenarioItCannotBuildIsAnErrorExitThree) {
 }
 
 TEST(ReplayCommand, TheAnimationMarksTheTracesStepsAndTheLostMessage) {
-  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
+  const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property",
                                   "no-deadlock"},
                                  "anim.json");
   const std::filesystem::path page = scratch("replay.html");
@@ -253,14 +253,14 @@ TEST(ReplayCommand, TheAnimationMarksTheTracesStepsAndTheLostMessage) {
 }
 
 TEST(ReplayCommand, CheckAndSweepReplayEachCounterexampleAndReportTheRate) {
-  const CommandResult c = run_morphcheck({"check", "B0", "--strategy", "single", "--faults", "ir-loss:docking-ready",
+  const CommandResult c = run_morphcheck({"check", "B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off",
                                           "--property", "no-deadlock", "--replay", "-q"});
   EXPECT_EQ(c.exit_code, 1) << c.err;  // the verdict's exit code, unchanged
   EXPECT_NE(c.out.find("replay of no-deadlock: reproduced with named settings at"), std::string::npos) << c.out;
   EXPECT_NE(c.out.find("replay: 0 of 1 counterexamples reproduced (0%), 1 more with named settings"), std::string::npos)
       << c.out;
 
-  const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready",
+  const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off",
                                           "--strategy", "single", "--replay", "--json", "-q"});
   EXPECT_EQ(s.exit_code, 1) << s.err;
   const json j = json::parse(s.out);
@@ -273,7 +273,7 @@ TEST(ReplayCommand, CheckAndSweepReplayEachCounterexampleAndReportTheRate) {
 
 TEST(ReplayCommand, SweepOutcomesComeInOneOrderForAnyJobs) {
   auto outcomes = [](const char* jobs) {
-    const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready", "--faults",
+    const CommandResult s = run_morphcheck({"sweep", "--max-robots", "2", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--faults",
                                             "death", "--replay", "--json", "-q", "-j", jobs});
     EXPECT_EQ(s.exit_code, 1) << s.err;
     return json::parse(s.out)["replay"]["outcomes"];

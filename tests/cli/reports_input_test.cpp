@@ -21,7 +21,7 @@ TEST(ReportsInput, MergeTextEscapesControlBytesFromTheShards) {
   const fs::path shapes = scratch("esc-shapes.txt");
   write_text(shapes, "B0\n");
   const CommandResult sweep =
-      run_morphcheck({"sweep", "--shapes", shapes.string(), "--strategy", "multiple", "--faults", "ir-loss", "-q", "--json"});
+      run_morphcheck({"sweep", "--shapes", shapes.string(), "--strategy", "multiple", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--json"});
   ASSERT_EQ(sweep.exit_code, 1) << sweep.err;
   json doc = json::parse(sweep.out);
   for (json& c : doc["cases"]) {
@@ -37,7 +37,7 @@ TEST(ReportsInput, MergeTextEscapesControlBytesFromTheShards) {
 
 TEST(ReportsInput, ReplayTextEscapesControlBytesFromTheTrace) {
   const fs::path trace = scratch("esc-trace.json");
-  ASSERT_EQ(run_morphcheck({"check", "B0", "--faults", "ir-loss", "-q", "--trace", trace.string()}).exit_code, 1);
+  ASSERT_EQ(run_morphcheck({"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", trace.string()}).exit_code, 1);
   json doc = json::parse(read_text(trace));
   for (json& step : doc["steps"]) step["event"] = "\x1b[2J" + step["event"].get<std::string>();
   write_text(trace, doc.dump());
@@ -77,7 +77,7 @@ TEST(ReportsInput, MarkdownCarriesNoRawHtml) {
   const fs::path shapes = dir / "shapes.txt";
   write_text(shapes, "B0\n");
   const fs::path md = scratch("summary.md");
-  const CommandResult r = run_morphcheck({"sweep", "--shapes", shapes.string(), "--strategy", "multiple", "--faults", "ir-loss",
+  const CommandResult r = run_morphcheck({"sweep", "--shapes", shapes.string(), "--strategy", "multiple", "--faults", "ir-loss", "--docking-give-up", "off",
                                           "-q", "--markdown", md.string()});
   EXPECT_EQ(r.exit_code, 1) << r.err;
   const std::string text = read_text(md);

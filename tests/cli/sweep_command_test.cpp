@@ -140,7 +140,7 @@ TEST(Sweep, AViolationFailsWithItsPropertyReasonAndTrace) {
   EXPECT_EQ(r.exit_code, 2) << "a missing shapes file is bad input";
   std::ofstream(dir / "shapes.txt") << "# two shapes\nB0\norganism1\n";
   const CommandResult v = run_morphcheck({"sweep", "--shapes", (dir / "shapes.txt").string(), "--strategy", "multiple",
-                                          "--faults", "ir-loss:docking-ready", "--property", "always-assemblable", "-q",
+                                          "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property", "always-assemblable", "-q",
                                           "--junit", junit.string(), "--markdown", md.string(), "--traces",
                                           (dir / "traces").string()});
   EXPECT_EQ(v.exit_code, 1) << v.out << v.err;
@@ -166,7 +166,7 @@ TEST(Sweep, AViolationFailsWithItsPropertyReasonAndTrace) {
 // its outcome (cli/sweep_mirror.hpp); searching it as well gives the same.
 TEST(Sweep, AMirrorTwinHasTheOutcomeItsSearchWouldGive) {
   const std::vector<std::string> base{"sweep", "--max-robots", "4", "--strategy", "single,multiple", "-k", "2",
-                                      "--faults", "ir-loss", "--property", "all,always-assemblable", "--json", "-q",
+                                      "--faults", "ir-loss", "--docking-give-up", "off", "--property", "all,always-assemblable", "--json", "-q",
                                       "--jobs", "2"};
   const CommandResult shared = run_morphcheck(base);
   auto args = base;
@@ -212,7 +212,7 @@ TEST(Sweep, AMirrorTwinHasTheOutcomeItsSearchWouldGive) {
 // mirror twins still count alike (the count is a whole number of levels).
 TEST(Sweep, StoppingWhenDecidedKeepsEveryVerdict) {
   const std::vector<std::string> base{"sweep", "--max-robots", "4", "--strategy", "single,multiple", "-k", "2",
-                                      "--faults", "ir-loss", "--property", "no-deadlock,always-assemblable", "--json",
+                                      "--faults", "ir-loss", "--docking-give-up", "off", "--property", "no-deadlock,always-assemblable", "--json",
                                       "-q", "--jobs", "2"};
   const CommandResult early = run_morphcheck(base);
   auto all_args = base;
@@ -275,7 +275,7 @@ TEST(Sweep, TheMirrorQuotientKeepsEveryVerdict) {
   const fs::path list = dir / "shapes.txt";
   std::ofstream(list) << "L0R0\nBL0R00\nB0L0R0\nLB00RB00\nBB00  # identity\nLB00R0  # not its own image\n";
   const std::vector<std::string> base{"sweep", "--shapes", list.string(), "--strategy", "single,multiple", "-k", "2",
-                                      "--faults", "ir-loss", "--property", "all,always-assemblable", "--json", "-q",
+                                      "--faults", "ir-loss", "--docking-give-up", "off", "--property", "all,always-assemblable", "--json", "-q",
                                       "--jobs", "2"};
   const CommandResult reduced = run_morphcheck(base);
   auto full_args = base;

@@ -16,11 +16,13 @@ namespace {
 
 using nlohmann::json;
 
-/// A real trace, written once by `check` (B0 with lossy IR deadlocks).
+/// A real trace, written once by `check` (B0 with lossy IR deadlocks
+/// without the stuck-docking give-up).
 const json& base_trace() {
   static const json doc = [] {
     const auto file = scratch("base.json");
-    const CommandResult r = run_morphcheck({"check", "B0", "--faults", "ir-loss", "-q", "--trace", file.string()});
+    const CommandResult r = run_morphcheck(
+        {"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", file.string()});
     EXPECT_EQ(r.exit_code, 1) << r.err;
     return json::parse(read_text(file));
   }();
@@ -53,9 +55,10 @@ json edited(const std::string& pointer, const json& value) {
   return doc;
 }
 
-TEST(TraceReader, TheWrittenTraceIsVersion3WithWorldAndInputs) {
+TEST(TraceReader, TheWrittenTraceIsVersion4WithWorldGiveUpAndInputs) {
   const json& doc = base_trace();
-  EXPECT_EQ(doc["version"], 3);
+  EXPECT_EQ(doc["version"], 4);
+  EXPECT_EQ(doc["configuration"]["docking_give_up"], "off");
   EXPECT_TRUE(doc["configuration"]["world"].is_string());
   for (const json& step : doc["steps"]) EXPECT_TRUE(step["inputs"].is_array()) << step;
   const CommandResult r = trace_text(doc.dump());
@@ -63,11 +66,11 @@ TEST(TraceReader, TheWrittenTraceIsVersion3WithWorldAndInputs) {
   EXPECT_NE(r.out.find("violation: no transition is enabled"), std::string::npos) << r.out;
 }
 
-TEST(TraceReader, VersionMustBeAnIntegerFromOneToThree) {
+TEST(TraceReader, VersionMustBeAnIntegerFromOneToFour) {
   const std::string v = "trace version ";
-  expect_error(edited("/version", 1099511627777ULL), v + "1099511627777 is not supported: expected 1 to 3");
-  expect_error(edited("/version", 4294967297ULL), v + "4294967297 is not supported: expected 1 to 3");
-  expect_error(edited("/version", -1), v + "-1 is not supported: expected 1 to 3");
+  expect_error(edited("/version", 1099511627777ULL), v + "1099511627777 is not supported: expected 1 to 4");
+  expect_error(edited("/version", 4294967297ULL), v + "4294967297 is not supported: expected 1 to 4");
+  expect_error(edited("/version", -1), v + "-1 is not supported: expected 1 to 4");
   expect_error(edited("/version", true), "/version: expected an integer, got true");
   expect_error(edited("/version", 1.5), "/version: expected an integer, got 1.5");
   expect_error(edited("/version", 1e29), "/version: expected an integer, got 1e+29");
@@ -76,7 +79,7 @@ TEST(TraceReader, VersionMustBeAnIntegerFromOneToThree) {
 
 TEST(TraceReader, ANumberNoDoubleHoldsIsAnErrorWithTheFileName) {
   std::string text = base_trace().dump();
-  text.replace(text.find("\"version\":3"), 11, "\"version\":1e400");
+  text.replace(text.find("\"version\":4"), 11, "\"version\":1e400");
   const auto file = scratch("huge.json");
   write_text(file, text);
   const CommandResult r = run_morphcheck({"trace", file.string()});
@@ -104,6 +107,27 @@ TEST(TraceReader, AVersion2TraceWithJostlingIsReadWithTheJostleFault) {
   EXPECT_NE(old.out.find("jostle"), std::string::npos) << old.out;
   doc["version"] = 3;  // the same steps are no run of today's fault-free model
   EXPECT_EQ(trace_text(doc.dump(), true, "phantom-v3.json").exit_code, 2);
+}
+
+TEST(TraceReader, AVersion3TraceIsReadWithTheGiveUpOff) {
+  // Versions 1 to 3 were written by a model whose Docking had no give-up:
+  // F5, B0's lost MSG-DockingReady, deadlocks there and verifies as such.
+  const auto file = scratch("f5.json");
+  const CommandResult found = run_morphcheck({"check", "B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off",
+                                              "--property", "no-deadlock", "-q", "--trace", file.string()});
+  ASSERT_EQ(found.exit_code, 1) << found.err;
+  json doc = json::parse(read_text(file));
+  doc["version"] = 3;
+  doc["configuration"].erase("docking_give_up");
+  const CommandResult old = trace_text(doc.dump(), true, "f5-v3.json");
+  EXPECT_EQ(old.exit_code, 0) << old.err;
+  // The same steps under today's default: the robot may give up, so the last state is no deadlock.
+  doc["version"] = 4;
+  doc["configuration"]["docking_give_up"] = "after-delivery";
+  EXPECT_EQ(trace_text(doc.dump(), true, "f5-v4.json").exit_code, 2);
+  doc["configuration"]["docking_give_up"] = "sometimes";
+  expect_error(doc, "/configuration/docking_give_up: unknown word \"sometimes\": expected one of \"off\", "
+                   "\"after-delivery\", \"any-time\"");
 }
 
 TEST(TraceReader, EveryIntegerIsCheckedWithItsPath) {

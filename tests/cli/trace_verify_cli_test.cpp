@@ -46,12 +46,12 @@ TEST(TraceVerifyCli, EveryTraceCheckWritesVerifies) {
       {{"organism2", "-k", "2", "--strategy", "single", "--world", "permissive", "--faults", "jostle", "--property", "no-deadlock"},
        "no-deadlock"},
       // Deadlock: B0 with lossy IR.
-      {{"B0", "--faults", "ir-loss"}, "no-deadlock"},
+      {{"B0", "--faults", "ir-loss", "--docking-give-up", "off"}, "no-deadlock"},
       // A stalled robot that leaves its cell (the configuration says so).
       {{"BL00", "-k", "2", "--faults", "stall", "--stalled-leave-cell", "--property", "no-deadlock"}, "no-deadlock"},
       // Liveness: a weakly fair cycle of stalls, and a shape no longer reachable.
       {{"BL00", "--variant", "hardened", "-k", "2", "--property", "eventually-assembled"}, "eventually-assembled", true},
-      {{"B0", "--faults", "ir-loss:docking-ready", "--property", "always-assemblable"}, "always-assemblable"},
+      {{"B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property", "always-assemblable"}, "always-assemblable"},
   };
   int n = 0;
   for (const Case& c : cases) {
@@ -71,7 +71,7 @@ TEST(TraceVerifyCli, EveryTraceCheckWritesVerifies) {
 
 /// A real trace, written once by `check` (B0 with lossy IR deadlocks).
 const json& base_trace() {
-  static const json doc = json::parse(read_text(written_trace({"B0", "--faults", "ir-loss"}, "base.json")));
+  static const json doc = json::parse(read_text(written_trace({"B0", "--faults", "ir-loss", "--docking-give-up", "off"}, "base.json")));
   return doc;
 }
 
@@ -259,7 +259,7 @@ TEST(TraceVerifyCli, ALassoMustReturnToItsStart) {
 }
 
 TEST(TraceVerifyCli, AlwaysAssemblableSaysUnverifiedAtItsLimit) {
-  const auto file = written_trace({"B0", "--faults", "ir-loss:docking-ready", "--property", "always-assemblable"},
+  const auto file = written_trace({"B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property", "always-assemblable"},
                                   "always.json");
   const CommandResult full = run_morphcheck({"trace", file.string()});
   EXPECT_EQ(full.exit_code, 0) << full.err;
@@ -292,7 +292,7 @@ TEST(TraceVerifyCli, ALivenessSentenceIsCheckedWordForWord) {
                             std::to_string(cycle) + " steps repeats for ever without finishing the shape\" (and its "
                             "fairness clause, if any), found \"FORGED\"");
   json always = json::parse(read_text(written_trace(
-      {"B0", "--faults", "ir-loss:docking-ready", "--property", "always-assemblable"}, "always-sentence.json")));
+      {"B0", "--faults", "ir-loss:docking-ready", "--docking-give-up", "off", "--property", "always-assemblable"}, "always-sentence.json")));
   always["violation"] = "FORGED";
   expect_refused(always, "/violation: the reason: expected \"from the last state of the trace the finished shape can no "
                          "longer be reached\", found \"FORGED\"");

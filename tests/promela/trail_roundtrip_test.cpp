@@ -38,6 +38,7 @@ TEST(SpinTrail, DeadlockTrailReplaysAsAVerifiedTrace) {
   RunSpec s;
   s.shape = "B0";
   s.faults = "ir-loss:docking-ready";
+  s.docking_give_up = model::DockingGiveUp::Off;  // F5 deadlocks in the paper's FSM only
   s.properties = properties::bit(PropertyId::NoDeadlock);
   const CheckRun run = run_check(s);
   ASSERT_EQ(run.verdict(PropertyId::NoDeadlock), checker::Verdict::Violated);

@@ -40,6 +40,8 @@ int expect_all_verify(const CheckRun& run, const std::string& shape) {
   return n;
 }
 
+constexpr auto kOff = model::DockingGiveUp::Off;  // the paper's FSM: a lost MSG-DockingReady deadlocks
+
 TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
   struct Case {
     const char* name;
@@ -53,7 +55,7 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
        {.shape = "organism2", .strategy = kSingle, .free_robots = 2, .faults = "jostle", .world = kPermissive}, 3},
       {"organism1 K=2 exclusive, jostle", {.shape = "organism1", .free_robots = 2, .faults = "jostle"}, 2},
       {"organism2 K=2 permissive, single", {.shape = "organism2", .strategy = kSingle, .free_robots = 2, .world = kPermissive}, 1},
-      {"B0 ir-loss (deadlock)", {.shape = "B0", .faults = "ir-loss"}, 1},
+      {"B0 ir-loss (deadlock without the give-up)", {.shape = "B0", .faults = "ir-loss", .docking_give_up = kOff}, 1},
       {"organism2 beacon-stays-on", {.shape = "organism2", .mutation = model::Mutation::BeaconStaysOn}, 1},
       {"organism2 wrong-branch", {.shape = "organism2", .mutation = model::Mutation::WrongBranch}, 2},
       {"organism2 single, id-off-by-one", {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::IdOffByOne}, 2},
@@ -65,13 +67,13 @@ TEST(TraceVerify, EverySafetyCounterexampleOfPinnedInstancesVerifies) {
       // a free robot in an organism robot's cell: the trace names the step.
       {"organism2 single beacon-stays-on K=2 ir-loss",
        {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2,
-        .faults = "ir-loss"}, 4},
+        .faults = "ir-loss", .docking_give_up = kOff}, 4},
       // Planted bugs of docs/checker.md: a child handed another node's
       // count (shape-correct at run time), docking into a filled face, a
       // recruiter deaf while paused.
       {"organism2 single missing-turn-guard", {.shape = "organism2", .strategy = kSingle, .mutation = model::Mutation::MissingTurnGuard}, 2},
       {"B0 beacon-stays-on K=2", {.shape = "B0", .mutation = model::Mutation::BeaconStaysOn, .free_robots = 2}, 3},
-      {"B0 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused}, 1},
+      {"B0 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused, .docking_give_up = kOff}, 1},
       {"RBRR0000 single hardened bus-loss",
        {.shape = "RBRR0000", .strategy = kSingle, .variant = model::Variant::Hardened, .faults = "bus-loss"}, 2},
   };
@@ -89,11 +91,15 @@ TEST(TraceVerify, LivenessCounterexamplesVerify) {
     checker::Fairness fairness;
   };
   const Case cases[] = {
-      {"B0 lost docking-ready", {.shape = "B0", .faults = "ir-loss:docking-ready"}, checker::Fairness::Weak},
+      {"B0 lost docking-ready", {.shape = "B0", .faults = "ir-loss:docking-ready", .docking_give_up = kOff},
+       checker::Fairness::Weak},
+      // With the give-up: a lasso that gives up and tries again, for ever.
+      {"B0 lost docking-ready, give-up", {.shape = "B0", .faults = "ir-loss:docking-ready"}, checker::Fairness::Weak},
       {"BL00 hardened K=2 (stalls for ever)", {.shape = "BL00", .variant = model::Variant::Hardened, .free_robots = 2},
        checker::Fairness::Weak},
       {"B0 K=2 no fairness", {.shape = "B0", .free_robots = 2, .jostling = false}, checker::Fairness::None},
-      {"B0 K=2 deaf-while-paused", {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused, .free_robots = 2},
+      {"B0 K=2 deaf-while-paused",
+       {.shape = "B0", .mutation = model::Mutation::DeafWhilePaused, .free_robots = 2, .docking_give_up = kOff},
        checker::Fairness::Weak},
       {"B0 beacon-off-on-pause", {.shape = "B0", .mutation = model::Mutation::BeaconOffOnPause}, checker::Fairness::Weak},
   };
@@ -104,7 +110,7 @@ TEST(TraceVerify, LivenessCounterexamplesVerify) {
     // The safety search is not wanted, only the model: one state of it.
     CheckRun run = run_check({.shape = c.spec.shape, .variant = c.spec.variant, .mutation = c.spec.mutation,
                               .free_robots = c.spec.free_robots, .faults = c.spec.faults, .max_states = 1,
-                              .jostling = c.spec.jostling});
+                              .jostling = c.spec.jostling, .docking_give_up = c.spec.docking_give_up});
     checker::LivenessDef what;
     what.fairness = c.fairness;
     const checker::LivenessResult r = checker::check_liveness(*run.system, checker::CheckDef{}, what);
@@ -143,7 +149,7 @@ TEST(TraceVerify, AValidTraceIsNeverRefusedForWantOfCandidateRuns) {
 
 /// The B0 deadlock under IR loss, as a file holds it.
 reports::Trace deadlock_trace() {
-  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss"});
+  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss", .docking_give_up = kOff});
   const auto& o = run.outcome(PropertyId::NoDeadlock);
   return through_json(reports::build_trace(*run.system, *o.trace, PropertyId::NoDeadlock, "B0"));
 }

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "morphcheck/model/docking_give_up.hpp"
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/protocol.hpp"
 #include "morphcheck/model/world.hpp"
@@ -33,6 +34,8 @@ struct Instance {
   /// once, parent before child); empty: the paper's pre-order.
   std::vector<organisms::NodeId> order;
   bool jostling = true;            // two robots aligning or docking at one face may stall each other
+  /// The controller's stuck-docking give-up (docking_give_up.hpp).
+  DockingGiveUp docking_give_up = kDefaultDockingGiveUp;
 };
 
 /// The same instance with exactly k free robots (no cap): the concrete K

@@ -16,6 +16,8 @@ enum class StepKind : std::uint8_t {
   StartRecruitment, ReceiveInRange, TimerExpires, ReceiveDockingReady, ReceiveRelease, Grant, ReceiveInfo, GrantTimeout,
   // a message copy lost or ignored: the step changes no state (faults of retransmitted messages)
   CopyLost,
+  // a free robot in Docking whose give-up timer ran out (docking_give_up.hpp): its own timer, not a fault
+  GiveUp,
 };
 
 /// The rule's name in reports ("hear-recruitment", "receive-docking-ready", ...).

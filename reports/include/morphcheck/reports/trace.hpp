@@ -14,8 +14,10 @@ namespace morphcheck::reports {
 inline constexpr const char* kTraceFormat = "morphcheck-trace";
 // 2: configuration.world, steps[].inputs. 3: a competitor's knock-out of a
 // robot in Docking is the fault `jostle`; in versions 1 and 2 it came with
-// `jostling`, so the reader adds `jostle` to their faults.
-inline constexpr int kTraceVersion = 3;
+// `jostling`, so the reader adds `jostle` to their faults. 4:
+// configuration.docking_give_up (the controller's stuck-docking give-up);
+// versions 1 to 3 were written by a model without it, so they read as "off".
+inline constexpr int kTraceVersion = 4;
 
 struct TraceMessage {
   std::string kind;       // e.g. "MSG-InRange"
@@ -68,6 +70,7 @@ struct TraceConfig {
   bool jostling = true;
   bool stalled_keep_cell = true;     // optional in version 2 (absent: true, the only value before it was written)
   std::string world = "exclusive";   // version 2; a version-1 trace was written in today's "permissive" world
+  std::string docking_give_up = "after-delivery";  // version 4; versions 1 to 3: "off"
   std::string property;
 };
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "morphcheck/model/docking_give_up.hpp"
 #include "morphcheck/model/face_timers.hpp"
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/messages.hpp"
@@ -54,6 +55,7 @@ struct ReplayStep {
   std::vector<ReplayInput> inputs;   // empty: an environment step (a loss, a death) with no core event
   std::string becomes;               // a free robot that docked here: the node it became
   std::optional<ReplaySite> site;    // the site the step is about, when the trace names one
+  bool give_up = false;              // the model's stuck-docking give-up: the controller's own timer, never injected
 };
 
 struct ReplayScenario {
@@ -66,6 +68,10 @@ struct ReplayScenario {
   /// The trace's faults include `jostle`: a competitor may knock a robot out
   /// of the docking position (the replay injects it as a stall of that robot).
   bool jostle_fault = false;
+  /// The trace's model's stuck-docking give-up (configuration.docking_give_up;
+  /// traces of versions 1 to 3: off). Off: the model's Docking has none, so
+  /// the replay also tries the controller with its give-up off, a named setting.
+  model::DockingGiveUp docking_give_up = model::DockingGiveUp::Off;
   std::string world = "exclusive";   // the world the trace was found in
   std::string property;              // the property the trace violates
   std::vector<std::string> initial_organism;  // node names docked at the start (the seed first)
