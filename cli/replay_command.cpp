@@ -22,6 +22,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
+#include "replay_page.hpp"
 #include "replay_scenario.hpp"
 #include "text_escape.hpp"
 #include "morphcheck/reports/trace.hpp"
@@ -74,6 +75,7 @@ int run_replay(const ReplayOptions& o) {
   r.verification = verification;
   if (recorder) {
     recorder->set_marks(replay_animation_marks(r, scenario));
+    recorder->set_summary(replay_page_summary(r, scenario, trace));
     try {
       write_file_atomically(o.animate, recorder->html(fmt::format("morphcheck replay {} seed {}", o.file, o.seed)));
     } catch (const std::runtime_error& e) {

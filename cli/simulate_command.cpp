@@ -153,11 +153,11 @@ void run(const SimulateOptions& o) {
   const sim::World& world = experiment.world();
   std::unique_ptr<sim::ConformanceMonitor> monitor;
   if (o.conformance) monitor = std::make_unique<sim::ConformanceMonitor>(experiment);
-  // About 2,000 frames at most, so a long run's page stays a few MB.
-  const auto total_steps = static_cast<std::uint64_t>(o.time_limit_s / config.def.control_period_s);
+  // One frame a simulated second, whatever --time-limit (docs/simulation.md, "Pictures").
   std::unique_ptr<sim::AnimationRecorder> recorder;
   if (!o.animate.empty()) {
-    recorder = std::make_unique<sim::AnimationRecorder>(std::max<std::uint64_t>(10, total_steps / 2000));
+    recorder = std::make_unique<sim::AnimationRecorder>(
+        std::max<std::uint64_t>(1, static_cast<std::uint64_t>(std::lround(1.0 / config.def.control_period_s))));
     recorder->capture(world);
   }
   if (!o.json) {

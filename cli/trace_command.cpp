@@ -7,6 +7,9 @@
 // Exit codes: 0 printed (verified, or --no-verify); 2 bad input (the format,
 // or a step that is not a transition, or an end that violates nothing);
 // 3 printed, but a limit stopped the check of the end (unverified).
+// --svg FILE also draws the trace as a message sequence chart
+// (reports/trace_chart.hpp), written atomically once the trace is accepted:
+// a refused trace leaves no picture.
 
 #include <fmt/format.h>
 
@@ -14,11 +17,14 @@
 #include <iostream>
 #include <memory>
 
+#include "atomic_write.hpp"
 #include "bounded_read.hpp"
 #include "commands.hpp"
 #include "morphcheck/reports/trace.hpp"
+#include "morphcheck/reports/trace_chart.hpp"
 #include "morphcheck/reports/trace_verify.hpp"
 #include "option_checks.hpp"
+#include "output_paths.hpp"
 #include "text_escape.hpp"
 
 namespace morphcheck::cli {
@@ -30,20 +36,24 @@ constexpr int kExitUnverified = 3;  // as `check` stopped at a limit: nothing cl
 struct TraceOptions {
   std::string file;
   bool no_verify = false;
+  std::string svg;
   std::uint64_t verify_max_states = reports::TraceVerifyLimits{}.max_states;
 };
 
 int run_trace(const TraceOptions& o) {
+  refuse_overlapping_paths({{"FILE", o.file}}, {{"--svg", o.svg}});
   const std::string text = read_input_file(o.file, "trace file");
   try {
     const reports::Trace trace = reports::trace_from_json(text, o.file);
     if (o.no_verify) {
+      if (!o.svg.empty()) write_file_atomically(o.svg, reports::trace_to_svg(trace));
       std::cout << reports::trace_to_text(trace);
       return kExitSuccess;
     }
     reports::TraceVerifyLimits limits;
     limits.max_states = o.verify_max_states;
     const reports::TraceVerification v = reports::verify_trace(trace, o.file, limits);
+    if (!o.svg.empty()) write_file_atomically(o.svg, reports::trace_to_svg(trace));
     std::cout << reports::trace_to_text(trace) << v.summary << "\n";
     return v.complete ? kExitSuccess : kExitUnverified;
   } catch (const reports::TraceFormatError& e) {
@@ -60,6 +70,10 @@ void register_trace_command(CLI::App& app) {
   cmd->add_option("file", options->file, "A trace written by `morphcheck check --trace`")->required();
   cmd->add_flag("--no-verify", options->no_verify,
                 "Print without checking that the steps are a run of the model ending in a violation");
+  cmd->add_option("--svg", options->svg,
+                  "Also draw the trace as a message sequence chart (SVG): lifelines per robot and face, messages, "
+                  "losses, faults, state changes, the violation and a lasso's cycle")
+      ->check(non_empty());
   cmd->add_option("--verify-max-states", options->verify_max_states,
                   "always-assemblable: states explored from the last state to show the shape unreachable; "
                   "beyond it the trace is printed as unverified (exit 3)")

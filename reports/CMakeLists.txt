@@ -7,6 +7,8 @@ morphcheck_add_library(reports
     src/trace_verify.cpp
     src/trace_json.cpp
     src/trace_text.cpp
+    src/chart_layout.cpp
+    src/chart_svg.cpp
     src/liveness_report.cpp
     src/sweep_report.cpp
     src/sweep_merge.cpp

@@ -7,7 +7,7 @@ packages=(
   build-essential g++ cmake ninja-build pkg-config
   libboost-graph-dev libz3-dev libgtest-dev libgmock-dev libfmt-dev libbox2d-dev
   libcli11-dev nlohmann-json3-dev libbenchmark-dev libxxhash-dev spin
-  chromium
+  chromium libxml2-dev libpng-dev
 )
 
 missing=()

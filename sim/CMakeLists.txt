@@ -18,6 +18,7 @@ morphcheck_add_library(sim
     src/world.cpp
     src/snapshot.cpp
     src/animation.cpp
+    src/animation_script.cpp
     src/skills.cpp
     src/wanderer.cpp
     src/protocol_controller.cpp

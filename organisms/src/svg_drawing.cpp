@@ -22,6 +22,33 @@ std::string escape_xml(std::string_view text) {
   return out;
 }
 
+// The legend below the drawing: what each mark means, in a fixed size
+// (px) whatever the grid pitch, so that a small organism's legend reads too.
+constexpr double kLegendWidth = 190;
+constexpr double kLegendRow = 17;
+
+double legend_height(bool socket) { return (socket ? 5 : 4) * kLegendRow + 10; }
+
+std::string legend(double top, bool socket) {
+  std::string out = fmt::format("  <g class=\"legend\" font-size=\"11\" transform=\"translate(8 {:.1f})\">\n", top + 4);
+  double y = 0;
+  auto item = [&](const std::string& mark, const char* words) {
+    out += fmt::format("    <g transform=\"translate(0 {:.1f})\">{}<text x=\"26\" y=\"11\">{}</text></g>\n", y, mark, words);
+    y += kLegendRow;
+  };
+  item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" rx=\"2\" fill=\"#ffe9a8\" stroke=\"#222\"/>", "the seed (robot 0)");
+  item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" rx=\"2\" fill=\"#cfe3f7\" stroke=\"#222\"/>", "a robot, by name");
+  item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" fill=\"#cfe3f7\" stroke=\"#222\"/><path d=\"M13 3 V13\" "
+       "stroke=\"#c0392b\" stroke-width=\"3\" stroke-linecap=\"round\"/>",
+       "its front face (the heading)");
+  item("<path d=\"M0 8 H20\" stroke=\"#222\" stroke-width=\"5\"/>", "a docking joint (child to parent)");
+  if (socket) {
+    item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" fill=\"#d9d9d9\" stroke=\"#555\" stroke-dasharray=\"4 3\"/>",
+         "the socket the seed docks to");
+  }
+  return out + "  </g>\n";
+}
+
 }  // namespace
 
 std::string draw_svg(const Tree& tree, const Layout& layout, const SvgOptions& options) {
@@ -39,8 +66,9 @@ std::string draw_svg(const Tree& tree, const Layout& layout, const SvgOptions& o
   const double margin = s / 4;
   const double gap = s / 8;                 // between neighbouring robots, where the joints show
   const double side = s - gap;
-  const double width = (hi.x - lo.x + 1) * s + 2 * margin;
-  const double height = (hi.y - lo.y + 1) * s + 2 * margin;
+  const double drawing_height = (hi.y - lo.y + 1) * s + 2 * margin;
+  const double width = std::max((hi.x - lo.x + 1) * s + 2 * margin, options.legend ? kLegendWidth : 0.0);
+  const double height = drawing_height + (options.legend ? legend_height(socket) : 0.0);
   // Centre of a cell in SVG coordinates (y grows downwards there).
   auto cx = [&](Cell c) { return margin + (c.x - lo.x + 0.5) * s; };
   auto cy = [&](Cell c) { return margin + (hi.y - c.y + 0.5) * s; };
@@ -57,9 +85,6 @@ std::string draw_svg(const Tree& tree, const Layout& layout, const SvgOptions& o
         "  <rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#d9d9d9\" stroke=\"#555\" "
         "stroke-dasharray=\"4 3\"/>\n",
         cx(kSocketCell) - side / 2, cy(kSocketCell) - side / 2, side, side);
-    out += fmt::format("  <text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"{:.1f}\" text-anchor=\"middle\" "
-                       "dominant-baseline=\"central\" fill=\"#555\">socket</text>\n",
-                       cx(kSocketCell), cy(kSocketCell), s / 5);
   }
 
   // Joints first, so the robots are drawn over their ends: each child's front
@@ -72,6 +97,14 @@ std::string draw_svg(const Tree& tree, const Layout& layout, const SvgOptions& o
   if (socket) joint(layout.placement(0).cell, kSocketCell);
   for (NodeId id = 1; id < tree.size(); ++id) {
     joint(layout.placement(tree.node(id).parent).cell, layout.placement(id).cell);
+  }
+
+  // The socket's label after its joint, in the half of the socket away
+  // from the seed (the joint runs from the seed's centre to the socket's).
+  if (socket) {
+    out += fmt::format("  <text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"{:.1f}\" text-anchor=\"middle\" "
+                       "dominant-baseline=\"central\" fill=\"#555\">socket</text>\n",
+                       cx(kSocketCell), cy(kSocketCell) - side / 4 - s / 20, s / 5);
   }
 
   for (NodeId id = 0; id < tree.size(); ++id) {
@@ -99,6 +132,7 @@ std::string draw_svg(const Tree& tree, const Layout& layout, const SvgOptions& o
                          x, y, s / 3, escape_xml(tree.display_name(id)));
     }
   }
+  if (options.legend) out += legend(drawing_height, socket);
   out += "</svg>\n";
   return out;
 }

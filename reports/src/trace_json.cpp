@@ -30,6 +30,11 @@ constexpr std::array<std::string_view, 8> kProperties{
 constexpr std::array<std::string_view, 4> kHeadings{"N", "E", "S", "W"};
 // "front": an organism message that came from the parent (model/robot.cpp).
 constexpr std::array<std::string_view, 5> kFaces{"", "front", "back", "left", "right"};
+// A message's end at an organism robot's recruiting face.
+constexpr std::array<std::string_view, 3> kSides{"back", "left", "right"};
+// What a step that is only a fault is (TraceStep::fault).
+constexpr std::array<std::string_view, 7> kFaultWords{"stall",    "death",   "copy-lost", "crosstalk",
+                                                      "dock-fail", "bus-loss", "ir-loss"};
 
 /// Control bytes and non-UTF-8 bytes as \xNN, so that an error message
 /// that quotes the file cannot be cut short by a NUL or drive the terminal.
@@ -222,12 +227,16 @@ std::string trace_to_json(const Trace& t) {
   for (const TraceStep& s : t.steps) {
     json msgs = json::array();
     for (const TraceMessage& m : s.messages) {
-      msgs.push_back({{"kind", m.kind}, {"sender", m.sender}, {"receiver", m.receiver}, {"delivered", m.delivered}});
+      json msg{{"kind", m.kind}, {"sender", m.sender}, {"receiver", m.receiver}, {"delivered", m.delivered}};
+      if (!m.sender_face.empty()) msg["sender_face"] = m.sender_face;
+      if (!m.receiver_face.empty()) msg["receiver_face"] = m.receiver_face;
+      msgs.push_back(std::move(msg));
     }
     json step{{"index", s.index}, {"robot", s.robot}, {"before", s.before}, {"after", s.after},
               {"event", s.event}, {"messages", msgs}, {"inputs", inputs_json(s.inputs)}};
     if (s.cells) step["cells"] = cells_json(*s.cells);
     if (!s.becomes.empty()) step["becomes"] = s.becomes;
+    if (!s.fault.empty()) step["fault"] = s.fault;
     steps.push_back(std::move(step));
   }
   json doc{{"format", kTraceFormat},
@@ -319,13 +328,18 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
       for (std::size_t k = 0; k < it->size(); ++k) {
         const std::string mp = fmt::format("{}/messages/{}", p, k);
         const json& m = r.object((*it)[k], mp);
-        step.messages.push_back({r.required_string(m, mp, "kind"), r.required_string(m, mp, "sender"),
-                                 r.required_string(m, mp, "receiver"), r.boolean(r.member(m, mp, "delivered"), mp + "/delivered")});
+        TraceMessage msg{r.required_string(m, mp, "kind"), r.required_string(m, mp, "sender"),
+                         r.required_string(m, mp, "receiver"), r.boolean(r.member(m, mp, "delivered"), mp + "/delivered"),
+                         "", ""};
+        if (m.contains("sender_face")) msg.sender_face = r.word(m.at("sender_face"), mp + "/sender_face", kSides);
+        if (m.contains("receiver_face")) msg.receiver_face = r.word(m.at("receiver_face"), mp + "/receiver_face", kSides);
+        step.messages.push_back(std::move(msg));
       }
     }
     if (const auto it = s.find("cells"); it != s.end()) step.cells = cells_from(r, *it, p + "/cells");
     if (version >= 2) step.inputs = inputs_from(r, r.member(s, p, "inputs"), p + "/inputs");
     step.becomes = r.optional_string(s, p, "becomes", "");
+    if (s.contains("fault")) step.fault = r.word(s.at("fault"), p + "/fault", kFaultWords);
     t.steps.push_back(std::move(step));
   }
   if (const auto it = doc.find("loop_start"); it != doc.end() && !it->is_null()) {

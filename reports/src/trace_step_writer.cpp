@@ -23,6 +23,21 @@ TraceInput trace_input(const model::CoreInput& in, std::string robot) {
   return TraceInput{std::move(robot), w.name, w.face, w.in_position, w.count, w.sequence, in.after};
 }
 
+/// What a step that is only a fault is (model::is_fault_step), for the
+/// trace's optional `fault`; empty for a protocol step.
+std::string fault_word(const model::Label& l) {
+  if (!model::is_fault_step(l)) return {};
+  switch (l.kind) {
+    case model::StepKind::Stall: return "stall";
+    case model::StepKind::Die: return "death";
+    case model::StepKind::CopyLost: return l.crosstalk ? "crosstalk" : "copy-lost";
+    case model::StepKind::ReceiveDockingReady: return "dock-fail";
+    case model::StepKind::ReceiveInfo: return "bus-loss";
+    case model::StepKind::LeaveLocate: return "ir-loss";
+    default: return {};
+  }
+}
+
 }  // namespace
 
 std::vector<TraceCell> organism_cells(const model::AbstractModel& m, const model::Decoded& d) {
@@ -114,9 +129,20 @@ TraceStep TraceStepWriter::write(int index, const model::Decoded& d, std::uint64
   roster_.reconcile(m, next);
   step.before = note.before;
   step.after = note.after;
+  // The organism robot's end of a message is the face of the step's site
+  // (the bus's MSG-NewRobotAttached goes to "the organism", no robot).
+  const bool has_site = label.site < m.sites().size();
+  const std::string recruiter = has_site ? tree.display_name(m.sites()[label.site].recruiter) : std::string();
+  const std::string side = has_site ? std::string(organisms::side_name(m.sites()[label.site].side)) : std::string();
   for (const model::MessageNote& msg : note.messages) {
-    step.messages.push_back({std::string(model::wire_name(msg.kind)), msg.sender, msg.receiver, msg.delivered});
+    TraceMessage out{std::string(model::wire_name(msg.kind)), msg.sender, msg.receiver, msg.delivered, "", ""};
+    if (has_site && msg.kind != model::Message::NewRobotAttached) {
+      if (msg.sender == recruiter) out.sender_face = side;
+      if (msg.receiver == recruiter) out.receiver_face = side;
+    }
+    step.messages.push_back(std::move(out));
   }
+  step.fault = fault_word(label);
   auto before_cells = organism_cells(m, d);
   auto after_cells = organism_cells(m, next);
   if (after_cells.size() != before_cells.size()) step.cells = std::move(after_cells);

@@ -182,8 +182,12 @@ bool same_cells(const TraceCell& a, const TraceCell& b) {
 bool same_cells(const std::vector<TraceCell>& a, const std::vector<TraceCell>& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const auto& x, const auto& y) { return same_cells(x, y); });
 }
+// `b` is the file's: its faces are optional (files written before them
+// have none), but a face it gives must be the model's.
 bool same_message(const TraceMessage& a, const TraceMessage& b) {
-  return a.kind == b.kind && a.sender == b.sender && a.receiver == b.receiver && a.delivered == b.delivered;
+  return a.kind == b.kind && a.sender == b.sender && a.receiver == b.receiver && a.delivered == b.delivered &&
+         (b.sender_face.empty() || a.sender_face == b.sender_face) &&
+         (b.receiver_face.empty() || a.receiver_face == b.receiver_face);
 }
 bool same_input(const TraceInput& a, const TraceInput& b) {
   return a.robot == b.robot && a.event == b.event && a.face == b.face && a.in_position == b.in_position &&
@@ -225,6 +229,9 @@ Difference difference(const TraceStep& model, const TraceStep& file, bool with_i
         fmt::format("robot {}'s event: expected {}, found {}", who, quoted(model.event), quoted(file.event)));
   field(model.after == file.after,
         fmt::format("robot {}'s state after: expected {}, found {}", who, quoted(model.after), quoted(file.after)));
+  // Optional in the file, as the messages' faces.
+  field(file.fault.empty() || model.fault == file.fault,
+        fmt::format("the fault step {} is: expected {}, found {}", file.index, quoted(model.fault), quoted(file.fault)));
   field(model.becomes == file.becomes,
         fmt::format("the node robot {} becomes: expected {}, found {}", who, quoted(model.becomes), quoted(file.becomes)));
   const auto messages = list_difference("message", model.messages, file.messages,

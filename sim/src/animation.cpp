@@ -1,7 +1,12 @@
 // The page holds its data as one JSON object in a <script> element and draws
-// it with a small script into an inline SVG: no library, no network, so it
-// opens from a file anywhere (and in a headless browser in the tests).
+// it with a small script (animation_script.cpp) into an inline SVG: no
+// library, no network, so it opens from a file anywhere (and in a headless
+// browser in the tests). Above the picture: what the run came to (a
+// replay's outcome), the controls, and beside the picture the legend, so
+// that all of it shows without scrolling.
 #include "morphcheck/sim/animation.hpp"
+
+#include "animation_script.hpp"
 
 #include <fmt/format.h>
 
@@ -46,7 +51,8 @@ std::string html_text(const std::string& text) {
 }
 
 /// The frames as JSON: states are interned, poses in cm with 2 decimals.
-std::string frames_json(const std::vector<WorldSnapshot>& frames, const std::vector<AnimationMark>& marks) {
+std::string frames_json(const std::vector<WorldSnapshot>& frames, const std::vector<AnimationMark>& marks,
+                        const AnimationSummary& summary) {
   std::map<std::string, int> state_ids;
   std::vector<std::string> states;
   auto intern = [&](const std::string& s) {
@@ -88,173 +94,94 @@ std::string frames_json(const std::vector<WorldSnapshot>& frames, const std::vec
     mark_list += fmt::format("{}{{\"t\":{:.1f},\"label\":{},\"bodies\":[{}],\"loss\":{}}}", mark_list.empty() ? "" : ",",
                              m.time_s, json_string(m.label), ids, m.loss ? "true" : "false");
   }
+  // Optional in version 1 too: the moment the page opens on (null: the end).
+  const std::string focus = summary.focus_s ? fmt::format("{:.1f}", *summary.focus_s) : "null";
   return fmt::format(
       "{{\"format\":\"morphcheck-animation\",\"version\":1,\"arena_cm\":{:.1f},\"states\":[{}],\"colours\":[{}],"
-      "\"bodies\":[{}],\"marks\":[{}],\"frames\":[\n{}]}}",
-      arena * 100, names, colours, shapes, mark_list, body);
+      "\"bodies\":[{}],\"marks\":[{}],\"focus_s\":{},\"focus_label\":{},\"frames\":[\n{}]}}",
+      arena * 100, names, colours, shapes, mark_list, focus, json_string(summary.focus_label), body);
 }
 
-// The player. It validates nothing it does not need; it reports what it
-// loaded in #frame-count and marks <body data-rendered> after the first draw.
-constexpr const char* kScript = R"JS(
-(function () {
-  const data = JSON.parse(document.getElementById('run-data').textContent);
-  const svgNS = 'http://www.w3.org/2000/svg';
-  const svg = document.getElementById('arena');
-  const half = data.arena_cm / 2;
-  const zoom = document.getElementById('zoom');
-  if (location.hash === '#zoom') zoom.checked = true;
-  // The whole arena, or (zoom) the box around every body, 20 cm of margin,
-  // at least 60 cm across: robots are 8 cm in an 8 m arena.
-  function frame(f) {
-    let x0 = -half - 5, y0 = -half - 5, x1 = half + 5, y1 = half + 5;
-    if (zoom.checked && f.p.length) {
-      x0 = Infinity; y0 = Infinity; x1 = -Infinity; y1 = -Infinity;
-      for (let i = 0; i < f.p.length; i += 3) {
-        x0 = Math.min(x0, f.p[i]); x1 = Math.max(x1, f.p[i]);
-        y0 = Math.min(y0, -f.p[i + 1]); y1 = Math.max(y1, -f.p[i + 1]);
-      }
-      const size = Math.max(60, x1 - x0 + 40, y1 - y0 + 40), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
-      x0 = cx - size / 2; y0 = cy - size / 2; x1 = cx + size / 2; y1 = cy + size / 2;
-    }
-    svg.setAttribute('viewBox', x0 + ' ' + y0 + ' ' + (x1 - x0) + ' ' + (y1 - y0));
+constexpr const char* kStyle =
+    "body{font-family:sans-serif;margin:0.6em 1em}h1{font-size:1.2em;margin:0.2em 0}"
+    "#summary{border-left:6px solid #777;padding:0.3em 0.8em;margin:0.4em 0;background:#f5f5f5}"
+    "#summary.reproduced{border-color:#2e7d32}#summary.not-reproduced{border-color:#c62828}"
+    "#summary h2{font-size:1.05em;margin:0.2em 0}#summary ul{margin:0.2em 0;padding-left:1.2em}"
+    ".controls{margin:0.3em 0}#time,#timeline{width:min(62vw,74vh)}"
+    "#timeline{position:relative;height:14px;background:#eee;border-radius:3px}"
+    ".tick{position:absolute;top:0;width:3px;height:14px;margin-left:-1px;background:#ff6f00;cursor:pointer}"
+    ".tick.loss{background:#c62828}.tick.focus{width:5px;margin-left:-2px;top:-4px;height:22px;background:#6a1b9a}"
+    "#main{display:flex;gap:1em;align-items:flex-start}"
+    "#arena{width:min(62vw,74vh);height:min(62vw,74vh);border:1px solid #ccc;flex:none}"
+    "#side{font-size:0.85em;max-height:min(62vw,74vh);overflow:auto}#side ul{list-style:none;padding:0;margin:0.2em 0}"
+    "#side h3{font-size:1em;margin:0.4em 0 0.1em}a.loss{color:#c62828}#chart{overflow:auto;max-width:100%}";
+
+// The legend of everything but the states (which the script lists: the
+// run's own), each with the mark the picture uses.
+constexpr const char* kLegend =
+    "<div id=\"legend\"><h3>Legend</h3><ul id=\"legend-marks\">"
+    "<li><svg width=\"22\" height=\"14\"><rect x=\"3\" y=\"1\" width=\"12\" height=\"12\" fill=\"#9e9e9e\" "
+    "stroke=\"#000\"/><line x1=\"13\" y1=\"3\" x2=\"13\" y2=\"11\" stroke=\"#fff\" stroke-width=\"2\"/></svg> "
+    "a robot, coloured by its state; the white bar is its front face</li>"
+    "<li><svg width=\"22\" height=\"14\"><circle cx=\"9\" cy=\"7\" r=\"4\" fill=\"#ffeb3b\" stroke=\"#e65100\"/>"
+    "</svg> a lit beacon, outside the face it is on (drawn above every robot)</li>"
+    "<li><svg width=\"22\" height=\"14\"><line x1=\"1\" y1=\"7\" x2=\"20\" y2=\"7\" stroke=\"#1a237e\" "
+    "stroke-width=\"3\"/></svg> a weld: a docking lock closed between two bodies</li>"
+    "<li><svg width=\"22\" height=\"14\"><rect x=\"3\" y=\"1\" width=\"12\" height=\"12\" fill=\"#212121\"/>"
+    "</svg> the socket</li>"
+    "<li><svg width=\"22\" height=\"14\"><rect x=\"3\" y=\"1\" width=\"12\" height=\"12\" fill=\"#fff\" "
+    "stroke=\"#ff6f00\" stroke-width=\"2\"/></svg> the robots of a marked step (red: a message lost), for 3 s</li>"
+    "</ul><h3>States</h3><ul id=\"legend-states\"></ul></div>";
+
+/// What the run came to, above the picture.
+std::string summary_html(const AnimationSummary& s) {
+  if (s.outcome.empty() && s.facts.empty()) return {};
+  std::string cls;
+  for (char c : s.outcome) cls += c == ' ' ? '-' : c;
+  std::string out = fmt::format("<div id=\"summary\" class=\"{}\"><h2 id=\"outcome\">{}</h2><ul>", html_text(cls),
+                                html_text(s.outcome));
+  for (const std::string& f : s.facts) out += "<li>" + html_text(f) + "</li>";
+  out += "</ul>";
+  if (s.focus_s) {
+    out += fmt::format("<p>The page opens at {:.1f} s: <a id=\"focus-link\" href=\"#t={:.1f}\">{}</a> "
+                       "(the purple tick).</p>",
+                       *s.focus_s, *s.focus_s, html_text(s.focus_label));
   }
-  const floor = document.createElementNS(svgNS, 'rect');
-  for (const [k, v] of [['x', -half], ['y', -half], ['width', 2 * half], ['height', 2 * half],
-                        ['fill', '#fafafa'], ['stroke', '#333'], ['stroke-width', 4]]) floor.setAttribute(k, v);
-  svg.appendChild(floor);
-  const world = document.createElementNS(svgNS, 'g');
-  world.setAttribute('transform', 'scale(1 -1)');
-  svg.appendChild(world);
-  const joints = document.createElementNS(svgNS, 'g');
-  const bodies = data.bodies.map(function (b) {
-    const g = document.createElementNS(svgNS, 'g');
-    const r = document.createElementNS(svgNS, 'rect');
-    const h = b.side / 2;
-    for (const [k, v] of [['x', -h], ['y', -h], ['width', b.side], ['height', b.side],
-                          ['stroke', '#000'], ['stroke-width', 0.3]]) r.setAttribute(k, v);
-    g.appendChild(r);
-    if (!b.socket) {
-      const front = document.createElementNS(svgNS, 'line');
-      for (const [k, v] of [['x1', h - 0.8], ['x2', h - 0.8], ['y1', -h * 0.6], ['y2', h * 0.6],
-                            ['stroke', '#fff'], ['stroke-width', 1]]) front.setAttribute(k, v);
-      g.appendChild(front);
-    }
-    const lights = [0, 1, 2, 3].map(function (f) {
-      const c = document.createElementNS(svgNS, 'circle');
-      const a = f * Math.PI / 2;
-      for (const [k, v] of [['cx', (h + 1.2) * Math.cos(a)], ['cy', (h + 1.2) * Math.sin(a)], ['r', 1.2],
-                            ['fill', '#ffeb3b'], ['stroke', '#f57f17'], ['stroke-width', 0.3]]) c.setAttribute(k, v);
-      g.appendChild(c);
-      return c;
-    });
-    world.appendChild(g);
-    return {g: g, rect: r, lights: lights};
-  });
-  world.appendChild(joints);
-  const slider = document.getElementById('time');
-  const label = document.getElementById('clock');
-  const legend = document.getElementById('legend');
-  slider.max = Math.max(0, data.frames.length - 1);
-  data.states.forEach(function (s, i) {
-    const swatch = document.createElement('b');
-    swatch.style.color = data.colours[i];
-    swatch.textContent = '\u25a0 ';
-    legend.appendChild(swatch);
-    legend.appendChild(document.createTextNode((s || '(none)') + '  '));
-  });
-  // Marks (the replay's trace steps and lost messages): ticks on the
-  // slider, a list to jump from, and the bodies of the latest mark within
-  // 3 s highlighted.
-  const marks = data.marks || [];
-  const ticks = document.getElementById('marks');
-  const markList = document.getElementById('mark-list');
-  function frameAt(t) {
-    let k = 0;
-    while (k + 1 < data.frames.length && data.frames[k + 1].t <= t) k++;
-    return k;
-  }
-  marks.forEach(function (m) {
-    const o = document.createElement('option');
-    o.value = frameAt(m.t);
-    ticks.appendChild(o);
-    const li = document.createElement('li');
-    const a = document.createElement('a');
-    a.href = '#';
-    a.textContent = m.t.toFixed(1) + ' s: ' + m.label;
-    if (m.loss) a.style.color = '#c62828';
-    a.addEventListener('click', function (e) { e.preventDefault(); slider.value = frameAt(m.t); draw(Number(slider.value)); });
-    li.appendChild(a);
-    markList.appendChild(li);
-  });
-  function draw(k) {
-    const f = data.frames[k];
-    if (!f) return;
-    frame(f);
-    const lit = {};
-    let loss = false;
-    for (const m of marks) {
-      if (m.t <= f.t && f.t - m.t <= 3) { m.bodies.forEach(function (b) { lit[b] = true; }); loss = loss || m.loss; }
-    }
-    bodies.forEach(function (b, i) {
-      const x = f.p[3 * i], y = f.p[3 * i + 1], a = f.p[3 * i + 2] * 180 / Math.PI;
-      b.g.setAttribute('transform', 'translate(' + x + ' ' + y + ') rotate(' + a + ')');
-      b.rect.setAttribute('fill', data.colours[f.s[i]]);
-      b.rect.setAttribute('stroke', lit[i] ? (loss ? '#c62828' : '#ff6f00') : '#000');
-      b.rect.setAttribute('stroke-width', lit[i] ? 1.5 : 0.3);
-      b.lights.forEach(function (c, face) { c.style.display = (f.b[i] >> face) & 1 ? '' : 'none'; });
-    });
-    while (joints.firstChild) joints.removeChild(joints.firstChild);
-    for (let j = 0; j + 1 < f.j.length; j += 2) {
-      const a = f.j[j], n = f.j[j + 1];
-      const line = document.createElementNS(svgNS, 'line');
-      for (const [k2, v] of [['x1', f.p[3 * a]], ['y1', f.p[3 * a + 1]], ['x2', f.p[3 * n]], ['y2', f.p[3 * n + 1]],
-                             ['stroke', '#1a237e'], ['stroke-width', 1.5]]) line.setAttribute(k2, v);
-      joints.appendChild(line);
-    }
-    const t = f.t, h = Math.floor(t / 3600), m = Math.floor(t / 60) % 60, s = (t % 60).toFixed(1);
-    label.textContent = (h ? h + 'h ' : '') + m + 'm ' + s + 's (frame ' + (k + 1) + ' of ' + data.frames.length + ')';
-  }
-  let timer = null;
-  document.getElementById('play').addEventListener('click', function () {
-    if (timer) { clearInterval(timer); timer = null; this.textContent = 'Play'; return; }
-    this.textContent = 'Pause';
-    timer = setInterval(function () {
-      const k = Number(slider.value) + 1;
-      if (k >= data.frames.length) { clearInterval(timer); timer = null; return; }
-      slider.value = k;
-      draw(k);
-    }, 50);
-  });
-  slider.addEventListener('input', function () { draw(Number(slider.value)); });
-  zoom.addEventListener('change', function () { draw(Number(slider.value)); });
-  document.getElementById('frame-count').textContent = String(data.frames.length);
-  draw(0);
-  document.body.setAttribute('data-rendered', String(data.frames.length > 0 ? bodies.length : 0));
-})();
-)JS";
+  return out + "</div>\n";
+}
 
 }  // namespace
 
 void AnimationRecorder::capture(const World& world) {
+  // Once per step at most: a caller may capture the first step twice.
+  if (!frames_.empty() && frames_.back().time_s == world.time_s()) return;
   if (every_ == 0 || world.steps() % every_ == 0) frames_.push_back(take_snapshot(world));
 }
 
 std::string AnimationRecorder::html(const std::string& title) const {
   std::string page = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  page += fmt::format("<title>{}</title>\n", html_text(title));
-  page += "<style>body{font-family:sans-serif;margin:1em}#arena{width:min(90vw,85vh);height:min(90vw,85vh);"
-          "border:1px solid #ccc}#time{width:min(90vw,85vh)}</style>\n</head>\n<body>\n";
+  page += fmt::format("<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n", html_text(title), kStyle);
   page += fmt::format("<h1>{}</h1>\n", html_text(title));
-  page += "<p><button id=\"play\">Play</button> <span id=\"clock\"></span> &middot; "
-          "<span id=\"frame-count\">0</span> frames &middot; "
-          "<label><input id=\"zoom\" type=\"checkbox\"> zoom to the robots</label></p>\n"
+  page += summary_html(summary_);
+  page += "<p class=\"controls\"><button id=\"play\">Play</button> <span id=\"clock\"></span> &middot; "
+          "<span id=\"frame-count\">0</span> frames" +
+          (frames_.size() > 1 ? fmt::format(", one every {:.1f} s of simulated time", frames_[1].time_s - frames_[0].time_s)
+                              : std::string()) +
+          " &middot; <label><input id=\"whole-arena\" type=\"checkbox\"> the whole arena</label>"
+          " &middot; <code>#t=SECONDS</code> in the address opens any time</p>\n"
+          "<div id=\"timeline\"></div>\n"
           "<p><input id=\"time\" type=\"range\" min=\"0\" max=\"0\" value=\"0\" list=\"marks\">"
           "<datalist id=\"marks\"></datalist></p>\n"
-          "<svg id=\"arena\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n<p id=\"legend\"></p>\n"
-          "<ol id=\"mark-list\"></ol>\n";
-  page += "<script id=\"run-data\" type=\"application/json\">\n" + frames_json(frames_, marks_) + "\n</script>\n";
-  page += "<script>" + std::string(kScript) + "</script>\n</body>\n</html>\n";
+          "<div id=\"main\"><svg id=\"arena\" xmlns=\"http://www.w3.org/2000/svg\"></svg>\n<div id=\"side\">";
+  page += kLegend;
+  page += "<ol id=\"mark-list\"></ol></div></div>\n";
+  if (!summary_.chart_svg.empty()) {
+    page += "<h2 id=\"chart-heading\">The trace as a message sequence chart</h2>\n<div id=\"chart\">" +
+            summary_.chart_svg + "</div>\n";
+  }
+  page += "<script id=\"run-data\" type=\"application/json\">\n" + frames_json(frames_, marks_, summary_) +
+          "\n</script>\n";
+  page += "<script>" + std::string(detail::kAnimationScript) + "</script>\n</body>\n</html>\n";
   return page;
 }
 

@@ -826,6 +826,7 @@ class Replayer {
   void not_reproduced(int step, const std::string& expected, const std::string& physics, const std::string& rule) {
     res_.outcome = ReplayOutcome::not_reproduced;
     res_.diverged_step = step;
+    res_.diverged_at_s = world_.time_s();
     res_.expected = expected;
     res_.physics = physics;
     res_.world_rule = rule;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "morphcheck/sim/protocol_controller.hpp"
+#include "morphcheck/sim/animation.hpp"
 #include "morphcheck/sim/replay.hpp"
 
 namespace morphcheck::sim {
@@ -68,20 +69,35 @@ ReplayResult replay(const ReplayScenario& scenario, const ReplayOptions& options
   if (options.named_settings && !scenario.faults.stall) controls.push_back(ReplayControl{false});
   const int placements = std::max(1, options.placements);
   std::optional<ReplayResult> first;
+  // The animation shows the run reported, not every attempt one after another.
+  std::optional<AnimationRecorder> first_frames;
   int attempts = 0;
   for (const ReplayControl& control : controls) {
     for (int p = 0; p < placements; ++p) {
-      ReplayResult r = replay_once(scenario, options, replay_placement(p), control);
+      ReplayOptions o = options;
+      std::optional<AnimationRecorder> frames;
+      if (options.animation != nullptr) {
+        frames = *options.animation;
+        frames->clear_frames();
+        o.animation = &*frames;
+      }
+      ReplayResult r = replay_once(scenario, o, replay_placement(p), control);
       ++attempts;
       if (!control.docking_give_up) r.settings.insert(r.settings.begin(), kGiveUpOff);
       r.attempts = attempts;
-      if (r.outcome == ReplayOutcome::error && !first) return r;
-      if (r.outcome == ReplayOutcome::reproduced) return r;
+      if ((r.outcome == ReplayOutcome::error && !first) || r.outcome == ReplayOutcome::reproduced) {
+        if (frames) *options.animation = std::move(*frames);
+        return r;
+      }
       // A miss: the run that followed the trace furthest (the earliest of equals) says where physics left it.
-      if (!first || r.steps_followed > first->steps_followed) first = std::move(r);
+      if (!first || r.steps_followed > first->steps_followed) {
+        first = std::move(r);
+        first_frames = std::move(frames);
+      }
     }
   }
   first->attempts = attempts;
+  if (first_frames) *options.animation = std::move(*first_frames);
   return *first;
 }
 

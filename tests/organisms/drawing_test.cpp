@@ -53,9 +53,13 @@ TEST(SvgDrawing, OneSquareAndFrontMarkPerRobotAndTheSocket) {
   tree.set_names({"seed", "b", "l", "r&"});
   SvgOptions options;
   options.title = "cross";
-  const std::string svg = draw_svg(tree, Layout(tree), options);
-  EXPECT_TRUE(svg.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
-  EXPECT_TRUE(svg.ends_with("</svg>\n"));
+  const std::string whole = draw_svg(tree, Layout(tree), options);
+  EXPECT_TRUE(whole.starts_with("<svg xmlns=\"http://www.w3.org/2000/svg\""));
+  EXPECT_TRUE(whole.ends_with("</svg>\n"));
+  // The legend comes last; the counts below are the drawing's.
+  const std::size_t legend = whole.find("<g class=\"legend\"");
+  ASSERT_NE(legend, std::string::npos);
+  const std::string svg = whole.substr(0, legend);
   auto count = [&](std::string_view needle) {
     std::size_t n = 0;
     for (std::size_t i = svg.find(needle); i != std::string::npos; i = svg.find(needle, i + 1)) ++n;
@@ -66,6 +70,14 @@ TEST(SvgDrawing, OneSquareAndFrontMarkPerRobotAndTheSocket) {
   EXPECT_EQ(count(">socket</text>"), 1u);
   EXPECT_NE(svg.find(">r&amp;</text>"), std::string::npos);
   EXPECT_NE(svg.find("<title>cross</title>"), std::string::npos);
+  // The socket's label is drawn after the joint that ends at the socket's
+  // centre, and above that centre, so the joint does not cross it.
+  EXPECT_GT(svg.find(">socket</text>"), svg.find("stroke=\"#222\" stroke-width=\"8.0\""));
+  for (const char* words : {"the seed", "front face", "docking joint", "the socket"}) {
+    EXPECT_NE(whole.find(words, legend), std::string::npos) << words;
+  }
+  options.legend = false;
+  EXPECT_EQ(draw_svg(tree, Layout(tree), options).find("class=\"legend\""), std::string::npos);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@ morphcheck_add_test(sim_test
     replay_settings_test.cpp
   LIBS morphcheck::sim
   LABELS sim)
+target_include_directories(sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # The core change test: the checker and the simulation run one protocol core.
 morphcheck_add_test(sim_core_change_test

@@ -11,6 +11,7 @@
 
 #include "morphcheck/sim/animation.hpp"
 #include "morphcheck/sim/snapshot.hpp"
+#include "headless_chromium.hpp"
 #include "scripted_docking.hpp"
 
 namespace morphcheck::sim {
@@ -56,23 +57,9 @@ TEST(Animation, StateNamesCannotBreakThePage) {
   EXPECT_NE(page.find(R"("\u003cb>\"odd\"\u003c/script>\\")"), std::string::npos);
 }
 
-/// Runs a command, returns its standard output.
-std::string run(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  pclose(pipe);
-  return out;
-}
-
-std::string find_chromium() {
-  for (const char* candidate : {"/usr/bin/chromium", "/usr/bin/chromium-browser", "/usr/bin/google-chrome"}) {
-    if (std::filesystem::exists(candidate)) return candidate;
-  }
-  return "";
-}
+using testing::chromium_command;
+using testing::find_chromium;
+using testing::run_output;
 
 TEST(Animation, APageThatAHeadlessBrowserPlays) {
   scripted::DockingScene scene(42);
@@ -93,18 +80,77 @@ TEST(Animation, APageThatAHeadlessBrowserPlays) {
     GTEST_SKIP() << "no chromium found (apt-get install chromium; scripts/setup.sh installs it): "
                     "the page was written to " << page << " but not opened in a browser";
   }
-  const std::string dom = run("timeout 120 " + chromium +
-                              " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
-                              (dir / "profile").string() + " --dump-dom file://" + page.string() + " 2>/dev/null");
+  const std::string dom = run_output(chromium_command(chromium, dir, "--dump-dom file://" + page.string()));
   ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(<span id="frame-count">(\d+)</span>)re"))) << dom.substr(0, 2000);
   EXPECT_EQ(m[1].str(), "41");
   ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(data-rendered="(\d+)")re")));
   EXPECT_EQ(m[1].str(), "3");
-  // The script drew the last state's clock for frame 1 and filled the legend.
-  EXPECT_NE(dom.find("frame 1 of 41"), std::string::npos);
+  // With no focus the page opens on the last frame, and the legend lists the run's states.
+  EXPECT_NE(dom.find("frame 41 of 41"), std::string::npos);
+  EXPECT_NE(dom.find("data-time=\"40.0\""), std::string::npos);
   EXPECT_NE(dom.find("Recruitment"), std::string::npos);
+  // '#t=5' opens the frame at 5 s.
+  const std::string at5 = run_output(chromium_command(chromium, dir, "--dump-dom 'file://" + page.string() + "#t=5'"));
+  ASSERT_TRUE(std::regex_search(at5, m, std::regex(R"re(data-time="([0-9.]+)")re"))) << at5.substr(0, 2000);
+  EXPECT_EQ(m[1].str(), "5.0");
+  EXPECT_NE(at5.find("frame 6 of 41"), std::string::npos);
+}
+
+/// A 40-frame page of the docking scene, frames 1 s apart.
+AnimationRecorder docking_page() {
+  scripted::DockingScene scene(42);
+  AnimationRecorder recorder(10);
+  recorder.capture(scene.world);
+  for (int i = 0; i < 400; ++i) {
+    scene.world.step();
+    recorder.capture(scene.world);
+  }
+  return recorder;
+}
+
+TEST(Animation, ThePageSaysWhatTheRunCameToAndOpensThere) {
+  AnimationRecorder recorder = docking_page();
+  AnimationSummary summary;
+  summary.outcome = "not reproduced";
+  summary.facts = {"diverged at step 6: f2 <aligns>", "world rule: occlusion"};
+  summary.focus_s = 12.0;
+  summary.focus_label = "the run leaves the trace at step 6";
+  summary.chart_svg = "<svg id=\"msc\"></svg>";
+  recorder.set_summary(summary);
+  const std::string html = recorder.html("summary");
+  // Above the picture: the outcome, the divergence and the rule, escaped.
+  EXPECT_NE(html.find("<h2 id=\"outcome\">not reproduced</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<li>diverged at step 6: f2 &lt;aligns&gt;</li>"), std::string::npos);
+  EXPECT_NE(html.find("<li>world rule: occlusion</li>"), std::string::npos);
+  EXPECT_LT(html.find("id=\"outcome\""), html.find("<svg id=\"arena\""));
+  // The legend, before the picture's end: states, beacons, welds, front bars.
+  for (const char* words : {"a lit beacon", "a weld", "the white bar is its front face", "the socket", "id=\"legend-states\""}) {
+    EXPECT_LT(html.find(words), html.find("<h2 id=\"chart-heading\"")) << words;
+  }
+  // The focus in the data, the address's time read by the script, the chart below.
+  EXPECT_NE(html.find("\"focus_s\":12.0,\"focus_label\":\"the run leaves the trace at step 6\""), std::string::npos);
+  EXPECT_NE(html.find("location.hash"), std::string::npos);
+  EXPECT_NE(html.find("w.startsWith('t=')"), std::string::npos);
+  EXPECT_NE(html.find("<svg id=\"msc\"></svg>"), std::string::npos);
+  EXPECT_NE(html.find("one every 1.0 s of simulated time"), std::string::npos);
+
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "no chromium found: the page's text is checked, not its script";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "morphcheck_sim_animation_focus_test";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path page = dir / "focus.html";
+  recorder.write_html(page.string(), "summary");
+  const std::string dom = run_output(chromium_command(chromium, dir, "--dump-dom file://" + page.string()));
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(data-time="([0-9.]+)")re"))) << dom.substr(0, 2000);
+  EXPECT_EQ(m[1].str(), "12.0");
+  EXPECT_NE(dom.find("class=\"tick focus\""), std::string::npos);
+  // '#t=' wins over the focus.
+  const std::string at3 = run_output(chromium_command(chromium, dir, "--dump-dom 'file://" + page.string() + "#t=3.4'"));
+  ASSERT_TRUE(std::regex_search(at3, m, std::regex(R"re(data-time="([0-9.]+)")re")));
+  EXPECT_EQ(m[1].str(), "3.0");
 }
 
 TEST(Animation, MarksAreListedAndTickTheSlider) {
@@ -128,9 +174,7 @@ TEST(Animation, MarksAreListedAndTickTheSlider) {
   std::filesystem::create_directories(dir);
   const std::filesystem::path page = dir / "marks.html";
   recorder.write_html(page.string(), "marks");
-  const std::string dom = run("timeout 120 " + chromium +
-                              " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
-                              (dir / "profile").string() + " --dump-dom file://" + page.string() + " 2>/dev/null");
+  const std::string dom = run_output(chromium_command(chromium, dir, "--dump-dom file://" + page.string()));
   ASSERT_FALSE(dom.empty()) << "chromium printed nothing";
   EXPECT_NE(dom.find("2.0 s: step 1: f1 &lt;aligned&gt;"), std::string::npos) << dom.substr(0, 3000);
   EXPECT_NE(dom.find("5.0 s: lost (step 2): MSG-DockingReady"), std::string::npos);

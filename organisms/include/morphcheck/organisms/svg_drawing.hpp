@@ -12,6 +12,7 @@ namespace morphcheck::organisms {
 struct SvgOptions {
   double cell = 48.0;                 // grid pitch in SVG units (a robot's 8 cm)
   bool names = true;                  // write each robot's display name
+  bool legend = true;                 // a legend below the drawing (seed, robot, front face, joint, socket)
   std::string title;                  // <title> of the picture; empty: none
 };
 

@@ -22,6 +22,11 @@ struct TraceMessage {
   std::string sender;
   std::string receiver;
   bool delivered = true;  // false: lost
+  // Optional (version 3, written since the message sequence chart): the
+  // face of the organism robot at that end ("back", "left", "right"), empty
+  // for a free robot's end, the bus, or a file written before.
+  std::string sender_face;
+  std::string receiver_face;
 };
 
 struct TraceCell {
@@ -53,6 +58,11 @@ struct TraceStep {
   std::optional<std::vector<TraceCell>> cells;  // the organism after the step, when it changed
   std::vector<TraceInput> inputs;    // version 2: the core events of this step, in the order handled
   std::string becomes;               // a free robot that docked in this step: the node it became
+  // Optional (version 3, written since the message sequence chart): the
+  // fault this step is, when it is only a fault ("stall", "death",
+  // "copy-lost", "crosstalk", "dock-fail", "bus-loss", "ir-loss"); empty
+  // for a protocol step (a message it loses is in `messages`).
+  std::string fault;
 };
 
 struct TraceConfig {

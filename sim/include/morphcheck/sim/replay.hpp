@@ -153,6 +153,7 @@ struct ReplayResult {
   std::string monitor;                 // what the monitor saw
   // not reproduced
   int diverged_step = -1;              // the trace step the concrete run left (steps.size(): after the last)
+  std::optional<double> diverged_at_s; // simulated time at which that was seen
   std::string expected;                // what the trace does there
   std::string physics;                 // what the physics did instead
   std::string world_rule;              // the rule of model.md §3 (or §1) the divergence points at
