@@ -162,8 +162,11 @@ std::string cells_text(const std::vector<TraceCell>& cells) {
 }
 
 std::string message_text(const TraceMessage& m) {
-  return organisms::escape_text(
-      fmt::format("{} from {} to {}{}", m.kind, m.sender, m.receiver, m.delivered ? "" : " (lost)"));
+  auto end = [](const std::string& robot, const std::string& face) {
+    return face.empty() ? robot : fmt::format("{}'s {} face", robot, face);
+  };
+  return organisms::escape_text(fmt::format("{} from {} to {}{}", m.kind, end(m.sender, m.sender_face),
+                                            end(m.receiver, m.receiver_face), m.delivered ? "" : " (lost)"));
 }
 
 std::string input_text(const TraceInput& in) {

@@ -250,6 +250,14 @@ TEST(ReplayCommand, TheAnimationMarksTheTracesStepsAndTheLostMessage) {
   EXPECT_NE(html.find("\"loss\":true"), std::string::npos);
   EXPECT_NE(html.find("lost (step 3): MSG-DockingReady f1 -> 0"), std::string::npos);
   EXPECT_NE(r.out.find("reproduced"), std::string::npos) << r.out;
+  // The page states the outcome and when the property failed, opens there,
+  // and shows the trace's message sequence chart (issue 29).
+  EXPECT_NE(html.find("<h2 id=\"outcome\">reproduced with named settings</h2>"), std::string::npos);
+  EXPECT_NE(html.find("<li>no-deadlock failed at "), std::string::npos);
+  EXPECT_NE(html.find("\"focus_label\":\"no-deadlock fails\""), std::string::npos);
+  EXPECT_NE(html.find("class=\"message-sequence-chart\""), std::string::npos);
+  // The frames are those of the one run reported: time only grows.
+  EXPECT_EQ(html.find("{\"t\":0.0,", html.find("{\"t\":0.0,") + 1), std::string::npos);
 }
 
 TEST(ReplayCommand, CheckAndSweepReplayEachCounterexampleAndReportTheRate) {
