@@ -51,3 +51,5 @@ void F14Chart(benchmark::State& state) {
 BENCHMARK(F14Chart)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+BENCHMARK_MAIN();

@@ -114,6 +114,21 @@ std::string shape_names(const SimulateShapes& shapes, std::size_t most) {
   return out;
 }
 
+/// The page opens on the last shape finished (else on the end), and says
+/// how many finished.
+sim::AnimationSummary simulate_page_summary(const sim::Experiment& experiment) {
+  sim::AnimationSummary s;
+  int finished = 0;
+  for (const sim::ExperimentEvent& e : experiment.events()) {
+    if (e.kind != sim::ExperimentEvent::Kind::ShapeFinished) continue;
+    ++finished;
+    s.focus_s = e.time_s;
+    s.focus_label = fmt::format("cycle {}: the shape finished, {} robots docked", e.cycle, e.docked);
+  }
+  s.outcome = fmt::format("{} shape{} finished", finished, finished == 1 ? "" : "s");
+  return s;
+}
+
 void run(const SimulateOptions& o) {
   const auto strategy = model::parse_strategy(o.strategy);
   if (!strategy) throw InputError(fmt::format("unknown --strategy '{}': expected single or multiple", o.strategy));
@@ -202,6 +217,7 @@ void run(const SimulateOptions& o) {
   progress.finish();
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   if (recorder) {
+    recorder->set_summary(simulate_page_summary(experiment));
     try {
       write_file_atomically(o.animate, recorder->html(fmt::format("morphcheck simulate {} {} seed {}", o.shape, o.strategy, o.seed)));
     } catch (const std::runtime_error& e) {

@@ -183,7 +183,11 @@ const char* const kAnimationScript = R"JS(
   function opening() {
     const t = fromHash();
     if (t !== null) return frameAt(t);
-    if (data.focus_s !== null && data.focus_s !== undefined) return frameAt(data.focus_s);
+    // The focus: the first frame that shows it (at or after its time).
+    if (data.focus_s !== null && data.focus_s !== undefined) {
+      const k = frameAt(data.focus_s);
+      return frames[k] && frames[k].t < data.focus_s - 1e-9 && k + 1 < frames.length ? k + 1 : k;
+    }
     return Math.max(0, frames.length - 1);
   }
   let timer = null;
