@@ -24,7 +24,7 @@ std::string escape_xml(std::string_view text) {
 
 // The legend below the drawing: what each mark means, in a fixed size
 // (px) whatever the grid pitch, so that a small organism's legend reads too.
-constexpr double kLegendWidth = 190;
+constexpr double kLegendWidth = 240;
 constexpr double kLegendRow = 17;
 
 double legend_height(bool socket) { return (socket ? 5 : 4) * kLegendRow + 10; }
@@ -36,7 +36,7 @@ std::string legend(double top, bool socket) {
     out += fmt::format("    <g transform=\"translate(0 {:.1f})\">{}<text x=\"26\" y=\"11\">{}</text></g>\n", y, mark, words);
     y += kLegendRow;
   };
-  item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" rx=\"2\" fill=\"#ffe9a8\" stroke=\"#222\"/>", "the seed (robot 0)");
+  item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" rx=\"2\" fill=\"#ffe9a8\" stroke=\"#222\"/>", "the seed");
   item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" rx=\"2\" fill=\"#cfe3f7\" stroke=\"#222\"/>", "a robot, by name");
   item("<rect x=\"2\" y=\"1\" width=\"14\" height=\"14\" fill=\"#cfe3f7\" stroke=\"#222\"/><path d=\"M13 3 V13\" "
        "stroke=\"#c0392b\" stroke-width=\"3\" stroke-linecap=\"round\"/>",
