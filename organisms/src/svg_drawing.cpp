@@ -1,5 +1,7 @@
 #include "morphcheck/organisms/svg_drawing.hpp"
 
+#include "morphcheck/organisms/text_escape.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -7,20 +9,6 @@
 namespace morphcheck::organisms {
 
 namespace {
-
-std::string escape_xml(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // The legend below the drawing: what each mark means, in a fixed size
 // (px) whatever the grid pitch, so that a small organism's legend reads too.

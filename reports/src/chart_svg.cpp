@@ -36,19 +36,7 @@ constexpr double kEventWidth = 560;   // the column of the trace's words
 constexpr double kStub = 50;          // an arrow from or to a robot the trace does not name
 constexpr std::size_t kEventChars = 96;
 
-std::string xml(std::string_view text) {
-  std::string out;
-  for (const char c : organisms::escape_text(text)) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string xml(std::string_view text) { return organisms::escape_xml(organisms::escape_text(text)); }
 
 /// At most `chars` characters (UTF-8 sequences kept whole), "..." when cut.
 std::string cut(std::string_view text, std::size_t chars) {

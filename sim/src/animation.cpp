@@ -7,6 +7,7 @@
 #include "morphcheck/sim/animation.hpp"
 
 #include "animation_script.hpp"
+#include "morphcheck/organisms/text_escape.hpp"
 
 #include <fmt/format.h>
 
@@ -36,19 +37,7 @@ std::string json_string(const std::string& text) {
 }
 
 /// Text for HTML content.
-std::string html_text(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
+std::string html_text(const std::string& text) { return organisms::escape_xml(text); }
 
 /// The frames as JSON: states are interned, poses in cm with 2 decimals.
 std::string frames_json(const std::vector<WorldSnapshot>& frames, const std::vector<AnimationMark>& marks,

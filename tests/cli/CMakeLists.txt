@@ -37,6 +37,7 @@ morphcheck_add_test(gate_test
 
 # Issue 8: the simulation from the command line.
 morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)
+target_include_directories(simulate_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # Issue 9: replaying counterexamples with the real controller in Box2D.
 morphcheck_add_test(replay_cli_test SOURCES run_command.cpp replay_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)

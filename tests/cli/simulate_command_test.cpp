@@ -9,6 +9,7 @@
 #include <regex>
 #include <nlohmann/json.hpp>
 
+#include "headless_chromium.hpp"
 #include "run_command.hpp"
 
 namespace morphcheck::testing {
@@ -192,16 +193,6 @@ TEST(SimulateCommand, WritesSnapshotsAndAnAnimation) {
   std::filesystem::remove_all(dir);
 }
 
-std::string run_shell(const std::string& command) {
-  std::string out;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return out;
-  char buffer[4096];
-  for (std::size_t n; (n = fread(buffer, 1, sizeof buffer, pipe)) > 0;) out.append(buffer, n);
-  pclose(pipe);
-  return out;
-}
-
 // The page of a protocol run, played by a real headless browser (Debian's
 // chromium): the page's script reports how many frames it loaded and that it
 // drew, and the legend holds the protocol's state names.
@@ -211,11 +202,9 @@ TEST(SimulateCommand, TheAnimationPlaysInAHeadlessBrowser) {
   const std::string page = (dir / "run.html").string();
   const CommandResult r = run_morphcheck(with(kTiny, {"--animate", page}));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const char* chromium = "/usr/bin/chromium";
-  if (!std::filesystem::exists(chromium)) GTEST_SKIP() << "no /usr/bin/chromium: the page was not opened";
-  const std::string dom = run_shell(std::string("timeout 120 ") + chromium +
-                                    " --headless --no-sandbox --disable-gpu --no-first-run --user-data-dir=" +
-                                    (dir / "profile").string() + " --dump-dom file://" + page + " 2>/dev/null");
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) GTEST_SKIP() << "no chromium found: the page was not opened";
+  const std::string dom = run_output(chromium_command(chromium, dir, "--dump-dom file://" + page));
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex(R"re(<span id="frame-count">(\d+)</span>)re"))) << dom.substr(0, 2000);
   EXPECT_GT(std::stoi(m[1].str()), 10);

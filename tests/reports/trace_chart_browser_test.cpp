@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "check_fixture.hpp"
@@ -44,24 +46,32 @@ Image read_png(const std::filesystem::path& path) {
   return img;
 }
 
+/// The trace's chart as chromium draws it in a window of w x h px (an
+/// empty image when it wrote none); nullopt when chromium is not installed.
+std::optional<Image> screenshot(const reports::Trace& trace, const std::string& name, int w, int h) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("morphcheck_chart_" + name);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path svg = dir / (name + ".svg");
+  std::ofstream(svg) << reports::trace_to_svg(trace);
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) return std::nullopt;
+  const std::filesystem::path png = dir / (name + ".png");
+  std::filesystem::remove(png);
+  run_output(chromium_command(chromium, dir,
+                              "--window-size=" + std::to_string(w) + "," + std::to_string(h) + " --screenshot=" +
+                                  png.string() + " file://" + svg.string()));
+  return read_png(png);
+}
+
 TEST(TraceChartBrowser, ChromiumDrawsTheChartOfA44StepTrace) {
   const CheckRun run = run_check({.shape = "BBBLBL000000LR00", .free_robots = 2});
   const auto& o = run.outcome(properties::PropertyId::NoOverlap);
   ASSERT_EQ(o.verdict, checker::Verdict::Violated);
   const reports::Trace t = reports::build_trace(*run.system, *o.trace, properties::PropertyId::NoOverlap, "F14");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "morphcheck_trace_chart_browser_test";
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path svg = dir / "f14.svg";
-  std::ofstream(svg) << reports::trace_to_svg(t);
-  const std::string chromium = find_chromium();
-  if (chromium.empty()) GTEST_SKIP() << "no chromium found (scripts/setup.sh installs it): " << svg << " not drawn";
-  const std::filesystem::path png = dir / "f14.png";
-  std::filesystem::remove(png);
-  run_output(chromium_command(chromium, dir,
-                              "--window-size=1400,1000 --screenshot=" + png.string() + " file://" + svg.string()));
-  ASSERT_TRUE(std::filesystem::exists(png)) << "chromium wrote no screenshot";
-  const Image img = read_png(png);
-  ASSERT_EQ(img.width, 1400);
+  const std::optional<Image> shot = screenshot(t, "f14", 1400, 1000);
+  if (!shot) GTEST_SKIP() << "no chromium found (scripts/setup.sh installs it)";
+  const Image& img = *shot;
+  ASSERT_EQ(img.width, 1400) << "no screenshot";
   ASSERT_EQ(img.height, 1000);
   long ink = 0, red = 0, blue = 0;
   for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4) {
@@ -83,16 +93,9 @@ TEST(TraceChartBrowser, TheViolationIsDrawnInRed) {
   const auto& o = run.outcome(properties::PropertyId::NoDeadlock);
   ASSERT_EQ(o.verdict, checker::Verdict::Violated);
   const reports::Trace t = reports::build_trace(*run.system, *o.trace, properties::PropertyId::NoDeadlock, "B0");
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "morphcheck_trace_chart_browser_red";
-  std::filesystem::create_directories(dir);
-  const std::filesystem::path svg = dir / "b0.svg";
-  std::ofstream(svg) << reports::trace_to_svg(t);
-  const std::string chromium = find_chromium();
-  if (chromium.empty()) GTEST_SKIP() << "no chromium found: " << svg << " not drawn";
-  const std::filesystem::path png = dir / "b0.png";
-  std::filesystem::remove(png);
-  run_output(chromium_command(chromium, dir, "--window-size=1000,500 --screenshot=" + png.string() + " file://" + svg.string()));
-  const Image img = read_png(png);
+  const std::optional<Image> shot = screenshot(t, "b0", 1000, 500);
+  if (!shot) GTEST_SKIP() << "no chromium found (scripts/setup.sh installs it)";
+  const Image& img = *shot;
   ASSERT_EQ(img.width, 1000) << "no screenshot";
   long red = 0;
   for (std::size_t i = 0; i + 3 < img.rgba.size(); i += 4) {

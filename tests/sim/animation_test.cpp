@@ -61,7 +61,8 @@ using testing::chromium_command;
 using testing::find_chromium;
 using testing::run_output;
 
-TEST(Animation, APageThatAHeadlessBrowserPlays) {
+/// A 40-frame page of the docking scene, frames 1 s apart.
+AnimationRecorder docking_page() {
   scripted::DockingScene scene(42);
   AnimationRecorder recorder(10);
   recorder.capture(scene.world);
@@ -69,6 +70,11 @@ TEST(Animation, APageThatAHeadlessBrowserPlays) {
     scene.world.step();
     recorder.capture(scene.world);
   }
+  return recorder;
+}
+
+TEST(Animation, APageThatAHeadlessBrowserPlays) {
+  const AnimationRecorder recorder = docking_page();
   ASSERT_EQ(recorder.frames(), 41u);
   const std::filesystem::path dir = std::filesystem::temp_directory_path() / "morphcheck_sim_animation_test";
   std::filesystem::create_directories(dir);
@@ -96,18 +102,6 @@ TEST(Animation, APageThatAHeadlessBrowserPlays) {
   ASSERT_TRUE(std::regex_search(at5, m, std::regex(R"re(data-time="([0-9.]+)")re"))) << at5.substr(0, 2000);
   EXPECT_EQ(m[1].str(), "5.0");
   EXPECT_NE(at5.find("frame 6 of 41"), std::string::npos);
-}
-
-/// A 40-frame page of the docking scene, frames 1 s apart.
-AnimationRecorder docking_page() {
-  scripted::DockingScene scene(42);
-  AnimationRecorder recorder(10);
-  recorder.capture(scene.world);
-  for (int i = 0; i < 400; ++i) {
-    scene.world.step();
-    recorder.capture(scene.world);
-  }
-  return recorder;
 }
 
 TEST(Animation, ThePageSaysWhatTheRunCameToAndOpensThere) {

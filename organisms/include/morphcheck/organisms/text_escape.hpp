@@ -19,4 +19,8 @@ std::size_t utf8_sequence_length(std::string_view text, std::size_t i);
 /// with keep_newlines, '\n' and '\t' stay (for multi-line messages).
 std::string escape_text(std::string_view text, bool keep_newlines = false);
 
+/// '&', '<', '>' and '"' as XML's entities, for text and attribute values
+/// in SVG and HTML (the pictures of organisms/, reports/ and sim/).
+std::string escape_xml(std::string_view text);
+
 }  // namespace morphcheck::organisms
