@@ -20,7 +20,7 @@ sim::AnimationSummary replay_page_summary(const sim::ReplayResult& r, const sim:
       s.focus_label = fmt::format("{} fails", r.property);
       break;
     case sim::ReplayOutcome::not_reproduced:
-      s.facts.push_back(fmt::format("diverged at step {}: {}", r.diverged_step, r.expected));
+      s.facts.push_back("diverged at " + r.expected);   // "step 7: ..."
       s.facts.push_back("physics: " + r.physics);
       s.facts.push_back("world rule: " + r.world_rule);
       s.focus_s = r.diverged_at_s;
