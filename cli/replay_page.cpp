@@ -31,7 +31,12 @@ sim::AnimationSummary replay_page_summary(const sim::ReplayResult& r, const sim:
       break;
   }
   for (const std::string& setting : r.settings) s.facts.push_back("setting: " + setting);
-  s.chart_svg = reports::trace_chart_element(trace);
+  std::vector<reports::ChartNote> notes;
+  if (r.outcome == sim::ReplayOutcome::not_reproduced) {
+    notes.push_back({r.diverged_step, fmt::format("replay: the run left the trace here at {:.1f} s ({})",
+                                                  r.diverged_at_s.value_or(0.0), r.world_rule)});
+  }
+  s.chart_svg = reports::trace_chart_element(trace, notes);
   return s;
 }
 

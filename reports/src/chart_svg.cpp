@@ -73,7 +73,7 @@ std::vector<std::string> wrap(std::string_view text, std::size_t chars) {
 
 class Drawing {
  public:
-  explicit Drawing(const ChartLayout& l) : l_(l) {
+  Drawing(const ChartLayout& l, const std::vector<ChartNote>& notes) : l_(l), notes_(notes) {
     double x = kGutter + 12;
     for (const detail::Lifeline& line : l.lifelines) {
       const double w = line.robot < 0 ? kRobotColumn : kFaceColumn;
@@ -99,7 +99,7 @@ class Drawing {
         width, height);
     out_ += "<style>.msc-step{fill:#555}.msc-label{font-size:10px}.msc-state{font-size:9.5px}"
             ".msc-event{fill:#333}.msc-fault-text{fill:#b71c1c;font-weight:bold}.msc-head{font-weight:bold}"
-            ".msc-sub{font-size:9px;fill:#555}.msc-violation-text{fill:#b71c1c;font-weight:bold}</style>\n"
+            ".msc-sub{font-size:9px;fill:#555}.msc-note{fill:#6a1b9a;font-weight:bold;font-size:10px}.msc-violation-text{fill:#b71c1c;font-weight:bold}</style>\n"
             "<defs><marker id=\"msc-arrow\" viewBox=\"0 0 10 10\" refX=\"9\" refY=\"5\" markerWidth=\"7\" "
             "markerHeight=\"7\" orient=\"auto-start-reverse\"><path d=\"M0,0 L10,5 L0,10 z\" fill=\"#1a237e\"/></marker></defs>\n"
             "<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
@@ -111,6 +111,7 @@ class Drawing {
     for (std::size_t i = 0; i < l_.rows.size(); ++i) row(i);
     loop();
     violation();
+    for (const ChartNote& n : notes_) note(n);
     out_ += "</svg>\n";
     return std::move(out_);
   }
@@ -233,6 +234,17 @@ class Drawing {
     out_ += "</g>\n";
   }
 
+  void note(const ChartNote& n) {
+    if (n.step < 0 || static_cast<std::size_t>(n.step) >= top_.size()) return;
+    const auto i = static_cast<std::size_t>(n.step);
+    const double h = row_height(l_.rows[i]);
+    out_ += fmt::format("<g class=\"note\" data-step=\"{}\"><rect x=\"4\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" "
+                        "fill=\"none\" stroke=\"#6a1b9a\" stroke-width=\"2.5\" stroke-dasharray=\"6 3\"/>",
+                        n.step, top_[i] + 1, right_ + 8 + kEventWidth, h - 2);
+    out_ += text_el(right_ + 16, top_[i] + h - 4, "msc-note", "start", cut(n.words, kEventChars), n.words);
+    out_ += "</g>\n";
+  }
+
   void fault_mark(double x, double y, const std::string& fault) {
     // A red lightning bolt left of the lifeline.
     out_ += fmt::format("<path class=\"fault\" d=\"M{0:.1f},{1:.1f} l-6,7 h5 l-4,8 l10,-10 h-5 l4,-5 z\" fill=\"#c62828\">"
@@ -297,6 +309,7 @@ class Drawing {
   }
 
   const ChartLayout& l_;
+  const std::vector<ChartNote>& notes_;
   std::vector<double> x_;
   std::vector<double> width_;
   std::vector<double> top_;
@@ -307,7 +320,9 @@ class Drawing {
 
 }  // namespace
 
-std::string trace_chart_element(const Trace& trace) { return Drawing(detail::chart_layout(trace)).svg(); }
+std::string trace_chart_element(const Trace& trace, const std::vector<ChartNote>& notes) {
+  return Drawing(detail::chart_layout(trace), notes).svg();
+}
 
 std::string trace_to_svg(const Trace& trace) {
   return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" + trace_chart_element(trace);

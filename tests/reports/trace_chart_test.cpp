@@ -79,6 +79,14 @@ TEST(TraceChart, AHandWrittenLassoIsDrawnWithEveryMark) {
   EXPECT_EQ(svg.count("//svg:text[contains(., 'beacon <seen> & lost')]"), 1);
 }
 
+TEST(TraceChart, ANoteFramesItsStep) {
+  const reports::Trace t = reports::trace_from_json(kLasso, "lasso.json");
+  const Svg svg(reports::trace_chart_element(t, {{2, "replay: <the run> left here"}, {9, "beyond the end"}}));
+  ASSERT_TRUE(svg.ok());
+  EXPECT_EQ(svg.count("//svg:g[@class='note']"), 1);   // step 9 does not exist
+  EXPECT_EQ(svg.count("//svg:g[@class='note' and @data-step='2']/svg:text[contains(., 'replay: <the run> left here')]"), 1);
+}
+
 TEST(TraceChart, ASafetyTraceMarksItsLastStepAndHasNoCycle) {
   reports::Trace t = reports::trace_from_json(kLasso, "lasso.json");
   t.loop_start.reset();

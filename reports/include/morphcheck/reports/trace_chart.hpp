@@ -10,6 +10,7 @@
 // English of `event` is shown beside each row, never read.
 
 #include <string>
+#include <vector>
 
 #include "morphcheck/reports/trace.hpp"
 
@@ -18,7 +19,14 @@ namespace morphcheck::reports {
 /// A standalone SVG document (with an XML declaration).
 std::string trace_to_svg(const Trace& trace);
 
+/// A step to point out beside the chart (the replay: where the run left
+/// the trace), framed in purple with the words at the row's end.
+struct ChartNote {
+  int step = 0;
+  std::string words;
+};
+
 /// The same picture as an <svg> element to inline in an HTML page.
-std::string trace_chart_element(const Trace& trace);
+std::string trace_chart_element(const Trace& trace, const std::vector<ChartNote>& notes = {});
 
 }  // namespace morphcheck::reports
