@@ -1,5 +1,5 @@
 #pragma once
-// `check --engine combined` (docs/checker.md, "The combined engine"): the
+// `check --engine combined` (docs/z3-engine.md, "The combined engine"): the
 // explicit search at K beside Z3's proof for every K, and what the report
 // says about which engine decided what.
 

@@ -134,7 +134,7 @@ nlohmann::json z3_stats_json(const checker::SymbolicStats& z, bool all_k, double
 std::string with_z3_json(const std::string& doc, const Z3Run& run) {
   nlohmann::json j = nlohmann::json::parse(doc);
   // Z3 stores no states: the explicit search's counters would be zeros, so
-  // the engine's own figures replace them (docs/checker.md, "The Z3 engine").
+  // the engine's own figures replace them (docs/z3-engine.md).
   j["stats"] = z3_stats_json(run.z3, run.all_k, run.result.stats.seconds);
   j["engine"] = {{"name", "z3"},
                  {"all_k", run.all_k},

@@ -1,5 +1,5 @@
 #pragma once
-// `check --engine z3` (docs/checker.md, "The Z3 engine"): runs the symbolic
+// `check --engine z3` (docs/z3-engine.md): runs the symbolic
 // engine on one model and says in a line what its verdicts cover.
 
 #include <memory>

@@ -1,5 +1,5 @@
-// Strengthening for the Z3 engine's all-K proofs (docs/checker.md, "The Z3
-// engine", "Strengthening from counterexamples to induction"): a property
+// Strengthening for the Z3 engine's all-K proofs (docs/z3-engine.md, "How a
+// property is decided", step 4, strengthening): a property
 // P that the Houdini invariant neither excludes nor makes 1-inductive is
 // tried here before Spacer. The method is Houdini again, with P kept:
 //

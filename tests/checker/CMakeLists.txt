@@ -16,7 +16,7 @@ morphcheck_add_test(liveness_test
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker liveness)
 
-# The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
+# The Z3 engine: drift guard and agreement with the explicit engine (docs/z3-engine.md).
 morphcheck_add_test(symbolic_test
   SOURCES symbolic_drift_test.cpp symbolic_agreement_test.cpp symbolic_invariant_test.cpp symbolic_strengthen_test.cpp
           symbolic_seeds_test.cpp combined_test.cpp

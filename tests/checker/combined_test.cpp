@@ -1,4 +1,4 @@
-// The combined engine (docs/checker.md, "The combined engine"): the explicit
+// The combined engine (docs/z3-engine.md, "The combined engine"): the explicit
 // search at K beside Z3's proof for every K. Its verdicts are the full
 // search's wherever the full search finishes; what it adds is `holds` where
 // the search cannot finish and Z3 proves the property for every K.

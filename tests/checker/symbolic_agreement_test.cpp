@@ -1,5 +1,5 @@
-// Agreement of the Z3 engine with the explicit engine (docs/checker.md, "The
-// Z3 engine"): for shapes of up to 4 robots, both strategies, both worlds,
+// Agreement of the Z3 engine with the explicit engine (docs/z3-engine.md,
+// "Why a proof holds for all K"): for shapes of up to 4 robots, both strategies, both worlds,
 // with and without IR loss, paper and hardened, the explicit search at
 // K = 1, 2, 3 and Z3's BMC at the same K give the same verdict for every
 // safety property and the same shortest counterexample length; a property

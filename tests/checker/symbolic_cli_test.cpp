@@ -1,6 +1,6 @@
 // `morphcheck check --engine z3` from the command line: the statistics line
 // says what Z3 did (no state count: Z3 stores no states), and the JSON's
-// stats object carries the same figures (docs/checker.md, "The Z3 engine").
+// stats object carries the same figures (docs/z3-engine.md).
 
 #include <gtest/gtest.h>
 
@@ -150,7 +150,7 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   }
 }
 
-// --engine combined (docs/checker.md, "The combined engine"): the search at
+// --engine combined (docs/z3-engine.md, "The combined engine"): the search at
 // K beside Z3's proof for every K; each verdict says which decided it.
 TEST(CombinedCli, SaysWhichEngineDecidedEachVerdict) {
   const auto r = run_morphcheck({"check", "B0", "-k", "2", "--faults", "jostle", "--engine", "combined", "-q", "--json", "-j", "1"});

@@ -1,4 +1,4 @@
-// The drift guard of the Z3 engine (docs/checker.md, "The Z3 engine"): on
+// The drift guard of the Z3 engine (docs/z3-engine.md): on
 // random reachable states of small instances, the successors the explicit
 // model computes are exactly the models of the symbolic transition relation,
 // and both see the same state properties violated (no-deadlock included).

@@ -56,7 +56,7 @@ Verdict explicit_verdict(const model::Instance& inst, PropertyId p) {
 
 TEST(SymbolicStrengthen, ProvesWhatSpacerLeftOpen) {
   // BB00, multiple entries, hardened, permissive world: no-deadlock was
-  // incomplete after 120 s of Spacer (docs/checker.md, "All-K results").
+  // incomplete after 120 s of Spacer (docs/z3-engine.md, "Current figures").
   // The invariant proves two properties; strengthening the four others,
   // each on the lemmas of those before it (no-deadlock alone is not
   // proved this way): no Spacer.

@@ -1,5 +1,5 @@
 #pragma once
-// The combined engine (docs/checker.md, "The combined engine"): the
+// The combined engine (docs/z3-engine.md, "The combined engine"): the
 // explicit search at the instance's K and the Z3 engine's proof for every
 // K, run side by side on the same instance. A counterexample can only come
 // from the explicit search, at this K; a `holds` from either the search

@@ -1,5 +1,5 @@
 #pragma once
-// The Z3 engine (docs/checker.md, "The Z3 engine"): the abstract model as a
+// The Z3 engine (docs/z3-engine.md): the abstract model as a
 // transition system over integer counters, one per free-robot code, with K
 // a parameter; bounded model checking at a concrete K, and proofs for every
 // K >= 1 with Z3's Horn-clause engine (Spacer). Violations are replayed on

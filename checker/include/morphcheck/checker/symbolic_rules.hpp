@@ -1,5 +1,5 @@
 #pragma once
-// The Z3 engine's transition system (docs/checker.md, "The Z3 engine",
+// The Z3 engine's transition system (docs/z3-engine.md,
 // "Encoding") at one concrete K, as plain data for other tools: the
 // Promela export (docs/promela.md, "From the rules") turns it into SPIN
 // guarded commands. A state is one value per variable: each candidate
