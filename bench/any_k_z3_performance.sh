@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reruns the Z3 table of docs/performance.md ("Z3 engine"): for one shape,
+# Times the all-K engines on one shape (docs/z3-engine.md, "Current figures"):
 # the time to an all-K verdict by each engine (Spacer: check --engine z3;
 # the capped explicit model: check --free-robots any), the BMC time to
 # depth 10, 20 and 40, and the explicit engine's time at K = 3, on the same

@@ -1,5 +1,5 @@
 #!/bin/sh
-# The sweep benchmarks of docs/performance.md ("Sweeps and liveness"). Not
+# The sweep benchmarks of docs/performance.md ("Current figures"). Not
 # run by ctest. Usage: bench/sweep_bench.sh [BUILD_DIR] [JOBS]
 # (default build/release, 2 jobs; MORPHCHECK_BENCH_EXPLORE_ALL=1 adds row 2
 # with --explore-all, MORPHCHECK_BENCH_NO_SYMMETRY=1 with --no-symmetry,

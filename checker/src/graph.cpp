@@ -40,7 +40,7 @@ class IdTable {
 
   /// The top 32 bits of a 64-bit hash of the state. The table's own hash,
   /// inlined: a call into the hashing library per successor cost more than
-  /// the mixing (docs/performance.md, "Sweeps and liveness"). Ids do not
+  /// the mixing (measured with bench/sweep_bench.sh). Ids do not
   /// depend on it (they are breadth-first order), only the slots do.
   static std::uint32_t tag_of(const std::uint64_t* state, int words) {
     std::uint64_t h = 0x9e3779b97f4a7c15ULL * static_cast<std::uint64_t>(words);
@@ -127,7 +127,7 @@ inline void append_words(std::vector<std::uint64_t>& to, const std::uint64_t* s,
 /// bytes where IdTable takes 16. The table is probed at random, once per
 /// successor, and on this machine that probe's cache and TLB misses are
 /// most of the exploration's own cost: half the bytes, fewer misses
-/// (docs/performance.md, "Sweeps and liveness"). The home slot is the same
+/// (measured with bench/sweep_bench.sh). The home slot is the same
 /// tag as IdTable's, so successors hashed for one serve the other.
 class WordSet {
  public:

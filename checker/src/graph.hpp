@@ -27,7 +27,7 @@ namespace morphcheck::checker::detail {
 /// Tables of 2 MiB and more are aligned to 2 MiB and offered to the kernel
 /// for transparent huge pages (madvise): the id table is probed at random,
 /// and on this virtual machine a probe's TLB miss costs more than its cache
-/// miss (docs/performance.md, "Sweeps and liveness").
+/// miss (measured with bench/sweep_bench.sh).
 template <class T>
 struct HugePageAllocator {
   using value_type = T;
@@ -142,7 +142,7 @@ struct ExploredGraph {
 /// search to the next (check_safety_and_liveness keeps one set per thread):
 /// a sweep runs thousands of searches, and growing these arrays afresh each
 /// time cost a copy on every doubling and a page fault on every new page
-/// (docs/performance.md, "Sweeps and liveness"). Only their capacity is
+/// (measured with bench/sweep_bench.sh). Only their capacity is
 /// reused, never their contents.
 struct GraphBuffers {
   std::vector<std::uint64_t> states;

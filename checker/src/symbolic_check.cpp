@@ -102,8 +102,8 @@ int spacer_level(z3::fixedpoint& fp) {
   return level;
 }
 
-/// Extra Spacer parameters for experiments (docs/performance.md, "Z3
-/// engine"): MORPHCHECK_SPACER_PARAMS="spacer.global=true,xform.slice=false".
+/// Extra Spacer parameters for experiments (docs/z3-engine.md,
+/// "Options"): MORPHCHECK_SPACER_PARAMS="spacer.global=true,xform.slice=false".
 /// Values true/false or a number; anything else is a symbol.
 void experiment_params(z3::params& params) {
   const char* env = std::getenv("MORPHCHECK_SPACER_PARAMS");

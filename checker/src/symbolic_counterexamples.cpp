@@ -78,8 +78,8 @@ std::map<int, BmcHit> bmc(SymbolicEncoding& enc, int k, int depth, PropertyMask 
   // most kMaxFreeRobots when K is free), so the unrolling is a finite-domain
   // problem. Z3's QF_FD solver bit-blasts it to its incremental SAT solver;
   // on B0 (hardened, K = 2) depth 20 took 1.5 s of CPU where the default
-  // arithmetic solver had not finished in 60 s (docs/performance.md, "BMC
-  // on the finite-domain solver").
+  // arithmetic solver had not finished in 60 s (measured when BMC
+  // moved to the finite-domain solver).
   z3::solver solver(ctx, "QF_FD");
   set_timeout(solver, seconds);
   const int kmax = k > 0 ? k : model::kMaxFreeRobots;

@@ -230,7 +230,7 @@ TEST(CombinedCli, RefusesWhatItCannotDo) {
 
 // Organism 2, multiple entries, K = 4, IR loss and the knock-out (`jostle`):
 // the search alone has not finished in an hour; combined, every safety
-// verdict. About 30 s on two cores (docs/performance.md, "The combined engine").
+// verdict. About 30 s on two cores (docs/performance.md, "Current figures").
 TEST(CombinedCli, Organism2WithFourCompetitorsAndIrLossIsDecided) {
   const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss,jostle", "--engine", "combined", "-q",
                                  "--json"});
