@@ -68,19 +68,28 @@ TEST(Faults, StallAfterDockingReadyLocksAnEmptyFace) {
   EXPECT_TRUE(last.phantom);
 }
 
-TEST(Faults, HardenedToleratesEveryFaultWithACompetitor) {
-  for (const char* shape : {"B0", "organism2"}) {
-    for (model::Strategy s : {kSingle, kMultiple}) {
-      const CheckRun run = run_check({.shape = shape, .strategy = s, .variant = model::Variant::Hardened, .free_robots = 2,
-                                 .faults = "ir-loss,bus-loss,dock-fail,stall"});
-      EXPECT_TRUE(run.all_hold()) << shape << " " << model::to_string(s);
-    }
+// The hardened variant under every fault but death and crosstalk, with a
+// competitor, both strategies.
+void expect_hardened_tolerates_every_fault(const char* shape) {
+  for (model::Strategy s : {kSingle, kMultiple}) {
+    const CheckRun run = run_check({.shape = shape, .strategy = s, .variant = model::Variant::Hardened, .free_robots = 2,
+                                    .faults = "ir-loss,bus-loss,dock-fail,stall"});
+    EXPECT_TRUE(run.all_hold()) << shape << " " << model::to_string(s);
   }
 }
 
-TEST(Faults, HardenedHoldsForEveryOpenShapeUpToFiveRobotsUnderEveryFault) {
+TEST(Faults, HardenedToleratesEveryFaultWithACompetitor) { expect_hardened_tolerates_every_fault("B0"); }
+
+// Labelled slow (tests/checker/CMakeLists.txt): organism 2 at K = 2 under
+// four faults is the largest search of this file.
+TEST(Faults, HardenedToleratesEveryFaultWithACompetitorOnOrganism2) { expect_hardened_tolerates_every_fault("organism2"); }
+
+// The hardened variant under every fault but death and crosstalk, on every
+// shape of up to max_robots robots that both strategies can grow, at K = 2
+// and 3; returns the number of checks.
+int expect_hardened_holds_on_every_open_shape(std::size_t max_robots) {
   int checked = 0;
-  for (std::size_t n = 1; n <= 5; ++n) {
+  for (std::size_t n = 1; n <= max_robots; ++n) {
     organisms::for_each_tree(n, [&](const organisms::Tree& tree, std::string_view seq) {
       const organisms::ShapeAnalysis a = organisms::analyse_shape(tree, {.explain = false});
       if (!a.embeddable || !a.single_entry_open || !a.multiple_entries_open) return true;
@@ -95,7 +104,16 @@ TEST(Faults, HardenedHoldsForEveryOpenShapeUpToFiveRobotsUnderEveryFault) {
       return true;
     });
   }
-  EXPECT_EQ(checked, 4 * 312);
+  return checked;
+}
+
+TEST(Faults, HardenedHoldsForEveryOpenShapeUpToThreeRobotsUnderEveryFault) {
+  EXPECT_EQ(expect_hardened_holds_on_every_open_shape(3), 4 * 16);  // 1 + 3 + 12 shapes, all open
+}
+
+// The sweep (labelled slow): 1,248 checks.
+TEST(Faults, HardenedHoldsForEveryOpenShapeUpToFiveRobotsUnderEveryFault) {
+  EXPECT_EQ(expect_hardened_holds_on_every_open_shape(5), 4 * 312);
 }
 
 }  // namespace

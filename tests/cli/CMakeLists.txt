@@ -9,7 +9,7 @@ morphcheck_add_test(cli_hardening_test
           trace_verify_cli_test.cpp merge_partition_test.cpp output_errors_test.cpp reports_input_test.cpp
   LIBS morphcheck::reports nlohmann_json::nlohmann_json fmt::fmt
   LABELS cli)
-# Long checks stopped by limits and signals: a few seconds each.
+# Long checks stopped by limits and signals: a few seconds each (label slow).
 morphcheck_add_test(cli_limits_test
   SOURCES limits_signals_test.cpp
   LIBS nlohmann_json::nlohmann_json
@@ -26,16 +26,18 @@ morphcheck_add_test(liveness_cli_test
 morphcheck_add_test(sweep_cli_test
   SOURCES run_command.cpp sweep_command_test.cpp
   LIBS nlohmann_json::nlohmann_json fmt::fmt morphcheck::organisms
-  LABELS cli sweep)
+  LABELS cli sweep
+  SLOW Sweep.MergedShardsEqualTheUnshardedRun)
 
 # The CI gate: the sweep of issue 7 through the built binary (docs/ci.md).
 morphcheck_add_test(gate_test
   SOURCES run_command.cpp gate_test.cpp
   LIBS fmt::fmt
-  LABELS gate)
+  LABELS gate slow)
 
 # Issue 8: the simulation from the command line.
-morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)
+morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim
+  SLOW SimulateCommand.TheAnimationPlaysInAHeadlessBrowser)
 
 # Issue 9: replaying counterexamples with the real controller in Box2D.
 morphcheck_add_test(replay_cli_test SOURCES run_command.cpp replay_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)

@@ -15,4 +15,5 @@ morphcheck_add_test(organisms_test
 morphcheck_add_test(assembly_order_test
   SOURCES assembly_order_test.cpp
   LIBS morphcheck::organisms
-  LABELS organisms)
+  LABELS organisms
+  SLOW AssemblyOrder.SynthesisAgreesWithThePreAnalysisUpToSevenRobots)

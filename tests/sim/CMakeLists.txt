@@ -12,7 +12,10 @@ morphcheck_add_test(sim_test
     protocol_scenario_test.cpp
     replay_settings_test.cpp
   LIBS morphcheck::sim
-  LABELS sim)
+  LABELS sim
+  # Headless Chromium, and a long protocol scenario.
+  SLOW Animation.APageThatAHeadlessBrowserPlays Animation.MarksAreListedAndTickTheSlider
+       ProtocolScenario.AnOverheardMsgUnDockedLetsAPaperRobotGoBeforeItsChild)
 
 # The core change test: the checker and the simulation run one protocol core.
 morphcheck_add_test(sim_core_change_test
