@@ -17,7 +17,7 @@ struct InstanceOptions {
   std::string faults = "none";
   bool socket = true;
   bool jostling = true;
-  std::string world = "exclusive";  // model.md §3: bodies on the grid, or the permissive world without them
+  std::string world = "exclusive";  // bodies on the grid, or the permissive world without them (docs/model-semantics.md)
   bool stalled_keep_cell = true;    // exclusive world: a stalled robot keeps its cell until it has recovered
 };
 

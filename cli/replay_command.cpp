@@ -5,7 +5,7 @@
 // says `reproduced` (with the
 // simulated time at which the property failed), `not reproduced` (with the
 // step at which the physics went another way, what it did, and the world
-// rule of model.md §3 that points at), or `error`.
+// rule of docs/model-semantics.md, "The world" that points at), or `error`.
 //
 // Exit codes, in the spirit of `check`'s: 0 reproduced (the counterexample
 // is real); 1 not reproduced (the abstraction is at fault, and the report

@@ -107,7 +107,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
   // in flight to the face for a later step to receive, maybe also heard on a
   // neighbouring face (crosstalk), or lost. A repeated message the robot
   // stops sending as it leaves its state may leave one copy in flight
-  // (model.md: the same rules as one-shot messages).
+  // (the same rules as one-shot messages).
   auto carried = [&](const FreeRobot& f, int s) {
     return [&, s](const NewcomerStep& step, Label& label, auto&& start) {
       const SiteState& st = site(c.d, s);

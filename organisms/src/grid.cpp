@@ -103,7 +103,7 @@ bool Occupancy::approach_escapes(const SiteGeometry& site, std::vector<Cell>* re
   // Flood fill inside the bounding box from the approach cell; reaching any
   // cell outside it means the approach is joined to the open floor (every
   // cell just outside the box is free, and the one beyond it lies outside
-  // the box grown by one, as model.md words the rule).
+  // the box grown by one, as docs/shapes.md words the rule).
   std::vector<Cell> stack{site.approach};
   seen[static_cast<std::size_t>(index(site.approach))] = 1;
   if (region) region->push_back(site.approach);

@@ -17,7 +17,7 @@ SimDef default_sim_def() {
   d.wall_thickness_m = 0.1;        // ours: any thickness stops a robot
   d.robot_side_m = 0.08;           // paper section 2: 8 cm x 8 cm x 8 cm
   d.robot_mass_kg = 0.5;           // ours: only ratios matter (no robot pushes another far)
-  d.socket_side_m = 0.08;          // docs/model.md: the socket occupies one grid cell
+  d.socket_side_m = 0.08;          // the socket occupies one grid cell (docs/shapes.md)
 
   d.wheel_base_m = 0.07;           // ours: wheels just inside the 8 cm body
   d.max_wheel_speed_mps = 0.05;    // ours: twice the wandering speed

@@ -1,4 +1,4 @@
-// Counterexample traces as model.md §6 tells the worked run: concrete robot
+// Counterexample traces as a worked run tells them: concrete robot
 // names, states before and after, messages delivered or lost; the JSON is
 // byte-for-byte the same whatever the thread count, and reads back as written.
 

@@ -1,4 +1,4 @@
-// The exclusive world (model.md §3, bodies on the grid) against the
+// The exclusive world (docs/model-semantics.md, "The world", bodies on the grid) against the
 // permissive one: what bodies rule out, what they leave, and the faults
 // that only bodies make meaningful. Counts and lengths are pinned.
 

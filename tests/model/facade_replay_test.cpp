@@ -103,7 +103,7 @@ TEST(FacadeReplay, EveryPinnedCounterexampleReplaysThroughFacades) {
 }
 
 TEST(FacadeReplay, AFacadeRunsTheWorkedRun) {
-  // model.md §6, B0, paper: the seed and f1, as the Box2D controller drives them.
+  // A worked run, B0, paper: the seed and f1, as the Box2D controller drives them.
   model::ProtocolDef def;
   const auto knowledge = model::Knowledge::of(def, organisms::resolve_shape("B0").tree);
   model::Robot seed(knowledge);

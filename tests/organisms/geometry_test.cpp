@@ -1,4 +1,4 @@
-// Hand-worked geometric cases (model.md §1, "Sites and approach"), and the
+// Hand-worked geometric cases (docs/shapes.md, "The pre-analysis"), and the
 // pre-analysis checked against brute force over every docking order.
 
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// The worked values of model.md §1 (the paper's organisms 1 and 2), exactly.
+// The worked values of docs/shapes.md (the paper's organisms 1 and 2), exactly.
 
 #include <gtest/gtest.h>
 

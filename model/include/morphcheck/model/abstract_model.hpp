@@ -1,5 +1,5 @@
 #pragma once
-// The abstract model of model.md §3: organism faces, free robots as a
+// The abstract model of docs/model-semantics.md, "The world": organism faces, free robots as a
 // multiset (counter abstraction), IR messages in flight and the world, with
 // every nondeterministic choice a transition. It holds no protocol rule of
 // its own: each robot's local state is decoded from the global state, the

@@ -1,6 +1,6 @@
 #pragma once
 // Words for one transition: who acted, its state before and after, the event
-// and the messages, as a counterexample shows them (model.md §4).
+// and the messages, as a counterexample shows them (docs/model-semantics.md, "Properties").
 
 #include <string>
 #include <string_view>

@@ -1,7 +1,7 @@
 #pragma once
-// Switchable faults (model.md §3). Each is an environment event the model
+// Switchable faults (docs/model-semantics.md, "The world"). Each is an environment event the model
 // offers wherever it can happen; what it changes is up to the protocol (a
-// retransmitting variant may only repeat a step). docs/faults.md lists them.
+// retransmitting variant may only repeat a step). docs/model-semantics.md, "Faults", lists them.
 
 #include <array>
 #include <string>

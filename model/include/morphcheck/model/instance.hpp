@@ -1,5 +1,5 @@
 #pragma once
-// One instance to check (model.md §3): a shape, a protocol, K free robots,
+// One instance to check (docs/model-semantics.md, "The world"): a shape, a protocol, K free robots,
 // a fault model and the world's physics.
 
 #include <vector>
@@ -27,7 +27,7 @@ struct Instance {
   int free_cap = 0;                // 0: exactly K free robots; c (kMinFreeCap..kMaxFreeCap): any K, counts capped at c
   FaultSet faults;
   organisms::GridOptions grid;
-  WorldKind world = WorldKind::Exclusive;  // bodies on the grid (model.md §3), or none
+  WorldKind world = WorldKind::Exclusive;  // bodies on the grid (docs/model-semantics.md, "The world"), or none
   bool stalled_keep_cell = true;   // exclusive world: a stalled robot keeps its cell until it has recovered
   /// Single entry: the assembly order the robots' lists follow (every node
   /// once, parent before child); empty: the paper's pre-order.

@@ -1,5 +1,5 @@
 #pragma once
-// The messages of model.md §2: IR tokens between undocked robots, and bus
+// The messages of docs/model-semantics.md, "Steps": IR tokens between undocked robots, and bus
 // messages between docked ones.
 
 #include <cstdint>
@@ -24,7 +24,7 @@ enum class Message : std::uint8_t {
 inline constexpr int kMessageKinds = 11;
 
 std::string_view to_string(Message m);
-/// The model.md spelling, e.g. "MSG-InRange".
+/// The paper's spelling, e.g. "MSG-InRange".
 std::string_view wire_name(Message m);
 bool is_bus_message(Message m);
 

@@ -53,7 +53,7 @@ struct NewcomerStep {
 /// One step of the free robot's controller.
 NewcomerStep newcomer_step(const ProtocolDef& def, const Newcomer& robot, NewcomerEvent event);
 
-/// The messages a robot in this state keeps repeating (model.md §2): paper
+/// The messages a robot in this state keeps repeating (docs/model-semantics.md, "Steps"): paper
 /// repeats MSG-Expelling in Alignment; hardened repeats MSG-InRange until it
 /// is granted, MSG-DockingReady in Docking and MSG-Release while releasing.
 struct Repeats {

@@ -1,5 +1,5 @@
 #pragma once
-// The world the robots move in (model.md §3, "bodies on the grid"): a layer
+// The world the robots move in (docs/model-semantics.md, "The world", "bodies on the grid"): a layer
 // of its own beside the protocol core. The protocol never reads it; the
 // abstract model asks it which sensor events it can offer a robot, and what
 // a lock does to the bodies around a site. Its laws are facts of physics.
@@ -34,7 +34,7 @@ class World {
  public:
   World() = default;
   /// `stalled_keep_cell`: a stalled robot stays in its cell until it has
-  /// recovered (model.md's default), or backs out of it at once.
+  /// recovered (the model's default), or backs out of it at once.
   World(WorldKind kind, const std::vector<organisms::SiteGeometry>& sites, bool stalled_keep_cell = true);
 
   WorldKind kind() const { return kind_; }

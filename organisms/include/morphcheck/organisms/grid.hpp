@@ -1,5 +1,5 @@
 #pragma once
-// The organism on the square grid (model.md §1): cells, headings, the power
+// The organism on the square grid (docs/shapes.md): cells, headings, the power
 // socket, embeddability, sites and the open-site rule.
 
 #include <compare>
@@ -68,7 +68,7 @@ class Layout {
 };
 
 /// Occupied cells of a growing organism (robots and, optionally, the socket)
-/// on a bounded box; answers the open-site question of model.md §1.
+/// on a bounded box; answers the open-site question of docs/shapes.md.
 class Occupancy {
  public:
   /// An empty grid that will hold cells inside `bounds_min`..`bounds_max`.

@@ -1,5 +1,5 @@
 #pragma once
-// The geometric pre-analysis of a shape (model.md §1, "Sites and approach"):
+// The geometric pre-analysis of a shape (docs/shapes.md, "The pre-analysis"):
 // can the organism be grown on the grid at all, and in which docking orders
 // does every robot find its site open when its turn comes? The protocol
 // models take these verdicts as given: a shape that no order can finish is a

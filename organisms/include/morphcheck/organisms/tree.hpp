@@ -1,5 +1,5 @@
 #pragma once
-// The organism as a tree of robots (model.md §1): every edge joins a parent's
+// The organism as a tree of robots (docs/shapes.md): every edge joins a parent's
 // back, left or right face to a child's front face; the root is the seed.
 
 #include <array>
@@ -59,7 +59,7 @@ class Tree {
   /// The node with this display name, if any.
   std::optional<NodeId> find_by_name(std::string_view name) const;
 
-  /// The canonical symbol sequence (model.md §1), e.g. "BB0R00" .
+  /// The canonical symbol sequence (docs/shapes.md), e.g. "BB0R00" .
   std::string sequence() const;
   /// The sequence of the subtree rooted at id, as that robot would hold it.
   std::string subtree_sequence(NodeId id) const;

@@ -1,5 +1,5 @@
 #pragma once
-// The safety properties of model.md §4: names, kinds and selection.
+// The safety properties of docs/model-semantics.md, "Properties": names, kinds and selection.
 
 #include <cstdint>
 #include <string_view>

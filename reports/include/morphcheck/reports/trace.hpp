@@ -1,5 +1,5 @@
 #pragma once
-// Counterexample traces (model.md §5): the versioned JSON a tool reads and
+// Counterexample traces (docs/checker.md, "Output formats"): the versioned JSON a tool reads and
 // the text a person follows. Everything a reader needs is in the file; it
 // never needs the model that wrote it (trace_verify.hpp rebuilds the model
 // to check that the file is a run of it).

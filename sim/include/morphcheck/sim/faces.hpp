@@ -8,7 +8,7 @@
 namespace morphcheck::sim {
 
 /// A side face. The robot drives towards its front (+x of the body frame);
-/// left is +y, as in docs/model.md ("left(h) is h turned 90 degrees ccw").
+/// left is +y, as on the grid of docs/shapes.md (left(h) is h turned 90 degrees ccw).
 enum class Face : std::uint8_t { front = 0, left = 1, back = 2, right = 3 };
 
 inline constexpr std::array<Face, 4> kFaces{Face::front, Face::left, Face::back, Face::right};

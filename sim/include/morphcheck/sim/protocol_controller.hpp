@@ -24,7 +24,7 @@ namespace morphcheck::sim {
 constexpr MessageKind kind_of(model::Message m) { return static_cast<MessageKind>(m); }
 inline constexpr MessageKind kSocketSignal = 200;
 
-/// A message on the bus between two welded robots (model.md §2: bus
+/// A message on the bus between two welded robots (docs/model-semantics.md, "Steps": bus
 /// messages). Carried by the controller layer, delivered at the next step.
 struct BusMessage {
   enum class Kind : std::uint8_t {
