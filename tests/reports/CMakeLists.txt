@@ -13,5 +13,7 @@ find_package(PNG REQUIRED)
 morphcheck_add_test(trace_chart_test
   SOURCES trace_chart_test.cpp trace_chart_browser_test.cpp
   LIBS morphcheck::checker morphcheck::reports morphcheck::organisms LibXml2::LibXml2 PNG::PNG
-  LABELS reports)
+  LABELS reports
+  # Headless Chromium.
+  SLOW TraceChartBrowser.*)
 target_include_directories(trace_chart_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../checker ${CMAKE_CURRENT_SOURCE_DIR}/..)

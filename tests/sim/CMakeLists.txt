@@ -12,7 +12,11 @@ morphcheck_add_test(sim_test
     protocol_scenario_test.cpp
     replay_settings_test.cpp
   LIBS morphcheck::sim
-  LABELS sim)
+  LABELS sim
+  # Headless Chromium, and a long protocol scenario.
+  SLOW Animation.APageThatAHeadlessBrowserPlays Animation.MarksAreListedAndTickTheSlider
+       Animation.ThePageSaysWhatTheRunCameToAndOpensThere
+       ProtocolScenario.AnOverheardMsgUnDockedLetsAPaperRobotGoBeforeItsChild)
 target_include_directories(sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # The core change test: the checker and the simulation run one protocol core.
