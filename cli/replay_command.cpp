@@ -5,7 +5,7 @@
 // says `reproduced` (with the
 // simulated time at which the property failed), `not reproduced` (with the
 // step at which the physics went another way, what it did, and the world
-// rule of model.md §3 that points at), or `error`.
+// rule of docs/model-semantics.md, "The world" that points at), or `error`.
 //
 // Exit codes, in the spirit of `check`'s: 0 reproduced (the counterexample
 // is real); 1 not reproduced (the abstraction is at fault, and the report
@@ -22,6 +22,7 @@
 #include "commands.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
+#include "replay_page.hpp"
 #include "replay_scenario.hpp"
 #include "text_escape.hpp"
 #include "morphcheck/reports/trace.hpp"
@@ -74,6 +75,7 @@ int run_replay(const ReplayOptions& o) {
   r.verification = verification;
   if (recorder) {
     recorder->set_marks(replay_animation_marks(r, scenario));
+    recorder->set_summary(replay_page_summary(r, scenario, trace));
     try {
       write_file_atomically(o.animate, recorder->html(fmt::format("morphcheck replay {} seed {}", o.file, o.seed)));
     } catch (const std::runtime_error& e) {

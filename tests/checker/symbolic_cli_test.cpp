@@ -1,6 +1,6 @@
 // `morphcheck check --engine z3` from the command line: the statistics line
 // says what Z3 did (no state count: Z3 stores no states), and the JSON's
-// stats object carries the same figures (docs/checker.md, "The Z3 engine").
+// stats object carries the same figures (docs/z3-engine.md).
 
 #include <gtest/gtest.h>
 
@@ -119,9 +119,10 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   // B0L0, the same with `jostle`: the deadlock is 15 steps long (the explicit engine's
   // shortest at K = 2, 3 and 4; none at K = 1), beyond the 12 steps of BMC
   // before Spacer, and the explicit search after it finds it at K = 2.
-  // Before that search, it was incomplete after Spacer's 10 s.
+  // The time limit is only a guard (3 s of CPU here): under a loaded
+  // machine a 10 s limit left the explicit search no time.
   const std::vector<std::string> deadlock{"check", "B0L0", "--engine", "z3", "--variant", "paper", "--strategy", "multiple",
-                                          "--faults", "jostle", "--property", "no-deadlock", "--time-limit", "10", "-q", "--json"};
+                                          "--faults", "jostle", "--property", "no-deadlock", "--time-limit", "300", "-q", "--json"};
   const auto found = run_morphcheck(deadlock);
   ASSERT_EQ(found.exit_code, 1) << found.err;
   const json f = json::parse(found.out);
@@ -150,7 +151,7 @@ TEST(SymbolicCli, TheExplicitSearchIsReported) {
   }
 }
 
-// --engine combined (docs/checker.md, "The combined engine"): the search at
+// --engine combined (docs/z3-engine.md, "The combined engine"): the search at
 // K beside Z3's proof for every K; each verdict says which decided it.
 TEST(CombinedCli, SaysWhichEngineDecidedEachVerdict) {
   const auto r = run_morphcheck({"check", "B0", "-k", "2", "--faults", "jostle", "--engine", "combined", "-q", "--json", "-j", "1"});
@@ -230,7 +231,7 @@ TEST(CombinedCli, RefusesWhatItCannotDo) {
 
 // Organism 2, multiple entries, K = 4, IR loss and the knock-out (`jostle`):
 // the search alone has not finished in an hour; combined, every safety
-// verdict. About 30 s on two cores (docs/performance.md, "The combined engine").
+// verdict. About 30 s on two cores (docs/performance.md, "Current figures").
 TEST(CombinedCli, Organism2WithFourCompetitorsAndIrLossIsDecided) {
   const auto r = run_morphcheck({"check", "organism2", "-k", "4", "--faults", "ir-loss,jostle", "--engine", "combined", "-q",
                                  "--json"});

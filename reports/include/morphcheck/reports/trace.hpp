@@ -1,5 +1,5 @@
 #pragma once
-// Counterexample traces (model.md §5): the versioned JSON a tool reads and
+// Counterexample traces (docs/checker.md, "Output formats"): the versioned JSON a tool reads and
 // the text a person follows. Everything a reader needs is in the file; it
 // never needs the model that wrote it (trace_verify.hpp rebuilds the model
 // to check that the file is a run of it).
@@ -24,6 +24,11 @@ struct TraceMessage {
   std::string sender;
   std::string receiver;
   bool delivered = true;  // false: lost
+  // Optional (version 3, written since the message sequence chart): the
+  // face of the organism robot at that end ("back", "left", "right"), empty
+  // for a free robot's end, the bus, or a file written before.
+  std::string sender_face;
+  std::string receiver_face;
 };
 
 struct TraceCell {
@@ -55,6 +60,11 @@ struct TraceStep {
   std::optional<std::vector<TraceCell>> cells;  // the organism after the step, when it changed
   std::vector<TraceInput> inputs;    // version 2: the core events of this step, in the order handled
   std::string becomes;               // a free robot that docked in this step: the node it became
+  // Optional (version 3, written since the message sequence chart): the
+  // fault this step is, when it is only a fault ("stall", "death",
+  // "copy-lost", "crosstalk", "dock-fail", "bus-loss", "ir-loss"); empty
+  // for a protocol step (a message it loses is in `messages`).
+  std::string fault;
 };
 
 struct TraceConfig {
