@@ -37,7 +37,7 @@ def load(shape, strategy):
     for seed in range(1, seeds + 1):
         with open(os.path.join(out, f"{shape}-{strategy}-{seed}.json")) as f:
             j = json.load(f)
-        assert j["format"] == "morphcheck-simulation" and j["version"] == 1
+        assert j["format"] == "morphcheck-simulation" and j["version"] in (1, 2)  # 2 added `physical`
         runs.append(j)
     return runs
 def minutes(s): return s / 60.0

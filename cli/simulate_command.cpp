@@ -23,12 +23,14 @@
 #include "option_checks.hpp"
 #include "progress.hpp"
 #include "simulate_conformance.hpp"
+#include "simulate_physical.hpp"
 #include "simulate_shapes.hpp"
 #include "morphcheck/model/faults.hpp"
 #include "morphcheck/model/protocol.hpp"
 #include "morphcheck/sim/animation.hpp"
 #include "morphcheck/sim/conformance.hpp"
 #include "morphcheck/sim/experiment.hpp"
+#include "morphcheck/sim/physical_monitor.hpp"
 #include "morphcheck/sim/snapshot.hpp"
 
 namespace morphcheck::cli {
@@ -39,7 +41,7 @@ using nlohmann::json;
 
 // The simulation's JSON report; bump the version when a key changes meaning.
 constexpr const char* kFormat = "morphcheck-simulation";
-constexpr int kFormatVersion = 1;
+constexpr int kFormatVersion = 2;  // 2: the physical monitors (key `physical`)
 
 struct SimulateOptions {
   std::string shape;
@@ -153,6 +155,8 @@ void run(const SimulateOptions& o) {
   const sim::World& world = experiment.world();
   std::unique_ptr<sim::ConformanceMonitor> monitor;
   if (o.conformance) monitor = std::make_unique<sim::ConformanceMonitor>(experiment);
+  // Every run: where the exclusive world makes them true by construction, they are checked here.
+  sim::PhysicalMonitor physical(experiment);
   // About 2,000 frames at most, so a long run's page stays a few MB.
   const auto total_steps = static_cast<std::uint64_t>(o.time_limit_s / config.def.control_period_s);
   std::unique_ptr<sim::AnimationRecorder> recorder;
@@ -180,6 +184,7 @@ void run(const SimulateOptions& o) {
   const InterruptGuard interrupt;
   bool interrupted = false;
   do {
+    physical.observe();
     if (monitor) monitor->observe();
     if (recorder) recorder->capture(world);
     while (next_svg < svg_times.size() && world.time_s() + 1e-9 >= svg_times[next_svg]) {
@@ -194,6 +199,7 @@ void run(const SimulateOptions& o) {
     if (world.steps() % 10 == 0) progress.update(static_cast<std::uint64_t>(world.time_s()));
     interrupted = InterruptGuard::flag()->load();
   } while (!interrupted && experiment.step());
+  physical.observe();
   if (monitor) monitor->observe();
   const sim::ConformanceReport* conformance = monitor ? &monitor->finish() : nullptr;
   for (; printed < experiment.events().size(); ++printed) {
@@ -256,6 +262,7 @@ void run(const SimulateOptions& o) {
     out["trajectory_hash"] = fmt::format("{:016x}", world.trajectory_hash());
     out["svg"] = svg_files;
     out["interrupted"] = interrupted;
+    out["physical"] = physical_json(physical);
     if (conformance) out["conformance"] = conformance_json(*conformance);
     std::cout << out.dump(2) << '\n';
   } else {
@@ -284,12 +291,14 @@ void run(const SimulateOptions& o) {
                              totals.children_lost ? fmt::format(", by T_u: {}", totals.children_lost) : std::string());
     std::cout << fmt::format("  simulated {:.1f} s in {:.2f} s of wall time ({:.0f}x real time)\n", world.time_s(), wall_s,
                              wall_s > 0 ? world.time_s() / wall_s : 0.0);
+    print_physical(physical, std::cout);
     if (conformance) print_conformance(*conformance, std::cout);
     if (interrupted) std::cout << fmt::format("  interrupted at {:.1f} s: the run is incomplete\n", world.time_s());
   }
   // A missing step is a finding even in an interrupted run; otherwise an
   // interrupted run is incomplete.
   if (conformance) set_exit_code(conformance_exit_code(*conformance));
+  if (physical_exit_code(physical) != kExitSuccess) set_exit_code(physical_exit_code(physical));
   if (interrupted && exit_code() != 1) set_exit_code(kExitIncomplete);
 }
 

@@ -16,6 +16,7 @@ morphcheck_add_library(sim
     src/trajectory_hash.cpp
     src/spatial_grid.cpp
     src/world.cpp
+    src/body_overlap.cpp
     src/snapshot.cpp
     src/animation.cpp
     src/skills.cpp
@@ -29,6 +30,8 @@ morphcheck_add_library(sim
     src/conformance_text.cpp
     src/replay_scene.cpp
     src/replay_faults.cpp
+    src/physical_checks.cpp
+    src/physical_monitor.cpp
     src/replay_monitors.cpp
     src/replay_explain.cpp
     src/replay.cpp

@@ -12,6 +12,7 @@
 #include "morphcheck/sim/protocol_controller.hpp"
 #include "morphcheck/sim/replay.hpp"
 #include "morphcheck/sim/world.hpp"
+#include "physical_checks.hpp"
 
 namespace morphcheck::sim::replay_detail {
 
@@ -56,14 +57,6 @@ class SceneGeometry {
 Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organisms::Side side, int k,
                       const std::vector<Pose>& placed, const ReplayPlacement& placement);
 
-/// What the monitors look at, once a control step.
-struct RobotView {
-  std::string name;          // the trace's current name for the body
-  BodyId body = kNoBody;
-  const ProtocolController* controller = nullptr;
-  bool in_organism() const { return controller->robot().in_organism(); }
-};
-
 /// Watches one property of model.md §4 on the concrete run, from bodies,
 /// welds, latches, beacons and the messages heard: never from the trace.
 /// The liveness properties (no-deadlock, the lassos, always-assemblable)
@@ -77,8 +70,6 @@ class PropertyMonitor {
   std::optional<std::string> check(const World& world, const std::vector<RobotView>& robots);
 
  private:
-  std::optional<std::string> double_docking(const World& world, const std::vector<RobotView>& robots) const;
-  std::optional<std::string> overlap(const World& world, const std::vector<RobotView>& robots) const;
   std::optional<std::string> lock_on_sender(const World& world, const std::vector<RobotView>& robots);
   std::optional<std::string> shape(const World& world, const std::vector<RobotView>& robots) const;
   std::optional<std::string> beacons(const World& world, const std::vector<RobotView>& robots);

@@ -14,8 +14,6 @@
 namespace morphcheck::sim::replay_detail {
 
 namespace {
-// Box2D keeps bodies apart; centres closer than this mean two bodies share a cell.
-constexpr double kOverlapM = 0.06;
 // A welded robot this far from its node's cell centre, or turned this far
 // from its heading, is not at its node (a weld holds a robot within the
 // docking tolerance, a few millimetres and degrees).
@@ -105,54 +103,16 @@ PropertyMonitor::FaceWatch& PropertyMonitor::watch(BodyId body, Face f, const Wo
 }
 
 std::optional<std::string> PropertyMonitor::check(const World& world, const std::vector<RobotView>& robots) {
-  if (property_ == "no-double-docking") return double_docking(world, robots);
-  if (property_ == "no-overlap") return overlap(world, robots);
+  // The two that the exclusive world makes true by construction: simulate watches them too (physical_checks.cpp).
+  if (property_ == "no-double-docking" || property_ == "no-overlap") {
+    const std::vector<PhysicalFinding> seen =
+        property_ == "no-double-docking" ? double_dockings(world, robots) : overlaps(world, robots);
+    if (seen.empty()) return std::nullopt;
+    return seen.front().what;
+  }
   if (property_ == "lock-on-sender") return lock_on_sender(world, robots);
   if (property_ == "shape-correct") return shape(world, robots);
   if (property_ == "beacon-discipline") return beacons(world, robots);
-  return std::nullopt;
-}
-
-std::optional<std::string> PropertyMonitor::double_docking(const World& world, const std::vector<RobotView>& robots) const {
-  // Two robots docking at one face: two free bodies in its capture zone, or one there and one locked.
-  for (const RobotView& rec : robots) {
-    if (!rec.in_organism()) continue;
-    for (Face f : kSiteFaces) {
-      std::vector<std::string> at;
-      for (const RobotView& r : robots) {
-        if (r.in_organism() || world.dead(r.body) || world.link(r.body, Face::front).latch == LatchState::closed) continue;
-        if (world.alignment(r.body, rec.body, f).within_capture) at.push_back(r.name);
-      }
-      const FaceLink& l = world.link(rec.body, f);
-      if (l.latch == LatchState::closed && !at.empty()) at.push_back(name_of(robots, l.partner));
-      if (at.size() >= 2) {
-        return fmt::format("two bodies at robot {}'s {} face: {}", rec.name, face_name(f), fmt::join(at, " and "));
-      }
-    }
-  }
-  // A robot locked at two faces.
-  std::vector<int> locked(world.body_count(), 0);
-  for (const DockedPair& p : world.docked_pairs()) {
-    if (++locked[p.newcomer] > 1) return fmt::format("{} locked at two faces", name_of(robots, p.newcomer));
-  }
-  return std::nullopt;
-}
-
-std::optional<std::string> PropertyMonitor::overlap(const World& world, const std::vector<RobotView>& robots) const {
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const Pose a = world.pose(robots[i].body);
-    if (world.socket() != kNoBody) {
-      const Pose s = world.pose(world.socket());
-      if (std::hypot(a.x - s.x, a.y - s.y) < kOverlapM) return fmt::format("{} overlaps the socket", robots[i].name);
-    }
-    for (std::size_t j = i + 1; j < robots.size(); ++j) {
-      const Pose b = world.pose(robots[j].body);
-      if (std::hypot(a.x - b.x, a.y - b.y) < kOverlapM) {
-        return fmt::format("{} and {} share a cell ({:.1f} cm apart)", robots[i].name, robots[j].name,
-                           100.0 * std::hypot(a.x - b.x, a.y - b.y));
-      }
-    }
-  }
   return std::nullopt;
 }
 

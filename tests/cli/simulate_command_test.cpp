@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
@@ -28,8 +29,9 @@ TEST(SimulateCommand, JsonHasTheDocumentedKeys) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   EXPECT_EQ(j["format"], "morphcheck-simulation");
-  EXPECT_EQ(j["version"], 1);
-  for (const char* key : {"config", "events", "cycles", "all_finished", "totals", "simulated_s", "trajectory_hash"}) {
+  EXPECT_EQ(j["version"], 2);
+  for (const char* key : {"config", "events", "cycles", "all_finished", "totals", "simulated_s", "trajectory_hash",
+                          "physical"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   for (const char* key : {"dockings", "expellings", "recoveries"}) EXPECT_TRUE(j["totals"].contains(key)) << key;
@@ -39,6 +41,24 @@ TEST(SimulateCommand, JsonHasTheDocumentedKeys) {
   }
   EXPECT_TRUE(j["all_finished"].get<bool>()) << r.out;
   EXPECT_EQ(j["events"][0]["event"], "seed-chosen");
+}
+
+// Every run watches no-double-docking and no-overlap on bodies and latches
+// (the exclusive world makes them true by construction in the model).
+TEST(SimulateCommand, EveryRunMonitorsDoubleDockingAndOverlapPhysically) {
+  const CommandResult r = run_morphcheck(with(kTiny, {"--json"}));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const json j = json::parse(r.out);
+  const json p = j["physical"];
+  EXPECT_EQ(p["format"], "morphcheck-physical");
+  EXPECT_EQ(p["version"], 1);
+  EXPECT_EQ(p["counts"], json({{"no-double-docking", 0}, {"no-overlap", 0}}));
+  EXPECT_TRUE(p["violations"].empty());
+  EXPECT_DOUBLE_EQ(p["overlap_tolerance_m"].get<double>(), 0.01);
+  EXPECT_EQ(p["periods_checked"].get<double>(), std::round(j["simulated_s"].get<double>() * 10) + 1);
+  const CommandResult text = run_morphcheck(kTiny);
+  EXPECT_NE(text.out.find("physical monitors ("), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("overlap beyond 1.0 cm): no double docking, no overlap"), std::string::npos) << text.out;
 }
 
 TEST(SimulateCommand, ConformanceReportsTheRulesPhysicsTook) {

@@ -22,6 +22,6 @@ morphcheck_add_test(sim_core_change_test
 
 # Conformance: the simulation checks the abstract model.
 morphcheck_add_test(sim_conformance_test
-  SOURCES conformance_test.cpp
+  SOURCES conformance_test.cpp physical_monitor_test.cpp
   LIBS morphcheck::sim
   LABELS sim)

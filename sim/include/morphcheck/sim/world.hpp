@@ -30,6 +30,13 @@ struct Alignment {
   bool within_capture = false;    // close enough for a lock to start closing on it
 };
 
+/// Two bodies (robots, the socket) whose true outlines interpenetrate.
+struct BodyOverlap {
+  BodyId a = kNoBody;          // a < b
+  BodyId b = kNoBody;
+  double depth_m = 0.0;        // how far the outlines overlap, along the contact normal
+};
+
 /// Two bodies joined by a closed lock.
 struct DockedPair {
   BodyId body = kNoBody;       // the recruiter (or the socket)
@@ -79,6 +86,9 @@ class World {
   /// XXH3 of every body's quantised pose and lock states after each step.
   std::uint64_t trajectory_hash() const;
   Alignment alignment(BodyId newcomer, BodyId body, Face face) const;
+  /// Every pair of bodies (robots and the socket, not the walls) whose true
+  /// outlines overlap by more than min_depth_m, in body order (body_overlap.cpp).
+  std::vector<BodyOverlap> overlaps(double min_depth_m) const;
 
   // --- acting directly (scenario set-up, tests, robots without a controller)
   void set_wheels(BodyId robot, WheelSpeeds wheels);
@@ -90,6 +100,9 @@ class World {
   bool weld(BodyId body, Face face, BodyId newcomer);
   /// Opens the lock on this face at once.
   void unweld(BodyId body, Face face);
+  /// Moves a body to a pose at once, at rest (scene set-up and tests: a
+  /// placement physics would not make).
+  void place(BodyId body, const Pose& pose);
 
  private:
   std::unique_ptr<WorldState> state_;
