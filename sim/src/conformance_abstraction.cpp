@@ -113,37 +113,56 @@ void Abstraction::map_organism() {
   }
 }
 
-// The site whose face is nearest the robot's front: the beacon it aligns
-// on (lit faces only) or the face it presses against.
-int Abstraction::nearest_site(BodyId robot, bool lit_only) const {
+// The site a robot aligning or docking is at, measured from its pose on the
+// model's grid. Docking: the face nearest its front (it presses against it).
+// Aligning: the lit site on whose approach line it stands, as far as its
+// beacon reaches. The robot must be in front of the face, within the
+// beacon's cone (SimDef::beacon_emission_deg) and its range from the face;
+// of those, the one whose line from the face through c(s) and a(s) is
+// nearest it (a robot 25 cm from the organism, between two lit faces, may be
+// nearer the other face's centre and still be on this face's line).
+int Abstraction::measure_site(BodyId robot, bool aligning) const {
   const World& w = x_.world();
-  const double half = w.def().robot_side_m / 2;
+  const SimDef& def = w.def();
+  const double half = def.robot_side_m / 2;
+  const double cos_cone = std::cos(def.beacon_emission_deg * 0.5 * 3.14159265358979323846 / 180.0);
   const Pose p = w.pose(robot);
   const double fx = p.x + half * std::cos(p.heading), fy = p.y + half * std::sin(p.heading);
-  int best = -1;
-  double best_d = std::numeric_limits<double>::infinity();
+  int nearest = -1, on_line = -1;
+  double nearest_d = std::numeric_limits<double>::infinity(), line_d = nearest_d;
   for (std::size_t s = 0; s < m_.sites().size(); ++s) {
     const model::Site& site = m_.sites()[s];
     const BodyId r = node_body_[site.recruiter];
     if (r == kNoBody || !x_.controller(r).robot().in_organism()) continue;
-    if (lit_only && !x_.controller(r).robot().organism().face(site.side).beacon) continue;
+    const bool lit = x_.controller(r).robot().organism().face(site.side).beacon;
     const Pose q = w.pose(r);
     const double a = q.heading + face_angle(face_of(site.side));
-    const double d = std::hypot(q.x + half * std::cos(a) - fx, q.y + half * std::sin(a) - fy);
-    if (d < best_d) {
-      best_d = d;
-      best = static_cast<int>(s);
+    const double nx = std::cos(a), ny = std::sin(a);                  // the face's outward normal
+    const double cx = q.x + half * nx, cy = q.y + half * ny;          // the face's centre
+    const double d = std::hypot(cx - fx, cy - fy);
+    if (d < nearest_d && (!aligning || lit)) {
+      nearest_d = d;
+      nearest = static_cast<int>(s);
+    }
+    if (!aligning || !lit) continue;
+    const double vx = p.x - cx, vy = p.y - cy;
+    const double along = vx * nx + vy * ny, across = std::abs(vx * ny - vy * nx);
+    const double dist = std::hypot(vx, vy);
+    if (along <= 0 || along < cos_cone * dist || dist > def.beacon.range_m + def.robot_side_m) continue;
+    if (across < line_d) {
+      line_d = across;
+      on_line = static_cast<int>(s);
     }
   }
-  return best;
+  return on_line >= 0 ? on_line : nearest;
 }
 
 FreeView Abstraction::view_of(BodyId b, Observation& o) {
   const model::Newcomer& n = x_.controller(b).robot().swarm();
   const bool dead = x_.world().dead(b) && n.state != SwarmState::Flocking && n.state != SwarmState::LocateBeacon;
   if (site_observed(n.state) && (n.state != state_of_[b] || site_of_[b] < 0)) {
-    site_of_[b] = nearest_site(b, n.state == SwarmState::Alignment);
-    if (site_of_[b] < 0) site_of_[b] = nearest_site(b, false);
+    site_of_[b] = measure_site(b, n.state == SwarmState::Alignment);
+    if (site_of_[b] < 0) site_of_[b] = measure_site(b, false);
   }
   if (!site_observed(n.state)) site_of_[b] = -1;
   state_of_[b] = n.state;

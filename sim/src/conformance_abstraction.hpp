@@ -64,7 +64,8 @@ class Abstraction {
 
  private:
   void map_organism();
-  int nearest_site(BodyId robot, bool lit_only) const;
+  /// The site it aligns at (aligning: lit sites only) or docks at, from its pose; -1: none.
+  int measure_site(BodyId robot, bool aligning) const;
   FreeView view_of(BodyId robot, Observation& o);
 
   const Experiment& x_;

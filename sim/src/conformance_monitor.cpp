@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <unordered_set>
 
 #include "conformance_abstraction.hpp"
@@ -57,6 +58,7 @@ struct ConformanceMonitor::Impl {
   Observation explained;                 // the last observation the model explained
   Observation current;                   // the last one seen
   std::optional<Observation> unexplained;  // the first change since `explained` the model did not explain
+  std::vector<Observation> passed;         // every change since `explained` the model did not explain
   double unexplained_s = 0.0;
   int skipped = 0;
 
@@ -94,6 +96,7 @@ struct ConformanceMonitor::Impl {
     explained = conformance::initial_observation(model(), x);
     current = explained;
     unexplained.reset();
+    passed.clear();
     skipped = 0;
   }
 
@@ -116,6 +119,17 @@ struct ConformanceMonitor::Impl {
   }
 
   void check(const Observation& o);
+  bool round_trip(const Observation& o) const;
+  std::vector<int> newly_docking(const Observation& o) const;
+  /// MORPHCHECK_CONFORMANCE_DEBUG: every observed change and the model path that explains it, on stderr.
+  void debug(const Observation& o, const conformance::SearchResult& r) const {
+    std::vector<BodyId> robots;
+    std::string path;
+    for (const auto& [label, actor] : r.witness) path += (path.empty() ? "" : ", ") + conformance_rule_name(label, actor);
+    fmt::print(stderr, "{:.1f} {}\n      {}\n", x.world().time_s(), conformance::describe_changes(model(), current_before, o, robots),
+               r.matched.empty() ? "(not explained)" : path);
+  }
+  Observation current_before;            // debug: the observation before the change
   bool resync(const Observation& o);
 };
 
@@ -129,7 +143,14 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
     explorer = std::make_unique<conformance::Explorer>(model(), beliefs, std::move(limits));
   }
   const conformance::SearchResult r = explorer->find(o);
+  if (std::getenv("MORPHCHECK_CONFORMANCE_DEBUG") != nullptr) debug(o, r);
   if (!r.limitation.empty()) incomplete(r.limitation);
+  if (!r.matched.empty() && round_trip(o)) {
+    // The path to `o` does not take the robot round: the changes it made meanwhile are unexplained.
+    record_missing();
+    if (!resync(o)) stop();
+    return;
+  }
   if (!r.matched.empty()) {
     report.explained += 1 + static_cast<std::uint64_t>(skipped);
     for (const auto& [label, actor] : r.witness) ++report.taken[conformance_rule_name(label, actor)];
@@ -141,6 +162,7 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
     }
     explained = o;
     unexplained.reset();
+    passed.clear();
     skipped = 0;
     model::Decoded d;
     for (const model::StateWords& w : beliefs) {
@@ -158,11 +180,46 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
     unexplained = o;
     unexplained_s = x.world().time_s();
   }
+  passed.push_back(o);
   // The model's atomic exchanges (a grant, a lock and its news) take physics
   // a few periods: a change may be explained together with the next ones.
   if (++skipped <= options.max_skipped && o.problem.empty()) return;
   record_missing();
   if (!resync(o)) stop();
+}
+
+// A robot whose record left the one last explained, in changes the model did
+// not explain, and came back to it (a give-up, a recovery and a new approach
+// to the same face): a model path to the last observation need not take it
+// round (it may just sit there), so it explains none of that. The atomic
+// exchanges the skipping is for (a grant, a lock and its news) go forward.
+bool ConformanceMonitor::Impl::round_trip(const Observation& o) const {
+  auto key_of = [](const Observation& ob, BodyId b) -> std::optional<conformance::FreeKey> {
+    for (const conformance::FreeView& v : ob.free) {
+      if (v.body == b) return v.key;
+    }
+    return std::nullopt;  // in the organism
+  };
+  for (const conformance::FreeView& v : o.free) {
+    if (key_of(explained, v.body) != v.key) continue;
+    for (const Observation& p : passed) {
+      if (key_of(p, v.body) != v.key) return true;
+    }
+  }
+  return false;
+}
+
+// The sites at which a robot is docking now and was not when the model last
+// explained the run: each sent MSG-DockingReady on entering Docking.
+std::vector<int> ConformanceMonitor::Impl::newly_docking(const Observation& o) const {
+  std::vector<int> out;
+  for (const conformance::FreeView& v : o.free) {
+    if (static_cast<model::SwarmState>(v.key & 7) != model::SwarmState::Docking || (v.key & 32) != 0) continue;
+    const auto was = std::find_if(explained.free.begin(), explained.free.end(),
+                                  [&](const conformance::FreeView& e) { return e.body == v.body; });
+    if (was == explained.free.end() || was->key != v.key) out.push_back((v.key >> 7) - 1);
+  }
+  return out;
 }
 
 // After a step the model lacks, the check goes on from what is observed now,
@@ -179,13 +236,19 @@ bool ConformanceMonitor::Impl::resync(const Observation& o) {
     m.decode(b.data(), d);
     model::StateWords w = b;
     try {
+      const std::vector<int> ready = newly_docking(o);
       for (std::size_t s = 0; s < o.sites.size(); ++s) {
         model::SiteState st = m.site(d, static_cast<int>(s));
         const std::uint8_t key = o.sites[s];
-        if (conformance::site_key(st) == key) continue;
-        st.face = {static_cast<model::FaceStatus>(key & 7), (key & 8) != 0};
-        st.child = static_cast<model::ChildPhase>(key >> 4);
-        st.in_range_pending = st.ready_pending = false;
+        const bool sent = std::find(ready.begin(), ready.end(), static_cast<int>(s)) != ready.end();
+        if (conformance::site_key(st) == key && !sent) continue;
+        if (conformance::site_key(st) != key) {
+          st.face = {static_cast<model::FaceStatus>(key & 7), (key & 8) != 0};
+          st.child = static_cast<model::ChildPhase>(key >> 4);
+          st.in_range_pending = st.ready_pending = false;
+        }
+        // Its MSG-DockingReady is in flight: the step it was sent in is the one the model lacked.
+        if (sent && st.face.status != model::FaceStatus::Filled) st.ready_pending = true;
         m.store_site_code(w.data(), static_cast<int>(s), m.site_code(st));
       }
       std::vector<std::uint16_t> codes;
@@ -219,6 +282,7 @@ bool ConformanceMonitor::Impl::resync(const Observation& o) {
   beliefs = std::move(next);
   explorer.reset();
   explained = o;
+  passed.clear();
   skipped = 0;
   return true;
 }
@@ -244,6 +308,7 @@ void ConformanceMonitor::observe() {
   if (!s.active) return;
   Observation o = s.abstraction->observe();
   if (o == s.current) return;
+  s.current_before = s.current;
   s.current = o;
   s.check(o);
 }

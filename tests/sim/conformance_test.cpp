@@ -4,6 +4,9 @@
 // made to lack shows up as a missing step.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/sim/conformance.hpp"
 #include "morphcheck/sim/experiment.hpp"
@@ -71,6 +74,58 @@ TEST(Conformance, AStepTheModelLacksIsReported) {
   ASSERT_EQ(m.robots.size(), 1u);
   EXPECT_GT(m.time_s, 0.0);
   EXPECT_FALSE(r.taken.contains("see-beacon"));
+}
+
+// The paper's experiment (40 robots, the 8 m arena), 300 s, checked throughout.
+ConformanceReport arena_run(const char* shape, model::Strategy strategy, std::uint64_t seed, model::FaultSet faults) {
+  ExperimentConfig c;
+  c.target = organisms::resolve_shape(shape).tree;
+  c.protocol.strategy = strategy;
+  c.faults = faults;
+  c.seed = seed;
+  c.time_limit_s = 300.0;
+  Experiment e(c);
+  ConformanceMonitor monitor(e);
+  while (e.step()) monitor.observe();
+  return monitor.finish();
+}
+
+bool has_missing(const ConformanceReport& r, const std::string& change) {
+  return std::any_of(r.missing.begin(), r.missing.end(), [&](const MissingStep& m) { return m.changes == change; });
+}
+
+// Organism 1, multiple entries, seed 3: body 27 enters Alignment at
+// (-10.2, 37.8) cm, between robot 2's back face (beacon north) and its right
+// face (west). Its front is nearer the right face's centre, but it stands on
+// the back face's line (45 degrees off it, inside the beacon's cone; 66
+// degrees off the right face's, outside): it aligns at the back face. (The
+// face nearest its front gave "right", and made its MSG-Expelling, heard by
+// body 23 at the back face 7 s later, a message across faces.) It then
+// docks at the right face, a step the model lacks.
+TEST(Conformance, AnAligningRobotsSiteIsTheApproachLineItStandsOn) {
+  const ConformanceReport r = arena_run("organism1", model::Strategy::MultipleEntries, 3, {});
+  EXPECT_TRUE(has_missing(r, "body 27: Alignment at robot 2's back face -> Docking at robot 2's right face")) << missing_text(r);
+  // Body 23, at the back face, obeys body 27's MSG-Expelling at 237.5 s: a competitor at its own face.
+  for (const MissingStep& m : r.missing) EXPECT_GT(std::abs(m.time_s - 237.5), 0.05) << m.changes;
+}
+
+// Organism 1, single entry, dock-fail, seed 1: body 6's lock fails, it gives
+// up after 10 s in Docking (a step the model lacks without `stall`),
+// recovers, aligns again at the same face and docks. The give-up is the one
+// missing step of that episode: the round trip back to "Docking at robot 1's
+// back face" is not explained by a model path that leaves the robot there,
+// and the new MSG-DockingReady it sent is in flight when the lock closes.
+TEST(Conformance, ARoundTripTheModelDidNotTakeIsAMissingStep) {
+  model::FaultSet faults;
+  faults.dock_fail = true;
+  const ConformanceReport r = arena_run("organism1", model::Strategy::SingleEntry, 1, faults);
+  ASSERT_FALSE(r.missing.empty());
+  EXPECT_EQ(r.missing.front().changes,
+            "body 6: Docking at robot 1's back face -> Recover (stalled: the stall detector or the stuck-docking give-up)");
+  EXPECT_NEAR(r.missing.front().time_s, 120.1, 1e-6);
+  for (const MissingStep& m : r.missing) {
+    EXPECT_EQ(m.changes.find("-> organism"), std::string::npos) << missing_text(r);
+  }
 }
 
 TEST(Conformance, RuleNamesSayWhoseStepAndWhichOutcome) {
