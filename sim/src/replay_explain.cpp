@@ -125,6 +125,15 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
                           where),
               rule::kLockOnBody};
     }
+    if (expected.event == "stalled" && sc.jostle_fault && observed == "lock-sensed") {
+      // The replay held its wheels for the jostle (a stall of a robot in Docking); the stall detector
+      // counts only wheels asked to turn that do not, and a robot in Docking asks little, then nothing.
+      return {fmt::format("{}: the jostle was injected as a stall of {}'s wheels at {}, but its stall detector needs "
+                          "3 s of wheels asked to turn that do not, and a robot in Docking creeps in at half the "
+                          "aligning speed, then, flush, asks nothing: the lock (2 s) closed on it first",
+                          did, expected.robot, site),
+              rule::kJostling};
+    }
     if (expected.event == "stalled") {
       std::string others;
       for (const RobotView& r : robots) {

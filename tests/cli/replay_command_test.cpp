@@ -129,6 +129,37 @@ TEST(ReplayCommand, AClosedSitesTraceDivergesWhereTheRecruitersTimerRunsOutBefor
       << r.report.dump(2);
 }
 
+// The `jostle` fault (B0, single entry, K = 2): f2's competition knocks f1,
+// in Docking, out of the docking position (step 6), and the lock closes on
+// nobody. The replay injects the knock-out as a stall of f1's wheels and
+// names it; but f1, flush against the face, drives no more, so its stall
+// detector never fires and the lock closes on it: not reproduced at step 6,
+// for the jostle. The same for every seed; the same seed, the same run.
+TEST(ReplayCommand, AnInjectedJostleIsNamedAndDoesNotStallARobotFlushInDocking) {
+  const std::string t = trace_of({"B0", "--strategy", "single", "-k", "2", "--faults", "jostle", "--property",
+                                  "no-deadlock"},
+                                 "jostle.json");
+  const Replay r = replay(t);
+  ASSERT_EQ(r.exit_code, 1) << r.report.dump(2) << r.err;
+  EXPECT_EQ(r.report["verdict"], "not reproduced");
+  EXPECT_EQ(r.report["diverged_step"], 6);
+  EXPECT_EQ(r.report["settings"],
+            json::array({"fault injected: jostle, f1 knocked out of the docking position as a stall (step 6)"}));
+  const std::string physics = r.report["physics"];
+  EXPECT_NE(physics.find("f1 took lock-sensed instead"), std::string::npos) << physics;
+  EXPECT_NE(physics.find("the jostle was injected as a stall of f1's wheels at robot 0's back face"), std::string::npos)
+      << physics;
+  EXPECT_EQ(r.report["world_rule"].get<std::string>().rfind("jostling", 0), 0u) << r.report["world_rule"];
+  const Replay again = replay(t);
+  EXPECT_EQ(again.report["trajectory_hash"], r.report["trajectory_hash"]);
+  EXPECT_EQ(again.report["physics"], r.report["physics"]);
+  for (const char* seed : {"2", "3"}) {
+    const Replay other = replay(t, {"--seed", seed});
+    EXPECT_EQ(other.report["verdict"], "not reproduced") << seed;
+    EXPECT_EQ(other.report["diverged_step"], 6) << seed;
+  }
+}
+
 TEST(ReplayCommand, TheSameTraceAndSeedGiveTheSameOutcomeAndTrajectory) {
   const std::string t = trace_of({"B0", "--strategy", "single", "--faults", "ir-loss:docking-ready", "--property",
                                   "no-deadlock"},
