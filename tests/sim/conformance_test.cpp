@@ -3,6 +3,7 @@
 // the same seed gives the same per-rule counts, and a rule the model is
 // made to lack shows up as a missing step.
 #include <gtest/gtest.h>
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "morphcheck/organisms/resolve.hpp"
 #include "morphcheck/sim/conformance.hpp"
 #include "morphcheck/sim/experiment.hpp"
+#include "morphcheck/sim/fault_injector.hpp"
 #include "small_experiment.hpp"
 
 namespace morphcheck::sim {
@@ -125,6 +127,40 @@ TEST(Conformance, ARoundTripTheModelDidNotTakeIsAMissingStep) {
   EXPECT_NEAR(r.missing.front().time_s, 120.1, 1e-6);
   for (const MissingStep& m : r.missing) {
     EXPECT_EQ(m.changes.find("-> organism"), std::string::npos) << missing_text(r);
+  }
+}
+
+// The `death` fault strikes a free robot in any state: the rates of
+// docs/simulation.md (1e-6 per robot and period) kill about one robot in
+// eight 300 s runs, and free robots spend 1.1 % of their time in Alignment,
+// 0.5 % in Docking, 0.15 % in Recover, so the bench's 144 death runs saw
+// none there. Here the death is put where it is wanted: the first robot to
+// enter the state dies at once, and physics takes the model's die rule.
+ConformanceReport death_in(model::SwarmState state) {
+  ExperimentConfig c = small(model::Strategy::SingleEntry);
+  c.faults.death = true;
+  c.faults.stall = true;  // the give-up in Docking is then the model's stall
+  Experiment e(c);
+  RuleFaults deaths;
+  e.world().set_fault_injector(&deaths);
+  ConformanceMonitor monitor(e);
+  while (e.step() && deaths.deaths.empty()) {
+    monitor.observe();
+    for (BodyId b = 0; b < 8; ++b) {
+      const model::Robot& r = e.controller(b).robot();
+      if (!r.in_organism() && r.swarm().state == state) deaths.deaths.push_back({b, e.world().steps()});
+    }
+  }
+  for (int i = 0; i < 20 && e.step(); ++i) monitor.observe();
+  return monitor.finish();
+}
+
+TEST(Conformance, ADeathCanStrikeInAlignmentDockingAndRecover) {
+  for (const auto state : {model::SwarmState::Alignment, model::SwarmState::Docking, model::SwarmState::Recover}) {
+    const ConformanceReport r = death_in(state);
+    const std::string rule = fmt::format("die:{}", model::to_string(state));
+    EXPECT_EQ(r.taken.count(rule) ? r.taken.at(rule) : 0u, 1u) << rule << "\n" << missing_text(r);
+    EXPECT_TRUE(r.missing.empty()) << rule << "\n" << missing_text(r);
   }
 }
 
