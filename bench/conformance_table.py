@@ -2,7 +2,16 @@
 """Aggregates bench/conformance.sh's JSON lines: per rule of the abstract
 model, in how many runs physics took it (and how often), in how many the
 model offered it; then every kind of missing step, with its count and a
-command that reproduces it. Markdown on stdout."""
+command that reproduces it. Markdown on stdout.
+
+    bench/conformance_table.py RUNS.jsonl [--rules-json OUT.json]
+
+--rules-json writes the per-rule counts for tools (bench/replay_agreement.py):
+format "morphcheck-conformance-rules" version 1, "runs", "taken" and
+"offered" (rule -> runs), "never_taken" (offered in some run, taken in none,
+and not a loss) and "unobservable" (losses, IR copies and MSG-NewRobotAttached
+on the bus: a lost copy is invisible, the witness path takes the delivered
+one), each sorted."""
 import collections
 import json
 import re
@@ -24,7 +33,20 @@ def normalise(change):
     return re.sub(r"robot \S+'s (back|left|right) face", face, text)
 
 
-def main(path):
+def is_loss(rule):
+    return rule.startswith("copy-lost:") or rule.endswith(":lost") or ":lost:" in rule or ":link-lost" in rule
+
+
+def rules_json(runs, taken_runs, offered_runs):
+    rules = set(taken_runs) | set(offered_runs)
+    return {"format": "morphcheck-conformance-rules", "version": 1, "runs": runs,
+            "taken": {r: taken_runs[r] for r in sorted(taken_runs)},
+            "offered": {r: offered_runs[r] for r in sorted(offered_runs)},
+            "never_taken": sorted(r for r in rules if not taken_runs[r] and not is_loss(r)),
+            "unobservable": sorted(r for r in rules if not taken_runs[r] and is_loss(r))}
+
+
+def main(path, rules_out=None):
     runs = [json.loads(line) for line in open(path) if line.strip()]
     errors = [r for r in runs if r.get("error")]
     ok = [r for r in runs if not r.get("error")]
@@ -45,6 +67,10 @@ def main(path):
             missing[normalise(m["change"])].append((r["command"], m["time_s"]))
         for why in c["incomplete"]:
             incomplete[re.sub(r"^cycle \d+: ", "", why)] += 1
+    if rules_out:
+        with open(rules_out, "w") as f:
+            json.dump(rules_json(len(ok), taken_runs, offered_runs), f, indent=1)
+            f.write("\n")
     with_missing = sum(1 for r in ok if r["conformance"]["missing"])
     print(f"{len(runs)} runs ({len(errors)} refused), {changes} changes of the abstract state, "
           f"{explained} explained by the model; {with_missing} runs with a missing step\n")
@@ -65,4 +91,10 @@ def main(path):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    args = sys.argv[1:]
+    out = None
+    if "--rules-json" in args:
+        i = args.index("--rules-json")
+        out = args[i + 1]
+        del args[i:i + 2]
+    main(args[0], out)

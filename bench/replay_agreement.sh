@@ -6,9 +6,12 @@
 # world: counterexamples, reproduced (the controller as `simulate` runs it),
 # reproduced with named settings (a setting simulate does not have, or an
 # injected fault), not reproduced (and the world rules named), errors; then
-# the misses by cause.
+# the misses by cause. With RULES (bench/conformance_table.py --rules-json of
+# a conformance bench), also the agreement table (bench/replay_agreement.py):
+# per K and world, reproduced or not against whether the trace uses only
+# rules physics took, and every disagreement with its cause.
 #
-#   bench/replay_agreement.sh [MORPHCHECK] [KS] [MAX_ROBOTS] [OUT_DIR]
+#   bench/replay_agreement.sh [MORPHCHECK] [KS] [MAX_ROBOTS] [OUT_DIR] [RULES]
 #
 # KS defaults to "1 2 3"; MAX_ROBOTS to 3; OUT_DIR (default a temporary
 # directory) keeps each sweep's JSON. A sweep that does not finish within
@@ -19,6 +22,8 @@ bin=${1:-build/release/cli/morphcheck}
 ks=${2:-1 2 3}
 max_robots=${3:-3}
 out=${4:-$(mktemp -d)}
+rules=${5:-}
+here=$(cd "$(dirname "$0")" && pwd)
 jobs=${JOBS:-2}
 time_limit=${TIME_LIMIT:-60}
 mkdir -p "$out"
@@ -28,7 +33,8 @@ for k in $ks; do
     file="$out/k$k-${f//:/_}.json"
     [ -s "$file" ] && continue
     nice "$bin" sweep --max-robots "$max_robots" -k "$k" --world exclusive,permissive --faults "$f" --replay \
-      --json -q -j "$jobs" --time-limit "$time_limit" > "$file" 2> "$out/k$k-${f//:/_}.err"
+      --traces "$out/tr-k$k-${f//:/_}" --json -q -j "$jobs" --time-limit "$time_limit" > "$file" \
+      2> "$out/k$k-${f//:/_}.err"
   done
 done
 python3 - "$out" <<'EOF'
@@ -72,3 +78,7 @@ print("|---|---|---|---|")
 for ((k, world), rule), n in sorted(misses.items(), key=lambda x: (x[0][0], -x[1])):
     print("| %s | %s | %s | %d |" % (k, world, rule, n))
 EOF
+if [ -n "$rules" ]; then
+  echo
+  python3 "$here/replay_agreement.py" "$rules" --sweeps "$out" --physical "${PHYSICAL:-die:Alignment,die:Docking,die:Recover}"
+fi

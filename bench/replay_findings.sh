@@ -7,12 +7,15 @@
 #
 #   bench/replay_findings.sh [MORPHCHECK] [SEEDS] [DIR]
 #
-# SEEDS defaults to "1 2 3 4 5"; DIR (default a temporary directory) keeps the traces.
+# SEEDS defaults to "1 2 3 4 5"; DIR (default a temporary directory) keeps the
+# traces and outcomes.jsonl (one replay per line, with its finding, seed and
+# trace: bench/replay_agreement.py --findings reads it).
 set -uo pipefail
 bin=${1:-build/release/cli/morphcheck}
 seeds=${2:-1 2 3 4 5}
 dir=${3:-$(mktemp -d)}
 mkdir -p "$dir"
+: > "$dir/outcomes.jsonl"
 all="ir-loss,bus-loss,stall,dock-fail,crosstalk,death"
 run() {
   local id=$1
@@ -27,10 +30,12 @@ run() {
     "$bin" replay "$trace" --seed "$seed" --json | python3 -c '
 import json, sys
 r = json.load(sys.stdin)
+with open(sys.argv[3], "a") as out:
+    out.write(json.dumps(dict(r, id=sys.argv[1], seed=sys.argv[2], trace_file=sys.argv[4])) + "\n")
 why = r["monitor"] if r["outcome"] == "reproduced" else (r["error"] if r["outcome"] == "error" else
       "step %s: %s | rule: %s" % (r["diverged_step"], r["physics"], r["world_rule"]))
 print("%s seed %s: %s (%s, %d of %d steps): %s" % (sys.argv[1], sys.argv[2], r["outcome"], r["property"],
-      r["steps_followed"], r["steps"], why))' "$id" "$seed"
+      r["steps_followed"], r["steps"], why))' "$id" "$seed" "$dir/outcomes.jsonl" "$trace"
   done
 }
 run F3 organism2 --strategy single -k 2 --faults jostle --property lock-on-sender
