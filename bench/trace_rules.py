@@ -47,6 +47,8 @@ def _free_rule(step):
         return "die:" + _state(before)
     if ev.startswith("docking completed"):
         return "sense-lock:" + _state(before)
+    if ev.startswith("gave up docking"):  # the controller's stuck-docking give-up, a rule of the model
+        return "give-up"
     if ev.startswith("stalled"):
         return "stall:" + _state(before) + suffix
     table = [
