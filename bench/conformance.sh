@@ -5,8 +5,8 @@
 # 7), both strategies, both variants, each fault, with the arena's full swarm
 # of 40 robots, SEEDS seeds each, TIME_LIMIT simulated seconds per run. Every
 # run is one JSON line in OUT (its command, the configuration, the report);
-# bench/conformance_table.py aggregates them into the per-rule table and the
-# list of missing steps. Not a test.
+# bench/conformance_table.py aggregates them into the per-rule table, the
+# list of missing steps and the physical monitors' violations. Not a test.
 #
 #   bench/conformance.sh [MORPHCHECK] [SEEDS] [TIME_LIMIT] [JOBS] [OUT]
 set -euo pipefail
@@ -30,7 +30,7 @@ run_one() {
     return 0
   fi
   jq -c --arg cmd "$cmd" --argjson rc "$rc" \
-    '{command: $cmd, exit: $rc, config: .config, all_finished: .all_finished, simulated_s: .simulated_s, conformance: .conformance}' <<< "$json"
+    '{command: $cmd, exit: $rc, config: .config, all_finished: .all_finished, simulated_s: .simulated_s, conformance: .conformance, physical: .physical}' <<< "$json"
 }
 export -f run_one
 

@@ -83,6 +83,14 @@ def main(path, rules_out=None):
     for kind, where in sorted(missing.items(), key=lambda kv: -len(kv[1])):
         cmd, t = where[0]
         print(f"| {kind} | {len(set(c for c, _ in where))} | `{cmd}` (at {t:.1f} s) |")
+    physical = [r for r in ok if r.get("physical")]
+    if physical:
+        violations = [(r["command"], v) for r in physical for v in r["physical"]["violations"]]
+        print("\nphysical monitors (no-double-docking, no-overlap beyond %.1f cm): %d runs, %d periods, %d violations" %
+              (100 * physical[0]["physical"]["overlap_tolerance_m"], len(physical),
+               sum(r["physical"]["periods_checked"] for r in physical), len(violations)))
+        for cmd, v in violations:
+            print("- `%s`: %s at %.1f s: %s" % (cmd, v["property"], v["time_s"], v["what"]))
     if incomplete:
         print("\n| not fully checked | runs |")
         print("|---|---:|")
