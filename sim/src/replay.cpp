@@ -765,6 +765,18 @@ class Replayer {
     std::string physics = fmt::format("{} took {} at {:.1f} s (now {})", who, observed, world_.time_s(),
                                       v != nullptr ? v->controller->robot().describe() : "?");
     std::string rule = "none identified";
+    if (observed == "organism-info") {
+      physics += ": the bus delivers it one period after the lock; the trace kept it in flight and then lost it";
+      rule = rule::kBusInFlight;
+    }
+    // The trace's deadlock rests on a dead body blocking the site (model.md §3, blocking).
+    for (const RobotView& r : views_) {
+      if (rule != "none identified" || r.in_organism() || !world_.dead(r.body) || r.body == body) continue;
+      physics += fmt::format(", past {}, dead: a body that died aligning stands where it died, not in the approach "
+                             "cell, and blocks the beacon and IR from some sides only",
+                             r.name);
+      rule = rule::kBlocking;
+    }
     // A free robot that the model leaves without any event, at a closed site.
     if (const auto it = site_of_.find(who); it != site_of_.end() && v != nullptr && !v->in_organism()) {
       std::vector<std::string> docked_names;

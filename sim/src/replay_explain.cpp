@@ -41,6 +41,13 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
   const std::string state = me != nullptr ? me->controller->robot().describe() : "?";
   const std::string did = observed.empty() ? fmt::format("{} stayed in {}", who, state)
                                            : fmt::format("{} took {} instead (now {})", who, observed, state);
+  // The bus delivers the organism information at the next control period;
+  // the model may keep it in flight over other steps (and lose it later).
+  if (observed == "organism-info" && expected.event != "organism-info") {
+    return {fmt::format("{}: the bus delivered it one period after the lock, where the trace keeps it in flight",
+                        did),
+            rule::kBusInFlight};
+  }
   // The site the step is about: the trace's words, or, for the recruiter's
   // own events, its face.
   std::optional<organisms::NodeId> recruiter;

@@ -139,6 +139,9 @@ inline constexpr const char* kGiveUp =
 inline constexpr const char* kInFlight =
     "none of model.md §3: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
     "delivers it within one control period (0.1 s)";
+inline constexpr const char* kBusInFlight =
+    "none of model.md §3: the abstract bus keeps the organism information in flight for as long as a run needs; the "
+    "bus delivers it at the next control period";
 inline constexpr const char* kStallInDocking =
     "none of model.md §3: the model lets a robot stall at any time; in Box2D a robot pressed flush in Docking has its "
     "wheels held still, so its stall detector (3 s of stuck wheels) does not fire before the lock (2 s) closes";
