@@ -69,7 +69,7 @@ def finding_outcomes(path):
     for line in open(path):
         if line.strip():
             r = json.loads(line)
-            yield (r["id"], "seed %s" % r["seed"]), r, r["trace_file"]
+            yield (r["id"], r.get("configuration", {}).get("instance", {}).get("world", "")), r, r["trace_file"]
 
 
 def cause(o):
@@ -150,7 +150,7 @@ def main(argv):
         table_of(list(sweep_outcomes(opts["--sweeps"])), table, physical, "K world")
     if "--findings" in opts:
         print()
-        table_of(list(finding_outcomes(opts["--findings"])), table, physical, "finding seed")
+        table_of(list(finding_outcomes(opts["--findings"])), table, physical, "finding world (one row per seed)")
 
 
 if __name__ == "__main__":
