@@ -1,5 +1,5 @@
 #pragma once
-// The physical monitors of no-double-docking and no-overlap (model.md §4 on
+// The physical monitors of no-double-docking and no-overlap (docs/model-semantics.md, "Properties", on
 // the concrete run), shared by the replay (replay_monitors.cpp) and by every
 // `simulate` run (physical_monitor.cpp). They look at bodies, latches and
 // welds only: where the exclusive world makes these properties true by

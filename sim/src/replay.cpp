@@ -769,7 +769,7 @@ class Replayer {
       physics += ": the bus delivers it one period after the lock; the trace kept it in flight and then lost it";
       rule = rule::kBusInFlight;
     }
-    // The trace's deadlock rests on a dead body blocking the site (model.md §3, blocking).
+    // The trace's deadlock rests on a dead body blocking the site (docs/model-semantics.md, "The world": blocking).
     for (const RobotView& r : views_) {
       if (rule != "none identified" || r.in_organism() || !world_.dead(r.body) || r.body == body) continue;
       physics += fmt::format(", past {}, dead: a body that died aligning stands where it died, not in the approach "

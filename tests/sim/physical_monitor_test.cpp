@@ -43,7 +43,7 @@ TEST(PhysicalMonitor, TwoBodiesPlacedAtOneDockingPositionAreReportedOnce) {
   const BodyId seed = run_to_seed(e, m);
   ASSERT_NE(seed, kNoBody);
   ASSERT_TRUE(m.violations().empty());
-  // The seed's back child's cell (model.md §1: p - h, facing h), and a second body 1.5 cm beside it.
+  // The seed's back child's cell (on the grid: p - h, facing h), and a second body 1.5 cm beside it.
   const Pose s = e.world().pose(seed);
   const double side = e.world().def().robot_side_m;
   const Pose at{s.x - side * std::cos(s.heading), s.y - side * std::sin(s.heading), s.heading};
