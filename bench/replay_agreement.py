@@ -87,12 +87,15 @@ def table_of(items, table, physical, label):
     rows = collections.OrderedDict()
     disagree, reproduced_never = [], []
     permissive = collections.Counter()
+    never_used = collections.Counter()
     for key, o, trace in items:
         verdict = o.get("verdict", o.get("outcome"))
         if trace is None or not os.path.exists(trace):
             kind, which = "no trace", []
         else:
             kind, which = classify(rules_of(json.load(open(trace))), table, physical)
+        for rule in which:
+            never_used[(kind, rule, verdict)] += 1
         r = rows.setdefault(key, collections.Counter())
         r["n"] += 1
         r[(verdict, kind)] += 1
@@ -116,6 +119,10 @@ def table_of(items, table, physical, label):
             cells.append(" / ".join(str(r[(v, k)]) for k in ("physical", "never-taken", "unmeasured")))
         errors = sum(n for k, n in r.items() if isinstance(k, tuple) and k[0] not in VERDICTS[:3])
         print("| %s %s | %d | %s | %d |" % (a, b, r["n"], " | ".join(cells), errors))
+    if never_used:
+        print("\nRules physics never took (or the bench never offered), by the counterexamples that use them:")
+        for (kind, rule, verdict), n in sorted(never_used.items(), key=lambda kv: -kv[1]):
+            print("- `%s` (%s): %d %s" % (rule, kind, n, verdict))
     if permissive:
         print("\nPermissive world, only physical rules by name, not reproduced (its steps need no occlusion): %d, by "
               "the world rule the replay names:" % sum(permissive.values()))
