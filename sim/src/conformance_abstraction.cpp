@@ -172,7 +172,7 @@ FreeView Abstraction::view_of(BodyId b, Observation& o) {
   }
   const ProtocolCounters& c = x_.controller(b).counters();
   return {b, free_key(n.state, n.granted, n.releasing && !dead, locked >= 0, dead, locked >= 0 ? locked : site_of_[b]),
-          c.expellings, c.recoveries};
+          c.expellings, c.recoveries, c.give_ups};
 }
 
 Observation Abstraction::observe() {

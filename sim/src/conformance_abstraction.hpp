@@ -31,6 +31,7 @@ struct FreeView {
   // why a robot left Alignment or Docking (they change only with its state).
   int expelled = 0;
   int stalled = 0;
+  int gave_up = 0;  // of the stalls, the stuck-docking give-ups
   friend bool operator==(const FreeView&, const FreeView&) = default;
 };
 

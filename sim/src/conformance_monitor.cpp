@@ -120,6 +120,7 @@ struct ConformanceMonitor::Impl {
 
   void check(const Observation& o);
   bool round_trip(const Observation& o) const;
+  int gave_up_since_explained(const Observation& o) const;
   std::vector<int> newly_docking(const Observation& o) const;
   /// MORPHCHECK_CONFORMANCE_DEBUG: every observed change and the model path that explains it, on stderr.
   void debug(const Observation& o, const conformance::SearchResult& r) const {
@@ -153,7 +154,17 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
   }
   if (!r.matched.empty()) {
     report.explained += 1 + static_cast<std::uint64_t>(skipped);
-    for (const auto& [label, actor] : r.witness) ++report.taken[conformance_rule_name(label, actor)];
+    // A stall in Docking that was the controller's stuck-docking give-up is named so: physics
+    // took the give-up, which the model has (without its own rule) only as a stall.
+    int give_ups = gave_up_since_explained(o);
+    for (const auto& [label, actor] : r.witness) {
+      std::string rule = conformance_rule_name(label, actor);
+      if (rule == "stall:Docking" && give_ups > 0) {
+        rule += ":give-up";
+        --give_ups;
+      }
+      ++report.taken[rule];
+    }
     beliefs = r.matched;
     explorer.reset();
     if (beliefs.size() > static_cast<std::size_t>(options.max_beliefs)) {
@@ -207,6 +218,17 @@ bool ConformanceMonitor::Impl::round_trip(const Observation& o) const {
     }
   }
   return false;
+}
+
+// How many stuck-docking give-ups the robots made since the last explained observation.
+int ConformanceMonitor::Impl::gave_up_since_explained(const Observation& o) const {
+  int n = 0;
+  for (const conformance::FreeView& v : o.free) {
+    const auto was = std::find_if(explained.free.begin(), explained.free.end(),
+                                  [&](const conformance::FreeView& e) { return e.body == v.body; });
+    if (was != explained.free.end()) n += v.gave_up - was->gave_up;
+  }
+  return n;
 }
 
 // The sites at which a robot is docking now and was not when the model last

@@ -73,7 +73,8 @@ std::string describe_changes(const model::AbstractModel& m, const Observation& b
         robots.push_back(a);
         std::string why;
         if (after.free[j].expelled != before.free[i].expelled) why = " (heard MSG-Expelling)";
-        if (after.free[j].stalled != before.free[i].stalled) why = " (stalled: the stall detector or the stuck-docking give-up)";
+        if (after.free[j].stalled != before.free[i].stalled) why = " (stalled: the stall detector)";
+        if (after.free[j].gave_up != before.free[i].gave_up) why = " (the stuck-docking give-up: no lock for 10 s)";
         add(fmt::format("body {}: {} -> {}{}", a, free_text(m, before.free[i].key), free_text(m, after.free[j].key), why));
       }
       ++i;

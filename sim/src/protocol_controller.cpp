@@ -285,6 +285,7 @@ void ProtocolController::swarm_step(const ControlInput& in, ControlOutput& out) 
         docking_steps_ = 0;
         if (const auto o = feed(RobotEvent::of(NewcomerEvent::Stalled)); o.handled) {
           ++counters_.recoveries;
+          ++counters_.give_ups;
           act_on(o, in, out);
         }
       }

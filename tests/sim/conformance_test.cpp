@@ -48,7 +48,7 @@ TEST(Conformance, ACleanRunTakesOnlyStepsOfTheModel) {
   const std::map<std::string, std::uint64_t> expected{
       {"align", 6},          {"hear-recruitment", 8},   {"leave-locate", 2},      {"receive-docking-ready", 2},
       {"receive-in-range", 2}, {"receive-info", 2},     {"recover", 4},           {"see-beacon", 6},
-      {"sense-lock:Docking", 2}, {"stall:Docking", 4},  {"start-recruitment", 2}, {"timer-expires", 1}};
+      {"sense-lock:Docking", 2}, {"stall:Docking:give-up", 4},  {"start-recruitment", 2}, {"timer-expires", 1}};
   EXPECT_EQ(r.taken, expected);
   EXPECT_TRUE(r.missing.empty()) << missing_text(r);
   EXPECT_TRUE(r.incomplete.empty());
@@ -123,7 +123,7 @@ TEST(Conformance, ARoundTripTheModelDidNotTakeIsAMissingStep) {
   const ConformanceReport r = arena_run("organism1", model::Strategy::SingleEntry, 1, faults);
   ASSERT_FALSE(r.missing.empty());
   EXPECT_EQ(r.missing.front().changes,
-            "body 6: Docking at robot 1's back face -> Recover (stalled: the stall detector or the stuck-docking give-up)");
+            "body 6: Docking at robot 1's back face -> Recover (the stuck-docking give-up: no lock for 10 s)");
   EXPECT_NEAR(r.missing.front().time_s, 120.1, 1e-6);
   for (const MissingStep& m : r.missing) {
     EXPECT_EQ(m.changes.find("-> organism"), std::string::npos) << missing_text(r);

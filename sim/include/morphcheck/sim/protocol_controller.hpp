@@ -67,6 +67,7 @@ struct ProtocolCounters {
   int dockings = 0;        // LockSensed handled: this robot joined
   int expellings = 0;      // HeardExpelling handled
   int recoveries = 0;      // Stalled handled
+  int give_ups = 0;        // ... of which the stuck-docking give-up (no lock for 10 s in Docking), not the stall detector
   int undockings = 0;      // Disassembly: the core took this robot back to the swarm
   int undocked_heard = 0;  // Disassembly: a child's MSG-UnDocked freed one of this robot's faces
   int children_lost = 0;   // Disassembly, hardened: a face freed by T_u, its child's MSG-UnDocked lost
