@@ -19,6 +19,7 @@ morphcheck_add_library(sim
     src/body_overlap.cpp
     src/snapshot.cpp
     src/animation.cpp
+    src/animation_script.cpp
     src/skills.cpp
     src/wanderer.cpp
     src/protocol_controller.cpp

@@ -7,6 +7,7 @@ morphcheck_add_test(cli_test
 morphcheck_add_test(cli_hardening_test
   SOURCES run_command.cpp option_values_test.cpp output_files_test.cpp trace_reader_test.cpp input_files_test.cpp
           trace_verify_cli_test.cpp merge_partition_test.cpp output_errors_test.cpp reports_input_test.cpp
+          trace_svg_cli_test.cpp
   LIBS morphcheck::reports nlohmann_json::nlohmann_json fmt::fmt
   LABELS cli)
 # Long checks stopped by limits and signals: a few seconds each (label slow).
@@ -38,6 +39,7 @@ morphcheck_add_test(gate_test
 # Issue 8: the simulation from the command line.
 morphcheck_add_test(simulate_cli_test SOURCES run_command.cpp simulate_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim
   SLOW SimulateCommand.TheAnimationPlaysInAHeadlessBrowser)
+target_include_directories(simulate_cli_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # Issue 9: replaying counterexamples with the real controller in Box2D.
 morphcheck_add_test(replay_cli_test SOURCES run_command.cpp replay_command_test.cpp LIBS nlohmann_json::nlohmann_json fmt::fmt LABELS cli sim)

@@ -15,7 +15,9 @@ morphcheck_add_test(sim_test
   LABELS sim
   # Headless Chromium, and a long protocol scenario.
   SLOW Animation.APageThatAHeadlessBrowserPlays Animation.MarksAreListedAndTickTheSlider
+       Animation.ThePageSaysWhatTheRunCameToAndOpensThere
        ProtocolScenario.AnOverheardMsgUnDockedLetsAPaperRobotGoBeforeItsChild)
+target_include_directories(sim_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 # The core change test: the checker and the simulation run one protocol core.
 morphcheck_add_test(sim_core_change_test
