@@ -31,6 +31,7 @@ struct FreeView {
   // why a robot left Alignment or Docking (they change only with its state).
   int expelled = 0;
   int stalled = 0;
+  int gave_up = 0;  // of the stalls, the stuck-docking give-ups
   friend bool operator==(const FreeView&, const FreeView&) = default;
 };
 
@@ -64,7 +65,8 @@ class Abstraction {
 
  private:
   void map_organism();
-  int nearest_site(BodyId robot, bool lit_only) const;
+  /// The site it aligns at (aligning: lit sites only) or docks at, from its pose; -1: none.
+  int measure_site(BodyId robot, bool aligning) const;
   FreeView view_of(BodyId robot, Observation& o);
 
   const Experiment& x_;

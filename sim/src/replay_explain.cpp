@@ -41,6 +41,13 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
   const std::string state = me != nullptr ? me->controller->robot().describe() : "?";
   const std::string did = observed.empty() ? fmt::format("{} stayed in {}", who, state)
                                            : fmt::format("{} took {} instead (now {})", who, observed, state);
+  // The bus delivers the organism information at the next control period;
+  // the model may keep it in flight over other steps (and lose it later).
+  if (observed == "organism-info" && expected.event != "organism-info") {
+    return {fmt::format("{}: the bus delivered it one period after the lock, where the trace keeps it in flight",
+                        did),
+            rule::kBusInFlight};
+  }
   // The site the step is about: the trace's words, or, for the recruiter's
   // own events, its face.
   std::optional<organisms::NodeId> recruiter;
@@ -124,6 +131,15 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
       return {fmt::format("the lock of {} found no body within the docking tolerance (in the capture zone: {})", site,
                           where),
               rule::kLockOnBody};
+    }
+    if (expected.event == "stalled" && sc.jostle_fault && observed == "lock-sensed") {
+      // The replay held its wheels for the jostle (a stall of a robot in Docking); the stall detector
+      // counts only wheels asked to turn that do not, and a robot in Docking asks little, then nothing.
+      return {fmt::format("{}: the jostle was injected as a stall of {}'s wheels at {}, but its stall detector needs "
+                          "3 s of wheels asked to turn that do not, and a robot in Docking creeps in at half the "
+                          "aligning speed, then, flush, asks nothing: the lock (2 s) closed on it first",
+                          did, expected.robot, site),
+              rule::kJostling};
     }
     if (expected.event == "stalled") {
       std::string others;
