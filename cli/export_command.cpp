@@ -25,6 +25,7 @@
 #include "morphcheck/properties/property.hpp"
 #include "morphcheck/reports/trace.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
+#include "morphcheck/reports/trace_shape_file.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
 
@@ -168,7 +169,8 @@ int run_import(const ImportOptions& o) {
   } catch (const promela::ExportError& e) {
     throw InputError(fmt::format("{}: {}", o.spin_output, e.what()));
   }
-  const reports::Trace trace = reports::build_trace(*b.system, trail.path, trail.property, b.shape.name);
+  reports::Trace trace = reports::build_trace(*b.system, trail.path, trail.property, b.shape.name);
+  reports::record_shape_file(trace, b.shape);
   try {
     write_file_atomically(o.trace_file, reports::trace_to_json(trace));
   } catch (const std::runtime_error& e) {

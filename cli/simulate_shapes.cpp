@@ -58,7 +58,7 @@ SimulateShapes resolve_simulate_shapes(const std::string& argument, model::Strat
     for (int robots = 2; robots <= n; ++robots) {
       organisms::for_each_sequence(static_cast<std::size_t>(robots), [&](std::string_view seq) {
         organisms::Tree t = organisms::parse_sequence(seq);
-        if (can_grow(t, strategy)) out.shapes.push_back({std::string(seq), std::move(t), "", "sequence"});
+        if (can_grow(t, strategy)) out.shapes.push_back({std::string(seq), std::move(t), "", "sequence", ""});
         return true;
       });
     }

@@ -4,8 +4,13 @@
 // that is not such a run is refused (exit 2) before anything is printed, so
 // that what is printed is evidence; --no-verify prints any well-formed file.
 //
+// A trace made from a shape file records the file's path and digest; when
+// the file is found unchanged the robot names must be its own, and when it
+// is not, a last line says that the names are not verified.
+//
 // Exit codes: 0 printed (verified, or --no-verify); 2 bad input (the format,
-// or a step that is not a transition, or an end that violates nothing);
+// or a step that is not a transition, or an end that violates nothing, or
+// robot names that are not those of the shape file);
 // 3 printed, but a limit stopped the check of the end (unverified).
 
 #include <fmt/format.h>
@@ -17,6 +22,7 @@
 #include "bounded_read.hpp"
 #include "commands.hpp"
 #include "morphcheck/reports/trace.hpp"
+#include "morphcheck/reports/trace_shape_file.hpp"
 #include "morphcheck/reports/trace_verify.hpp"
 #include "option_checks.hpp"
 #include "text_escape.hpp"
@@ -29,6 +35,7 @@ constexpr int kExitUnverified = 3;  // as `check` stopped at a limit: nothing cl
 
 struct TraceOptions {
   std::string file;
+  std::string shape_file;
   bool no_verify = false;
   std::uint64_t verify_max_states = reports::TraceVerifyLimits{}.max_states;
 };
@@ -43,8 +50,11 @@ int run_trace(const TraceOptions& o) {
     }
     reports::TraceVerifyLimits limits;
     limits.max_states = o.verify_max_states;
-    const reports::TraceVerification v = reports::verify_trace(trace, o.file, limits);
+    // A trace made from a shape file: its robot names are the file's, if the file is there (trace_shape_file.hpp).
+    const reports::ShapeFileLookup names = reports::find_shape_file(trace, o.file, o.shape_file);
+    const reports::TraceVerification v = reports::verify_trace(trace, o.file, limits, names.shape ? &*names.shape : nullptr);
     std::cout << reports::trace_to_text(trace) << v.summary << "\n";
+    if (!names.note.empty()) std::cout << names.note << "\n";
     return v.complete ? kExitSuccess : kExitUnverified;
   } catch (const reports::TraceFormatError& e) {
     fmt::print(stderr, "{}\n", escape_text(e.what(), true));
@@ -60,6 +70,9 @@ void register_trace_command(CLI::App& app) {
   cmd->add_option("file", options->file, "A trace written by `morphcheck check --trace`")->required();
   cmd->add_flag("--no-verify", options->no_verify,
                 "Print without checking that the steps are a run of the model ending in a violation");
+  cmd->add_option("--shape-file", options->shape_file,
+                  "The shape file the trace was made from, when it is no longer where the trace says (its robot names "
+                  "are verified against it)");
   cmd->add_option("--verify-max-states", options->verify_max_states,
                   "always-assemblable: states explored from the last state to show the shape unreachable; "
                   "beyond it the trace is printed as unverified (exit 3)")

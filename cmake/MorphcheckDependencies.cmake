@@ -29,6 +29,8 @@ pkg_check_modules(XXHASH QUIET IMPORTED_TARGET libxxhash)
 morphcheck_require(XXHASH_FOUND "xxHash (pkg-config libxxhash)" "libxxhash-dev")
 pkg_check_modules(Z3 QUIET IMPORTED_TARGET z3)
 morphcheck_require(Z3_FOUND "Z3 (pkg-config z3)" "libz3-dev")
+pkg_check_modules(NETTLE QUIET IMPORTED_TARGET nettle)
+morphcheck_require(NETTLE_FOUND "Nettle (pkg-config nettle: SHA-256)" "nettle-dev")
 
 find_package(box2d QUIET CONFIG)
 morphcheck_require(box2d_FOUND "Box2D 2.4 (find_package(box2d))" "libbox2d-dev")

@@ -20,6 +20,7 @@ morphcheck_add_library(organisms
     src/shape_analysis.cpp
     src/assembly_order.cpp
     src/shape_file.cpp
+    src/content_digest.cpp
     src/text_escape.cpp
     src/shape_library.cpp
     src/resolve.cpp
@@ -27,4 +28,4 @@ morphcheck_add_library(organisms
     src/svg_drawing.cpp
     ${MORPHCHECK_SHAPE_DATA}
   PUBLIC fmt::fmt
-  PRIVATE PkgConfig::Z3)
+  PRIVATE PkgConfig::Z3 PkgConfig::NETTLE)

@@ -5,6 +5,7 @@ morphcheck_add_library(reports
     src/trace_builder.cpp
     src/trace_step_writer.cpp
     src/trace_verify.cpp
+    src/trace_shape_file.cpp
     src/trace_json.cpp
     src/trace_text.cpp
     src/liveness_report.cpp

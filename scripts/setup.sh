@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential g++ cmake ninja-build pkg-config
   libboost-graph-dev libz3-dev libgtest-dev libgmock-dev libfmt-dev libbox2d-dev
-  libcli11-dev nlohmann-json3-dev libbenchmark-dev libxxhash-dev spin
+  libcli11-dev nlohmann-json3-dev libbenchmark-dev libxxhash-dev nettle-dev spin
   chromium
 )
 

@@ -1,4 +1,5 @@
 #include "morphcheck/organisms/shape_file.hpp"
+#include "morphcheck/organisms/content_digest.hpp"
 #include "morphcheck/organisms/text_escape.hpp"
 
 #include <fcntl.h>
@@ -271,7 +272,9 @@ Shape read_shape_file(const std::filesystem::path& path, std::size_t max_robots)
     }
     text.append(buffer.data(), static_cast<std::size_t>(n));
   }
-  return parse_shape_text(text, path.string(), max_robots);
+  Shape shape = parse_shape_text(text, path.string(), max_robots);
+  shape.digest = sha256_hex(text);
+  return shape;
 }
 
 std::string format_shape_text(const Shape& shape) {

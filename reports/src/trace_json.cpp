@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "morphcheck/organisms/content_digest.hpp"
 #include "morphcheck/reports/trace.hpp"
 
 namespace morphcheck::reports {
@@ -202,6 +203,16 @@ std::string with_jostle_fault(const std::string& faults) {
   return faults + ",jostle";
 }
 
+TraceShapeFile shape_file_from(const Reader& r, const json& j, const std::string& p) {
+  r.object(j, p);
+  TraceShapeFile f{r.required_string(j, p, "path"), r.required_string(j, p, "sha256")};
+  if (f.path.empty()) r.fail(p + "/path", "expected the shape file's path, got \"\"");
+  if (!organisms::is_sha256_hex(f.sha256)) {
+    r.fail(p + "/sha256", fmt::format("expected 64 lowercase hex digits (SHA-256), got {}", shown(j.at("sha256"))));
+  }
+  return f;
+}
+
 }  // namespace
 
 std::string trace_to_json(const Trace& t) {
@@ -218,6 +229,7 @@ std::string trace_to_json(const Trace& t) {
               {"stalled_keep_cell", t.config.stalled_keep_cell},
               {"world", t.config.world},
               {"property", t.config.property}};
+  if (t.config.shape_file) config["shape_file"] = {{"path", t.config.shape_file->path}, {"sha256", t.config.shape_file->sha256}};
   json steps = json::array();
   for (const TraceStep& s : t.steps) {
     json msgs = json::array();
@@ -282,6 +294,7 @@ Trace trace_from_json(const std::string& text, const std::string& where) {
   const std::string cp = "/configuration";
   t.config.shape = r.required_string(c, cp, "shape");
   t.config.sequence = r.required_string(c, cp, "sequence");
+  if (const auto it = c.find("shape_file"); it != c.end()) t.config.shape_file = shape_file_from(r, *it, cp + "/shape_file");
   const json& names = r.array(r.member(c, cp, "node_names"), cp + "/node_names");
   for (std::size_t i = 0; i < names.size(); ++i) {
     t.config.node_names.push_back(r.string(names[i], fmt::format("{}/node_names/{}", cp, i)));

@@ -66,6 +66,22 @@ std::optional<properties::PropertyId> safety_property(std::string_view name) {
   return std::nullopt;
 }
 
+/// The trace's sequence and robot names are those of `named`: `shape`
+/// names it in "SHAPE is SEQUENCE", `of` in "robot I of OF".
+void check_names(const TraceConfig& c, const organisms::Tree& named, const std::string& shape, const std::string& of,
+                 const Failer& f) {
+  if (named.sequence() != c.sequence) {
+    f.fail("/configuration/sequence", fmt::format("{} is {}, the trace has {}", shape, quoted(named.sequence()), quoted(c.sequence)));
+  }
+  for (std::size_t i = 0; i < named.size() && i < c.node_names.size(); ++i) {
+    const std::string expected = named.display_name(static_cast<organisms::NodeId>(i));
+    if (expected != c.node_names[i]) {
+      f.fail(fmt::format("/configuration/node_names/{}", i),
+             fmt::format("robot {} of {} is named {}, the trace has {}", i, of, quoted(expected), quoted(c.node_names[i])));
+    }
+  }
+}
+
 organisms::Tree target_of(const TraceConfig& c, const Failer& f) {
   organisms::Tree tree;
   try {
@@ -91,9 +107,10 @@ organisms::Tree target_of(const TraceConfig& c, const Failer& f) {
   }
   // A library name means that library shape (organisms/resolve.hpp), and a
   // sequence that sequence: the trace's sequence and robot names must be
-  // theirs. Any other name is a shape file's own (`name:`), which the trace
-  // does not carry: its cells are checked against the sequence alone.
-  const bool file_like = c.shape.find('/') != std::string::npos ||
+  // theirs. Any other name is a shape file's own (`name:`), whose names are
+  // checked against the file when `trace` finds it (trace_shape_file.hpp);
+  // so is a recorded shape file's, whatever its name.
+  const bool file_like = c.shape_file || c.shape.find('/') != std::string::npos ||
                          (c.shape.size() >= 6 && c.shape.ends_with(".shape"));
   if (!file_like) {
     std::optional<organisms::Tree> named;
@@ -105,17 +122,7 @@ organisms::Tree target_of(const TraceConfig& c, const Failer& f) {
       } catch (const organisms::ParseError&) {
       }
     }
-    if (named && named->sequence() != tree.sequence()) {
-      f.fail("/configuration/sequence", fmt::format("the shape {} is {}, the trace has {}", quoted(c.shape),
-                                                    quoted(named->sequence()), quoted(c.sequence)));
-    }
-    for (std::size_t i = 0; named && i < tree.size(); ++i) {
-      const std::string expected = named->display_name(static_cast<organisms::NodeId>(i));
-      if (expected != c.node_names[i]) {
-        f.fail(fmt::format("/configuration/node_names/{}", i),
-               fmt::format("robot {} of {} is named {}, the trace has {}", i, quoted(c.shape), quoted(expected), quoted(c.node_names[i])));
-      }
-    }
+    if (named) check_names(c, *named, "the shape " + quoted(c.shape), quoted(c.shape), f);
   }
   return tree;
 }
@@ -670,7 +677,12 @@ class Verifier {
 
 }  // namespace
 
-TraceVerification verify_trace(const Trace& trace, const std::string& where, const TraceVerifyLimits& limits) {
+TraceVerification verify_trace(const Trace& trace, const std::string& where, const TraceVerifyLimits& limits,
+                               const organisms::Shape* shape_file) {
+  if (shape_file != nullptr) {
+    const std::string file = "the shape file " + quoted(shape_file->origin);
+    check_names(trace.config, shape_file->tree, file, file, Failer(where));
+  }
   try {
     return Verifier(trace, where, limits).run();
   } catch (const model::ModelError& e) {

@@ -6,7 +6,7 @@ morphcheck_add_test(cli_test
 # Issue 10: hostile files, option values, limits and signals.
 morphcheck_add_test(cli_hardening_test
   SOURCES run_command.cpp option_values_test.cpp output_files_test.cpp trace_reader_test.cpp input_files_test.cpp
-          trace_verify_cli_test.cpp merge_partition_test.cpp output_errors_test.cpp reports_input_test.cpp
+          trace_verify_cli_test.cpp trace_shape_file_test.cpp merge_partition_test.cpp output_errors_test.cpp reports_input_test.cpp
   LIBS morphcheck::reports nlohmann_json::nlohmann_json fmt::fmt
   LABELS cli)
 # Long checks stopped by limits and signals: a few seconds each.

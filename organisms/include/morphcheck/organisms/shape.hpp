@@ -13,6 +13,7 @@ struct Shape {
   Tree tree;                          // node names set when the source gives them
   std::string source;                 // provenance, free text; may be empty
   std::string origin;                 // where it was read: "library", a file path, or "sequence"
+  std::string digest;                 // a shape file's: the SHA-256 of its bytes (content_digest.hpp); else empty
 };
 
 }  // namespace morphcheck::organisms

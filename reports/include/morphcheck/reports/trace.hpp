@@ -55,8 +55,17 @@ struct TraceStep {
   std::string becomes;               // a free robot that docked in this step: the node it became
 };
 
+/// The shape file a trace was made from (optional in version 3): the path
+/// as `check` was given it and the SHA-256 of its bytes, so that `trace`
+/// can find the file again and know it unchanged (trace_shape_file.hpp).
+struct TraceShapeFile {
+  std::string path;
+  std::string sha256;                // 64 lowercase hex digits
+};
+
 struct TraceConfig {
   std::string shape;                 // name as given
+  std::optional<TraceShapeFile> shape_file;  // absent: a library shape or a sequence (or a trace before the field)
   std::string sequence;
   std::vector<std::string> node_names;  // pre-order
   std::string strategy;

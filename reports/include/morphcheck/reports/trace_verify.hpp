@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <string>
 
+#include "morphcheck/organisms/shape.hpp"
 #include "morphcheck/reports/trace.hpp"
 
 namespace morphcheck::reports {
@@ -38,7 +39,10 @@ struct TraceVerification {
 };
 
 /// Throws TraceMismatchError (or TraceFormatError for a configuration the
-/// model refuses); `where` names the file in messages.
-TraceVerification verify_trace(const Trace& trace, const std::string& where, const TraceVerifyLimits& limits = {});
+/// model refuses); `where` names the file in messages. `shape_file`: the
+/// shape file the trace was made from (trace_shape_file.hpp), whose
+/// sequence and robot names the trace's must be.
+TraceVerification verify_trace(const Trace& trace, const std::string& where, const TraceVerifyLimits& limits = {},
+                               const organisms::Shape* shape_file = nullptr);
 
 }  // namespace morphcheck::reports
