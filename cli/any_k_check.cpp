@@ -8,11 +8,13 @@
 
 #include "check_output.hpp"
 #include "commands.hpp"
+#include "run_watchdog.hpp"
 #include "morphcheck/checker/any_k.hpp"
 #include "morphcheck/properties/property.hpp"
 #include "morphcheck/reports/any_k_report.hpp"
 #include "morphcheck/reports/trace.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
+#include "morphcheck/reports/trace_shape_file.hpp"
 
 namespace morphcheck::cli {
 
@@ -27,7 +29,7 @@ std::optional<int> parse_free_robots(const std::string& word) {
   return k;
 }
 
-int run_any_k_check(const std::string& shape_name, const std::vector<model::Instance>& instances,
+int run_any_k_check(const organisms::Shape& shape, const std::vector<model::Instance>& instances,
                     const checker::CheckDef& def, const AnyKCheckOptions& o) {
   checker::AnyKDef any;
   if (o.cap != 0) any.cap = o.cap;
@@ -43,8 +45,13 @@ int run_any_k_check(const std::string& shape_name, const std::vector<model::Inst
     } catch (const model::ModelError& e) {
       throw InputError(e.what());
     }
-    const checker::AnyKResult& r = results.back();
-    const reports::CheckContext ctx{shape_name, r.capped.stats.threads, {}, {}};
+    checker::AnyKResult& r = results.back();
+    // A search the watchdog stopped says which limit it was, not "interrupted".
+    if (o.watchdog != nullptr) {
+      o.watchdog->name_stop(r.capped.incomplete_reason);
+      for (auto& run : r.concrete) o.watchdog->name_stop(run->result.incomplete_reason);
+    }
+    const reports::CheckContext ctx{shape.name, r.capped.stats.threads, {}, {}};
     if (o.json) {
       json_docs.push_back(reports::any_k_to_json(r, ctx));
     } else {
@@ -55,7 +62,8 @@ int run_any_k_check(const std::string& shape_name, const std::vector<model::Inst
       for (const auto& po : outcome.witness->result.outcomes) {
         if (po.property != outcome.property || !po.trace) continue;
         const auto property = static_cast<properties::PropertyId>(po.property);
-        const reports::Trace trace = reports::build_trace(*outcome.witness->system, *po.trace, property, shape_name);
+        reports::Trace trace = reports::build_trace(*outcome.witness->system, *po.trace, property, shape.name);
+        reports::record_shape_file(trace, shape);
         if (!o.json) fmt::print("  {} (K = {}): {}\n", properties::info(property).name, outcome.k, trace.violation);
         if (o.print_trace && !o.json) std::cout << reports::trace_to_text(trace);
         if (!o.trace_file.empty() && !trace_json) {

@@ -12,12 +12,16 @@
 
 namespace morphcheck::cli {
 
+class RunWatchdog;
+
 struct AnyKCheckOptions {
   int cap = 0;                // 0: the default cap
   int max_k = 0;              // 0: cap + 1
   bool json = false;
   bool print_trace = false;
   std::string trace_file;
+  /// Names the limit that stopped a search (run_watchdog.hpp); may be null.
+  const RunWatchdog* watchdog = nullptr;
 };
 
 /// Reads `--free-robots`: "any" gives nullopt, a number gives that K (the
@@ -25,7 +29,7 @@ struct AnyKCheckOptions {
 std::optional<int> parse_free_robots(const std::string& word);
 
 /// One instance per strategy (free robots ignored); returns the exit code.
-int run_any_k_check(const std::string& shape_name, const std::vector<model::Instance>& instances,
+int run_any_k_check(const organisms::Shape& shape, const std::vector<model::Instance>& instances,
                     const checker::CheckDef& def, const AnyKCheckOptions& options);
 
 }  // namespace morphcheck::cli

@@ -37,6 +37,7 @@ CombinedRun run_combined(const model::AbstractModel& model, const checker::Check
   def.search = search;
   def.proof.time_limit_seconds = z3.time_limit;
   def.proof.seed_states = z3.seed_states;
+  def.proof.explicit_search.max_memory_bytes = search.max_memory_bytes;  // the proof's seeds and Z3 keep the limit too
   CombinedRun run;
   try {
     run.combined = checker::combined_check(model, def);

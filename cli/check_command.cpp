@@ -37,6 +37,7 @@
 #include "morphcheck/reports/check_report.hpp"
 #include "morphcheck/reports/liveness_report.hpp"
 #include "morphcheck/reports/trace_builder.hpp"
+#include "morphcheck/reports/trace_shape_file.hpp"
 #include "option_checks.hpp"
 #include "output_paths.hpp"
 #include "replay_option.hpp"
@@ -123,7 +124,9 @@ int run_check(const CheckOptions& o) {
     throw InputError(fmt::format("--property: {}", e.what()));
   }
   def.max_states = o.max_states;
-  def.max_memory_bytes = o.max_memory.empty() ? 0 : parse_size(o.max_memory, "--max-memory");
+  // With no --max-memory, most of the memory available now (run_watchdog.hpp),
+  // kept by every engine like a given limit, so that no run is killed.
+  def.max_memory_bytes = o.max_memory.empty() ? default_memory_limit() : parse_size(o.max_memory, "--max-memory");
   def.threads = o.threads;
   def.store = o.store == "plain"     ? checker::StoreKind::plain
               : o.store == "compact" ? checker::StoreKind::compact
@@ -134,10 +137,8 @@ int run_check(const CheckOptions& o) {
 
   // Ctrl-C stops the search like a limit (interrupt.hpp).
   const InterruptGuard interrupt;
-  // The limits of the whole run, for every engine (run_watchdog.hpp); with no
-  // --max-memory, most of the memory available now, so no run is killed.
-  const RunWatchdog watchdog(InterruptGuard::flag(), o.time_limit,
-                             def.max_memory_bytes != 0 ? def.max_memory_bytes : default_memory_limit());
+  // The limits of the whole run, for every engine (run_watchdog.hpp).
+  const RunWatchdog watchdog(InterruptGuard::flag(), o.time_limit, def.max_memory_bytes);
   def.stop = watchdog.flag();
   const bool any_k = !parse_free_robots(o.free_robots).has_value();
   if (!o.order_file.empty() && (strategies.size() != 1 || strategies.front() != model::Strategy::SingleEntry)) {
@@ -190,7 +191,7 @@ int run_check(const CheckOptions& o) {
     std::vector<model::Instance> instances;
     for (model::Strategy strategy : strategies) instances.push_back(make_instance(o, shape, strategy));
     def.time_limit_seconds = o.time_limit;
-    return run_any_k_check(shape.name, instances, def, {o.cap, o.max_k, o.json, o.print_trace, o.trace_file});
+    return run_any_k_check(shape, instances, def, {o.cap, o.max_k, o.json, o.print_trace, o.trace_file, &watchdog});
   }
   // One deadline for the whole run: --strategy both shares it.
   const auto run_start = std::chrono::steady_clock::now();
@@ -284,7 +285,8 @@ int run_check(const CheckOptions& o) {
     for (const auto& outcome : result.outcomes) {
       if (!outcome.trace) continue;
       const auto property = static_cast<properties::PropertyId>(outcome.property);
-      const reports::Trace trace = reports::build_trace(system, *outcome.trace, property, shape.name);
+      reports::Trace trace = reports::build_trace(system, *outcome.trace, property, shape.name);
+      reports::record_shape_file(trace, shape);
       if (!o.json) fmt::print("  {}: {}\n", properties::info(property).name, trace.violation);
       if (o.replay) {
         const std::string line = replays.back()->replay(trace, shape.name);
@@ -298,7 +300,8 @@ int run_check(const CheckOptions& o) {
     }
     for (const auto& outcome : live ? live->outcomes : std::vector<checker::LivenessOutcome>{}) {
       if (!outcome.trace) continue;
-      const reports::Trace trace = reports::build_liveness_trace(system, outcome, shape.name);
+      reports::Trace trace = reports::build_liveness_trace(system, outcome, shape.name);
+      reports::record_shape_file(trace, shape);
       if (!o.json) fmt::print("  {}: {}\n", outcome.property, trace.violation);
       if (o.replay) {
         const std::string line = replays.back()->replay(trace, shape.name);

@@ -3,28 +3,34 @@
 #include "reduction.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 
 namespace morphcheck::checker::detail {
 
-std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& system, const StateStore& store,
-                                                    const std::vector<ViolationSite>& sites, bool reduction) {
+namespace {
+
+/// The replay of levels 0..max_depth; `Level` holds a level number up to it
+/// (with the reduction: one a slot, the narrowest type that fits).
+template <class Level>
+std::vector<Counterexample> replay(const TransitionSystem& system, const StateStore& store,
+                                   const std::vector<ViolationSite>& sites, bool reduction, std::uint32_t max_depth) {
   const int w = system.words();
   const auto uw = static_cast<std::size_t>(w);
-  std::uint32_t max_depth = 0;
-  for (const auto& s : sites) max_depth = std::max(max_depth, s.depth);
 
   // Replay the search: levels[k] holds the states at BFS depth k, in the
   // order the search met them. With the partial-order reduction, each state
   // is expanded as the search expanded it: the proviso asks the states of
   // levels 0..k, as the search's store held them (reduction.hpp).
   // Without it one bit a slot is enough: the replay runs after the search,
-  // outside the memory budget, so it must stay small next to the store.
-  std::vector<std::uint32_t> level_of(reduction ? store.total_slots() : 0, detail::LevelVisited::kUnseen);
+  // outside the memory budget, so it must stay small next to the store
+  // (with it, four bytes a slot took por to 110% of --max-memory: issue 27).
+  using Visited = LevelVisited<Level>;
+  std::vector<Level> level_of(reduction ? store.total_slots() : 0, Visited::kUnseen);
   std::vector<bool> seen(reduction ? 0 : store.total_slots(), false);
-  auto is_seen = [&](std::size_t slot) { return reduction ? level_of[slot] != detail::LevelVisited::kUnseen : bool(seen[slot]); };
+  auto is_seen = [&](std::size_t slot) { return reduction ? level_of[slot] != Visited::kUnseen : bool(seen[slot]); };
   auto mark = [&](std::size_t slot, std::uint32_t level) {
-    if (reduction) level_of[slot] = level; else seen[slot] = true;
+    if (reduction) level_of[slot] = static_cast<Level>(level); else seen[slot] = true;
   };
   std::vector<std::vector<std::uint64_t>> levels(1);
   levels[0].resize(uw);
@@ -35,7 +41,7 @@ std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& syst
   auto expand = [&](const std::uint64_t* state, std::uint32_t level) {
     succ.clear();
     if (reduction) {
-      expander->expand_reduced(state, succ, ~PropertyMask{0}, detail::LevelVisited(store, level_of, level));
+      expander->expand_reduced(state, succ, ~PropertyMask{0}, Visited(store, level_of, level));
     } else {
       expander->expand(state, succ);
     }
@@ -89,6 +95,18 @@ std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& syst
     out.push_back(std::move(cx));
   }
   return out;
+}
+
+}  // namespace
+
+std::vector<Counterexample> rebuild_counterexamples(const TransitionSystem& system, const StateStore& store,
+                                                    const std::vector<ViolationSite>& sites, bool reduction) {
+  std::uint32_t max_depth = 0;
+  for (const auto& s : sites) max_depth = std::max(max_depth, s.depth);
+  // Levels 0..max_depth, and one value beyond them for "unseen".
+  if (max_depth < std::numeric_limits<std::uint8_t>::max()) return replay<std::uint8_t>(system, store, sites, reduction, max_depth);
+  if (max_depth < std::numeric_limits<std::uint16_t>::max()) return replay<std::uint16_t>(system, store, sites, reduction, max_depth);
+  return replay<std::uint32_t>(system, store, sites, reduction, max_depth);
 }
 
 }  // namespace morphcheck::checker::detail

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "graph_memory.hpp"
 
 namespace morphcheck::checker::detail {
 
@@ -14,6 +15,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+/// The slots of the table a hash table of `slots` grows to, at load 3/4,
+/// to hold `count` entries, in bytes; 0 when it need not grow.
+inline std::size_t table_growth_bytes(std::size_t count, std::size_t slots, std::size_t slot_bytes) {
+  if (count * 4 <= slots * 3) return 0;
+  while (count * 4 > slots * 3) slots *= 2;
+  return slots * slot_bytes;
+}
 
 /// Open addressing over dense ids: the states themselves live once, in
 /// ExploredGraph::states. A slot holds the state's first word, and id + 1
@@ -52,6 +60,8 @@ class IdTable {
   void reserve(std::size_t n) {
     while ((count_ + n) * 4 > slots_.size() * 3) grow();
   }
+  /// The bytes of the new slots reserve(n) allocates beside the old ones (0: none).
+  std::size_t growth_bytes(std::size_t n) const { return table_growth_bytes(count_ + n, slots_.size(), sizeof(Slot)); }
 
   /// The id of `state` (whose tag is `tag`), or the new id `next` after
   /// inserting it. Call reserve first.
@@ -136,6 +146,7 @@ class WordSet {
   void reserve(std::size_t n) {
     while ((count_ + n) * 4 > slots_.size() * 3) grow();
   }
+  std::size_t growth_bytes(std::size_t n) const { return table_growth_bytes(count_ + n, slots_.size(), sizeof(std::uint64_t)); }
   /// True when `word` was not in the set (and is now). Call reserve first.
   bool insert(std::uint64_t word, std::uint32_t tag) {
     if (word == 0) {  // 0 marks an empty slot: the zero state is kept aside
@@ -309,9 +320,29 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
   Batch* ready = &first_batch;  // expanded, waiting to be inserted
   Batch* next = &second_batch;  // the one being expanded
   std::optional<WordSet> word_set;  // replaces the table once no edge is kept (one-word states)
+  // The memory limit, kept ahead (graph_memory.hpp): what the process held
+  // when the exploration started, what the graph holds, `growth` about to
+  // be allocated, and what the complete graph will need after it.
+  const std::size_t baseline = def.max_memory_bytes != 0 ? resident_bytes() : 0;
+  auto over_memory_limit = [&](std::size_t growth) {
+    if (def.max_memory_bytes == 0) return false;
+    const std::size_t held = vector_bytes(g.states) + vector_bytes(g.parent) + vector_bytes(g.parent_label) + table.bytes() +
+                             (word_set ? word_set->bytes() : 0) + edge_bytes();
+    const std::size_t after = g.edges_dropped ? 0 : bytes_after_exploration(g.parent.size(), edges.size() + g.targets.size(),
+                                                                            full, sizeof(EdgeInfo));
+    return baseline + held + growth + after > def.max_memory_bytes;
+  };
   auto insert_batch = [&](Batch& b) {
     b.pending = false;
     const std::size_t n = b.succ.size();
+    const std::size_t growth = (word_set ? word_set->growth_bytes(n) : table.growth_bytes(n)) + growth_bytes(g.states, n * uw) +
+                               growth_bytes(g.parent, n) + growth_bytes(g.parent_label, n) +
+                               (g.edges_dropped ? 0 : full ? growth_bytes(edges, n) + growth_bytes(infos, n)
+                                                           : growth_bytes(g.targets, n) + growth_bytes(g.row, 1));
+    if (growth != 0 && over_memory_limit(growth)) {
+      stopped = "memory limit reached";
+      return false;
+    }
     if (!word_set) table.reserve(n);
     // Checked once a batch (it may stop up to n states early), not once a successor.
     if (g.parent.size() + n >= kNoVertex - 1 || edges.size() + g.targets.size() + n >= std::numeric_limits<std::uint32_t>::max() - 1) {
@@ -377,9 +408,7 @@ ExploredGraph explore_graph(const TransitionSystem& system, const CheckDef& def,
     if (v >= g.parent.size() && ready->pending && !insert_batch(*ready)) break;
     if (v >= g.parent.size()) break;  // every state expanded
     if ((v & 1023) == 0 && v > 0) {
-      const std::size_t used = vector_bytes(g.states) + table.bytes() + (word_set ? word_set->bytes() : 0) + edge_bytes() +
-                               g.parent.size() * 13;
-      if (def.max_memory_bytes && used > def.max_memory_bytes) { stopped = "memory limit reached"; break; }
+      if (over_memory_limit(0)) { stopped = "memory limit reached"; break; }
       if (def.time_limit_seconds > 0 &&
           std::chrono::duration<double>(Clock::now() - start).count() > def.time_limit_seconds) {
         stopped = "time limit reached";

@@ -27,6 +27,15 @@ inline std::size_t resident_bytes() {
   return static_cast<std::size_t>(resident) * static_cast<std::size_t>(::sysconf(_SC_PAGESIZE));
 }
 
+/// The bytes of the buffer a vector moves to when `more` elements do not
+/// fit its capacity (the old buffer is still there while it is copied), as
+/// libstdc++ grows it; 0 when they fit.
+template <class V>
+std::size_t growth_bytes(const V& v, std::size_t more) {
+  if (v.size() + more <= v.capacity()) return 0;
+  return std::max(v.capacity() * 2, v.size() + more) * sizeof(typename V::value_type);
+}
+
 class MemoryBudget {
  public:
   /// limit 0: nothing is refused, the accounting still gives the peak.

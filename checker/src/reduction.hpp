@@ -27,10 +27,13 @@ class StoreVisited final : public VisitedSet {
 
 /// The replay: a state is visited when the replay has placed it at a level
 /// up to `through` (states of the level being built are not yet visited).
+/// `Level` is as narrow as the deepest level replayed allows: one byte a
+/// slot where four would take half as much again as a compact store.
+template <class Level>
 class LevelVisited final : public VisitedSet {
  public:
-  static constexpr std::uint32_t kUnseen = std::numeric_limits<std::uint32_t>::max();
-  LevelVisited(const StateStore& store, const std::vector<std::uint32_t>& level_of, std::uint32_t through)
+  static constexpr Level kUnseen = std::numeric_limits<Level>::max();
+  LevelVisited(const StateStore& store, const std::vector<Level>& level_of, std::uint32_t through)
       : store_(store), level_of_(level_of), through_(through) {}
   bool contains(const std::uint64_t* state) const override {
     const std::int64_t slot = store_.find(state);
@@ -39,7 +42,7 @@ class LevelVisited final : public VisitedSet {
 
  private:
   const StateStore& store_;
-  const std::vector<std::uint32_t>& level_of_;
+  const std::vector<Level>& level_of_;
   std::uint32_t through_;
 };
 

@@ -9,10 +9,12 @@
 #include <chrono>
 #include <cstdlib>
 #include <mutex>
+#include <string>
 #include <thread>
 
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/symbolic.hpp"
+#include "memory_budget.hpp"
 #include "symbolic_counterexamples.hpp"
 #include "symbolic_encoding.hpp"
 
@@ -242,8 +244,37 @@ SpacerRun prove(SymbolicEncoding& enc, PropertyId p, double seconds, const Domai
 
 }  // namespace
 
+namespace {
+
+/// Z3's own allocations, bounded by what the memory limit leaves when the
+/// engine starts: Z3 knows no budget of ours, and a burst between two looks
+/// of the watchdog (cli/run_watchdog.hpp) could pass the limit. Past the
+/// bound Z3 fails the query ("max. memory exceeded"), which ends it as
+/// unknown. The bound is Z3's global parameter memory_max_size (MiB), read
+/// when a context is made: set before the encoding's, cleared after the run.
+class Z3MemoryBound {
+ public:
+  explicit Z3MemoryBound(std::size_t limit) : set_(limit != 0) {
+    if (!set_) return;
+    const std::size_t now = detail::resident_bytes();
+    const std::size_t mib = std::max<std::size_t>(1, (limit > now ? limit - now : 0) >> 20);
+    z3::set_param("memory_max_size", std::to_string(mib).c_str());
+  }
+  ~Z3MemoryBound() {
+    if (set_) z3::set_param("memory_max_size", "0");
+  }
+  Z3MemoryBound(const Z3MemoryBound&) = delete;
+  Z3MemoryBound& operator=(const Z3MemoryBound&) = delete;
+
+ private:
+  bool set_;
+};
+
+}  // namespace
+
 SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& def) {
   const auto start = std::chrono::steady_clock::now();
+  const Z3MemoryBound memory_bound(def.explicit_search.max_memory_bytes);
   SymbolicEncoding enc(m);
   // An interrupt stops Z3 from outside: a watcher interrupts the context,
   // and the query in progress returns unknown (incomplete).
@@ -314,7 +345,9 @@ SymbolicResult symbolic_check(const model::AbstractModel& m, const SymbolicDef& 
     PropertyMask undecided = 0;  // Spacer stopped
     PropertyMask to_spacer = 0;  // not proved by the invariant, induction or strengthening
     const auto seeding = std::chrono::steady_clock::now();
-    const SeedStates seeds = def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states, def.stop) : SeedStates{};
+    const SeedStates seeds = def.seed_states > 0 ? explicit_seeds(m, def.seed_k, def.seed_states, def.stop,
+                                                                  def.explicit_search.max_memory_bytes)
+                                                 : SeedStates{};
     zs.seed_seconds = since(seeding);
     zs.seed_k = def.seed_states > 0 ? def.seed_k : 0;
     const auto houdini = std::chrono::steady_clock::now();

@@ -15,6 +15,15 @@
 // gave seeds only from the first few dozen levels, and the strengthening
 // spent most of its queries dropping lemmas that deep states break.
 //
+// Seeds are also kept within the memory limit: the Z3 queries that follow
+// need what the seeds leave. The exploration takes at most half of what the
+// limit leaves when it starts, and every allocation it makes that can be
+// large (a visited-set growth, the next level, the seed table and its final
+// sort, a beam's thinning) is first checked against the process's resident
+// memory; when one does not fit, the exploration ends with the seeds so
+// far. Checked after the fact, the seeds' growths (50 to 100 MiB on organism
+// 2) took the Z3 engine to 112-183% of --max-memory (issue 27, item 5).
+//
 // How many seeds are enough was measured on organism 2 (hardened, multiple
 // entries; docs/performance.md): with 500,000 expanded states the
 // strengthening of beacon-discipline and no-deadlock spent its time
@@ -28,6 +37,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "memory_budget.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/checker/state_store.hpp"
 #include "morphcheck/model/abstract_model.hpp"
@@ -56,6 +66,14 @@ void SeedStates::add(const model::Decoded& d, int free_slots) {
   }
 }
 
+std::size_t SeedStates::bytes_to_add_and_finish() const {
+  const std::size_t growth = detail::growth_bytes(rows_, width_);
+  if (growth == 0) return 0;  // checked at the last growth, for this capacity
+  // finish() at the new capacity: the sort order (a row index per row) and the copy.
+  const std::size_t capacity = growth / sizeof(std::uint16_t);
+  return growth + capacity / std::max<std::size_t>(width_, 1) * sizeof(std::uint32_t) + capacity * sizeof(std::uint16_t);
+}
+
 void SeedStates::finish() {
   const std::size_t n = size();
   std::vector<std::uint32_t> order(n);
@@ -75,6 +93,27 @@ void SeedStates::finish() {
 
 namespace {
 
+/// The seeds' share of the memory limit: half of what it leaves when they
+/// start (0: no limit).
+class SeedMemory {
+ public:
+  explicit SeedMemory(std::size_t limit) {
+    const std::size_t now = detail::resident_bytes();
+    if (limit != 0) cap_ = now + (limit > now ? (limit - now) / 2 : 0);
+  }
+  /// Whether `bytes` more fit the share; once one does not, none does.
+  bool room(std::size_t bytes) {
+    if (cap_ == 0 || bytes == 0) return !spent_;
+    if (!spent_ && detail::resident_bytes() + bytes > cap_) spent_ = true;
+    return !spent_;
+  }
+  bool spent() const { return spent_; }
+
+ private:
+  std::size_t cap_ = 0;
+  bool spent_ = false;
+};
+
 struct Collect final : SuccessorVisitor {
   int words;
   std::vector<std::uint64_t>& out;
@@ -83,11 +122,13 @@ struct Collect final : SuccessorVisitor {
 };
 
 /// Keeps the `width` states of smallest hash: a choice that depends on the
-/// states only, so the seeds are the same on every run.
-void thin(std::vector<std::uint64_t>& level, int words, std::size_t width) {
+/// states only, so the seeds are the same on every run. False, and the
+/// level kept whole, when the memory it takes does not fit.
+bool thin(std::vector<std::uint64_t>& level, int words, std::size_t width, SeedMemory& memory) {
   const auto w = static_cast<std::size_t>(words);
   const std::size_t n = level.size() / w;
-  if (n <= width) return;
+  if (n <= width) return true;
+  if (!memory.room(n * sizeof(std::pair<std::uint64_t, std::size_t>) + width * w * sizeof(std::uint64_t))) return false;
   std::vector<std::pair<std::uint64_t, std::size_t>> order;
   order.reserve(n);
   for (std::size_t i = 0; i < n; ++i) order.emplace_back(StateStore::hash(&level[i * w], words), i);
@@ -98,24 +139,31 @@ void thin(std::vector<std::uint64_t>& level, int words, std::size_t width) {
   kept.reserve(width * w);
   for (const auto& [h, i] : order) kept.insert(kept.end(), &level[i * w], &level[i * w] + w);
   level = std::move(kept);
+  return true;
 }
 
 /// Breadth first from the initial state, expanding at most `budget` states;
 /// with `width` > 0 each level is thinned to that many. Returns whether the
-/// whole state space was expanded, or the stop was set (no retry then).
+/// whole state space was expanded, or the stop was set or the memory spent
+/// (no retry then).
 bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::size_t budget, std::size_t width,
-             SeedStates& into, const std::atomic<bool>* stop) {
+             SeedStates& into, const std::atomic<bool>* stop, SeedMemory& memory) {
   const int words = sys.words();
   const auto w = static_cast<std::size_t>(words);
   auto ex = sys.make_expander();
   StateStore seen(words, StoreKind::automatic, word_bits_of(sys));
-  auto insert = [&](const std::uint64_t* s) {
+  // False: the memory is spent, and the state was not inserted.
+  auto insert = [&](const std::uint64_t* s, bool& fresh) {
     const std::uint64_t h = seen.key_hash(s);
-    return seen.insert(StateStore::shard_of(h), h, s);
+    const int shard = StateStore::shard_of(h);
+    if (!memory.room(seen.growth_bytes(shard))) return false;
+    fresh = seen.insert(shard, h, s);
+    return true;
   };
   std::vector<std::uint64_t> level(w), next, successors;
   sys.initial_state(level.data());
-  insert(level.data());
+  bool fresh = false;
+  if (!insert(level.data(), fresh)) return true;
   model::Decoded d;
   while (!level.empty()) {
     next.clear();
@@ -125,16 +173,19 @@ bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::siz
       // either, but the stop need not be quicker than that.
       if ((budget & 4095) == 0 && stop != nullptr && stop->load(std::memory_order_relaxed)) return true;
       --budget;
+      if (!memory.room(into.bytes_to_add_and_finish())) return true;
       mk.decode(&level[i], d);
       into.add(d, mk.free_slots());
       successors.clear();
       Collect c(words, successors);
       ex->expand(&level[i], c);
+      if (!memory.room(detail::growth_bytes(next, successors.size()))) return true;
       for (std::size_t j = 0; j < successors.size(); j += w) {
-        if (insert(&successors[j])) next.insert(next.end(), &successors[j], &successors[j] + w);
+        if (!insert(&successors[j], fresh)) return true;
+        if (fresh) next.insert(next.end(), &successors[j], &successors[j] + w);
       }
     }
-    if (width > 0) thin(next, words, width);
+    if (width > 0 && !thin(next, words, width, memory)) return true;
     level.swap(next);
   }
   return true;
@@ -142,7 +193,8 @@ bool explore(const model::AbstractModel& mk, const ProtocolSystem& sys, std::siz
 
 }  // namespace
 
-SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states, const std::atomic<bool>* stop) {
+SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states, const std::atomic<bool>* stop,
+                          std::size_t max_memory_bytes) {
   if (max_k <= 0) return {};
   // At most max_k robots, and one more where robots die (a newcomer joins
   // before the dead one's slot is freed).
@@ -151,11 +203,12 @@ SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t 
   // The beam's width: enough levels for the deepest assemblies the suite
   // knows (organism 2 at K = 2 ends at depth 110) within the share.
   const std::size_t width = std::max<std::size_t>(64, share / 256);
-  for (int k = 1; k <= max_k && share > 0 && !(stop != nullptr && stop->load()); ++k) {
+  SeedMemory memory(max_memory_bytes);
+  for (int k = 1; k <= max_k && share > 0 && !(stop != nullptr && stop->load()) && !memory.spent(); ++k) {
     try {
       const model::AbstractModel mk(model::with_free_robots(m.instance(), k));  // exactly K: every state is a reachable one
       const ProtocolSystem sys(mk);
-      if (!explore(mk, sys, share, 0, out, stop)) explore(mk, sys, share, width, out, stop);
+      if (!explore(mk, sys, share, 0, out, stop, memory)) explore(mk, sys, share, width, out, stop, memory);
     } catch (const std::exception&) {
       // An instance this K cannot build, or a run the explicit model cannot
       // represent (ModelLimitation): the states collected so far are still reachable.

@@ -53,6 +53,10 @@ class SeedStates {
   void add(const model::Decoded& d, int free_slots);
   /// Sorts the seeds and removes duplicates; call once after the last add.
   void finish();
+  /// When one more row outgrows the table's buffer: the bytes of its next
+  /// buffer and of finish()'s sort order and copy of the rows at that
+  /// capacity; else 0 (what the last growth was checked for still holds).
+  std::size_t bytes_to_add_and_finish() const;
 
  private:
   std::size_t width_ = 0;
@@ -63,8 +67,10 @@ class SeedStates {
 /// Reachable states of the explicit model at K = 1 .. max_k, an equal share
 /// of `max_states` expanded states per K, whole or as a beam. `stop` (may be
 /// null), once set, ends the exploration with the states so far (all
-/// reachable, so still seeds).
+/// reachable, so still seeds). `max_memory_bytes` (0: none) is the run's
+/// memory limit: the exploration takes at most half of what is left of it
+/// (symbolic_seeds.cpp) and ends with the states so far when that is spent.
 SeedStates explicit_seeds(const model::AbstractModel& m, int max_k, std::size_t max_states,
-                          const std::atomic<bool>* stop = nullptr);
+                          const std::atomic<bool>* stop = nullptr, std::size_t max_memory_bytes = 0);
 
 }  // namespace morphcheck::checker

@@ -15,6 +15,8 @@ morphcheck_add_test(liveness_test
   SOURCES liveness_toy_test.cpp liveness_protocol_test.cpp liveness_random_test.cpp liveness_single_pass_test.cpp
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker liveness)
+# liveness_protocol_test.cpp reads the process's memory as the checker does (memory_budget.hpp).
+target_include_directories(liveness_test PRIVATE ${PROJECT_SOURCE_DIR}/checker/src)
 
 # The Z3 engine: drift guard and agreement with the explicit engine (docs/checker.md, "The Z3 engine").
 morphcheck_add_test(symbolic_test

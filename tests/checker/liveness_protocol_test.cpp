@@ -17,6 +17,7 @@
 #include "morphcheck/properties/property.hpp"
 #include "morphcheck/checker/protocol_system.hpp"
 #include "morphcheck/model/abstract_model.hpp"
+#include "memory_budget.hpp"
 #include "morphcheck/organisms/resolve.hpp"
 
 namespace morphcheck::checker {
@@ -477,6 +478,30 @@ TEST(LivenessProtocol, HardenedVariantFinishesUnderWeakFairnessInBothStrategies)
       EXPECT_EQ(r.outcome(kEventuallyAssembled).verdict, Verdict::Holds);
       EXPECT_EQ(r.outcome(kAlwaysAssemblable).verdict, Verdict::Holds);
     }
+  }
+}
+
+// The liveness graph keeps the memory limit ahead (issue 27, item 5;
+// checker/src/graph_memory.hpp): a limit the process has passed stops it at
+// once, and so does a limit that would hold the complete graph but not the
+// compressed rows built beside its edge lists, nor the analysis after them.
+// Either way the verdict is incomplete, naming the memory limit.
+TEST(LivenessProtocol, TheGraphStopsIncompleteBeforeItPassesTheMemoryLimit) {
+  Spec s;
+  s.shape = "organism1";
+  const LiveRun full = run(s);
+  ASSERT_TRUE(full.result.exhausted);
+  ASSERT_NE(full.outcome(kEventuallyAssembled).verdict, Verdict::Incomplete);
+  LivenessDef what;
+  what.fairness = s.fairness;
+  for (const std::size_t limit : {std::size_t{1}, detail::resident_bytes() + full.result.stats.graph_bytes}) {
+    CheckDef def;
+    def.max_memory_bytes = limit;
+    const LivenessResult r = check_liveness(*full.system, def, what);
+    EXPECT_FALSE(r.exhausted) << limit;
+    EXPECT_EQ(r.incomplete_reason, "memory limit reached") << limit;
+    ASSERT_FALSE(r.outcomes.empty());
+    for (const LivenessOutcome& o : r.outcomes) EXPECT_EQ(o.verdict, Verdict::Incomplete) << o.property;
   }
 }
 

@@ -74,5 +74,20 @@ TEST(SeedStates, AStopEndsTheSeedsAndHoudiniAtOnce) {
   EXPECT_EQ(stopped.queries, 0);
 }
 
+// The seeds keep the run's memory limit (issue 27, item 5): with a limit
+// the process has already passed, nothing may be allocated, so the
+// exploration ends before its first seed, and without one it collects them
+// all. (What a real limit gives depends on the process's memory, not on the
+// model: docs/reliability.md has the figures.)
+TEST(SeedStates, TheSeedsKeepTheMemoryLimit) {
+  model::Instance inst;
+  inst.target = organisms::resolve_shape("B0").tree;
+  inst.protocol = {model::Strategy::MultipleEntries, model::Variant::Paper, model::Mutation::None};
+  inst.free_robots = 1;
+  const model::AbstractModel m(std::move(inst));
+  EXPECT_GT(explicit_seeds(m, 2, 100000, nullptr, 0).size(), 10u);
+  EXPECT_EQ(explicit_seeds(m, 2, 100000, nullptr, 1).size(), 0u);
+}
+
 }  // namespace
 }  // namespace morphcheck::checker
