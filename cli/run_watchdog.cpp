@@ -18,6 +18,10 @@ enum class Fired : int { None, Interrupt, Time, Memory };
 /// reports: stopping them at nine tenths of the limit keeps the peak within it
 /// (measured: docs/reliability.md, "Measurements").
 constexpr std::uint64_t kStopAtTenths = 9;
+/// The run also stops when the machine has less than 1/32 of its memory
+/// available (looked at every 100 ms).
+constexpr std::uint64_t kLowMemoryFraction = 32;
+constexpr int kMachineLookEvery = 20;
 
 }  // namespace
 
@@ -37,16 +41,35 @@ std::uint64_t resident_bytes() {
   return n == 2 ? resident * static_cast<std::uint64_t>(::sysconf(_SC_PAGESIZE)) : 0;
 }
 
-std::uint64_t default_memory_limit() {
+namespace {
+
+/// A line of /proc/meminfo ("MemAvailable:", "MemTotal:") in bytes, 0 if unknown.
+std::uint64_t meminfo_bytes(const std::string& which) {
   std::ifstream in("/proc/meminfo");
   std::string key;
   std::uint64_t kib = 0;
   std::string unit;
   while (in >> key >> kib >> unit) {
-    // Nine tenths of what is available, beside what this process holds already.
-    if (key == "MemAvailable:") return resident_bytes() + kib * 1024 / 10 * 9;
+    if (key == which) return kib * 1024;
   }
   return 0;
+}
+
+/// The machine is nearly out of memory, whatever this run's limit: other
+/// processes may have taken what was available when the run started, and
+/// the kernel would kill the largest process, most likely this one.
+bool machine_nearly_out_of_memory() {
+  const std::uint64_t total = meminfo_bytes("MemTotal:");
+  const std::uint64_t available = meminfo_bytes("MemAvailable:");
+  return total != 0 && available < total / kLowMemoryFraction;
+}
+
+}  // namespace
+
+std::uint64_t default_memory_limit() {
+  // Nine tenths of what is available, beside what this process holds already.
+  const std::uint64_t available = meminfo_bytes("MemAvailable:");
+  return available == 0 ? 0 : resident_bytes() + available / 10 * 9;
 }
 
 RunWatchdog::RunWatchdog(const std::atomic<bool>* interrupt, double seconds, std::uint64_t max_rss_bytes)
@@ -54,13 +77,15 @@ RunWatchdog::RunWatchdog(const std::atomic<bool>* interrupt, double seconds, std
   State* s = state_.get();
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   s->thread = std::thread([s, interrupt, seconds, max_rss_bytes, deadline] {
-    while (!s->done.load()) {
+    for (int look = 0; !s->done.load(); ++look) {
       Fired why = Fired::None;
       if (interrupt != nullptr && interrupt->load()) {
         why = Fired::Interrupt;
       } else if (seconds > 0 && std::chrono::steady_clock::now() >= deadline) {
         why = Fired::Time;
       } else if (max_rss_bytes > 0 && resident_bytes() >= max_rss_bytes / 10 * kStopAtTenths) {
+        why = Fired::Memory;
+      } else if (look % kMachineLookEvery == 0 && machine_nearly_out_of_memory()) {
         why = Fired::Memory;
       }
       if (why != Fired::None) {

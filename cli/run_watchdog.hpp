@@ -37,7 +37,9 @@ class RunWatchdog {
 std::uint64_t resident_bytes();
 /// What a run may use when no --max-memory is given: most of what the
 /// machine has available now, so that the run stops `incomplete` rather
-/// than being killed (0 if unknown).
+/// than being killed (0 if unknown). Since other processes may take memory
+/// meanwhile, the watchdog also stops any run when the machine has less
+/// than 1/32 of its memory available.
 std::uint64_t default_memory_limit();
 
 }  // namespace morphcheck::cli
