@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "morphcheck/organisms/sequence.hpp"
+#include "morphcheck/organisms/text_escape.hpp"
 
 namespace morphcheck::organisms {
 
@@ -111,7 +112,8 @@ OrderSynthesis synthesize_order(const Tree& tree, const GridOptions& grid) {
 // --- order files ------------------------------------------------------------
 
 OrderFileError::OrderFileError(const std::string& file, std::size_t line, std::size_t column, const std::string& message)
-    : std::runtime_error(fmt::format("{}:{}:{}: error: {}", file, line, column, message)) {}
+    // Escaped: the message quotes the file, which may hold control bytes.
+    : std::runtime_error(escape_text(fmt::format("{}:{}:{}: error: {}", file, line, column, message))) {}
 
 std::string order_file_text(const Tree& tree, const AssemblyOrder& order) {
   std::string names;

@@ -80,6 +80,11 @@ TEST(AssemblyOrder, BadOrderFilesNameLineAndColumn) {
   expect_error("morphcheck-order 1\nshape BB0L00\n", "bad.order:2:1: error: missing 'order <robot> ...' line");
   expect_error("# comment\n\n  morphcheck-order 1 # c\nshape BB0L00\norder 0 1 2 3\norder 0\n",
                "bad.order:6:1: error: unexpected text after the order");
+  // Found by fuzz_order (issue 27): the message quotes the file, control bytes included; they are escaped.
+  expect_error("morphcheck-order 1\nshape LL\x15" "0R00\norder 0 1\n",
+               "bad.order:2:7: error: the order is for shape 'LL\\x150R00', not for the shape checked ('BB0L00')");
+  expect_error("morphcheck-order 1\nshape BB0L00\norder 0 \x1b[2J\n",
+               "bad.order:3:9: error: unknown robot '\\x1b[2J': the shape has robots 0 to 3 (or their names)");
 }
 
 }  // namespace
