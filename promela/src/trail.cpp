@@ -8,22 +8,20 @@
 #include <nlohmann/json.hpp>
 
 #include "footprint.hpp"
+#include "morphcheck/organisms/text_escape.hpp"
 #include "morphcheck/promela/export.hpp"
 #include "rules_trail.hpp"
 #include "trail_walk.hpp"
 
 namespace morphcheck::promela {
 
-ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::string& map_json, const std::string& spin_output,
-                           properties::PropertyMask properties) {
+namespace {
+
+ImportedTrail read_trail(const checker::ProtocolSystem& system, const nlohmann::json& map, const std::string& spin_output,
+                         properties::PropertyMask properties) {
   using detail::Values;
   const model::AbstractModel& m = system.model();
-  nlohmann::json map;
-  try {
-    map = nlohmann::json::parse(map_json);
-  } catch (const nlohmann::json::exception& e) {
-    throw ExportError(fmt::format("the map is not JSON: {}", e.what()));
-  }
+  if (!map.is_object()) throw ExportError("the map is not a morphcheck-promela-map: not a JSON object");
   if (map.value("format", "") == "morphcheck-promela-rules-map") return detail::import_rules_trail(system, map, spin_output, properties);
   if (map.value("format", "") != "morphcheck-promela-map" || !(map.contains("version") && map.at("version") == kMapFormatVersion)) {
     throw ExportError(fmt::format("not a morphcheck-promela-map version {} file", kMapFormatVersion));
@@ -54,6 +52,26 @@ ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::str
     }
     throw ExportError(fmt::format("line {}: the model has no step MC {} in this state", line_no, id));
   });
+}
+
+}  // namespace
+
+ImportedTrail import_trail(const checker::ProtocolSystem& system, const std::string& map_json, const std::string& spin_output,
+                           properties::PropertyMask properties) {
+  nlohmann::json map;
+  try {
+    map = nlohmann::json::parse(map_json);
+  } catch (const nlohmann::json::exception& e) {
+    throw ExportError(fmt::format("the map is not JSON: {}", organisms::escape_text(e.what())));
+  }
+  // A map of the wrong shape (an entry that is no object, a key that is no
+  // list of numbers) is bad input like any other, not a library exception
+  // (issue 27: `import-trail` exited 1, "failed: [json.exception.type_error.305]").
+  try {
+    return read_trail(system, map, spin_output, properties);
+  } catch (const nlohmann::json::exception& e) {
+    throw ExportError(fmt::format("the map is not a morphcheck-promela-map: {}", organisms::escape_text(e.what())));
+  }
 }
 
 }  // namespace morphcheck::promela

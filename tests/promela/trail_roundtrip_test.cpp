@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "check_fixture.hpp"
@@ -78,6 +79,32 @@ TEST(SpinTrail, AStepThatDoesNotFitIsRefused) {
     FAIL() << "a trail that is no run of the model was read back";
   } catch (const promela::ExportError& err) {
     EXPECT_NE(std::string(err.what()).find("line 2: step MC 0"), std::string::npos) << err.what();
+  }
+}
+
+// A map of the wrong shape is an ExportError naming the map, never a JSON
+// library exception (issue 27: `import-trail` exited 1 with "failed:
+// [json.exception.type_error.305]" for "entries": 5).
+TEST(SpinTrail, AMapOfTheWrongShapeIsAnExportError) {
+  RunSpec s;
+  s.shape = "B0";
+  const CheckRun run = run_check(s);
+  promela::ExportDef def;
+  const nlohmann::json good = nlohmann::json::parse(promela::export_promela(*run.system, def).map_json);
+  std::vector<nlohmann::json> bad(6, good);
+  bad[0]["entries"] = 5;
+  bad[1]["entries"] = nlohmann::json::array({5});
+  bad[2]["entries"][0]["key"] = "x";
+  bad[3]["format"] = 7;
+  bad[4] = nlohmann::json::array();
+  bad[5]["entries"] = nlohmann::json::object({{"0", 1}});
+  for (const nlohmann::json& map : bad) {
+    try {
+      promela::import_trail(*run.system, map.dump(), "MC 0\n", def.properties);
+      ADD_FAILURE() << "read: " << map.dump().substr(0, 200);
+    } catch (const promela::ExportError& e) {
+      EXPECT_NE(std::string(e.what()).find("map"), std::string::npos) << e.what();
+    }
   }
 }
 
