@@ -45,7 +45,7 @@ class MemoryBudget {
   /// The process is past the limit already (an estimate first, then, near
   /// the limit, the resident memory itself).
   bool exhausted() const {
-    return limit_ != 0 && baseline_ + used_.load() > limit_ && resident_bytes() > limit_;
+    return limit_ != 0 && baseline_ + used_.load() > ceiling() && resident_bytes() > ceiling();
   }
 
   /// Accounts `bytes` about to be allocated; false, and nothing accounted,
@@ -55,7 +55,7 @@ class MemoryBudget {
   /// resident memory read: that costs a read of /proc, and only near the
   /// limit.
   bool reserve(std::size_t bytes) {
-    if (limit_ != 0 && baseline_ + used_.load() + bytes > limit_ && resident_bytes() + bytes > limit_) return false;
+    if (limit_ != 0 && baseline_ + used_.load() + bytes > ceiling() && resident_bytes() + bytes > ceiling()) return false;
     note_peak(used_.fetch_add(bytes) + bytes);
     return true;
   }
@@ -85,6 +85,12 @@ class MemoryBudget {
     std::size_t p = peak_.load();
     while (value > p && !peak_.compare_exchange_weak(p, value)) {}
   }
+
+  /// What the accounting lets the process reach: the limit less a
+  /// twentieth, for what it cannot see coming (a buffer that outgrows what
+  /// was reserved for it is copied, old and new at once; the reports after
+  /// the stop). Without it organism 2 at K = 4 peaked at 107-110% of 256 MiB.
+  std::size_t ceiling() const { return limit_ - limit_ / 20; }
 
   std::size_t limit_;
   std::size_t baseline_;
