@@ -233,8 +233,10 @@ SweepReport sweep_from_json(const std::string& text, const std::string& where) {
   json doc;
   try {
     doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw SweepFormatError(fmt::format("{}: not JSON: {}", where, e.what()));
+  } catch (const json::exception& e) {
+    // Not only a parse error: a number no double holds (1e999) is out_of_range
+    // (found by fuzz_sweep_shard: it escaped as a library exception, exit 1).
+    throw SweepFormatError(organisms::escape_text(fmt::format("{}: not JSON: {}", where, e.what())));
   }
   std::string at;  // the JSON path being read, for the message
   try {
@@ -267,9 +269,9 @@ SweepReport sweep_from_json(const std::string& text, const std::string& where) {
     }
     return r;
   } catch (const json::exception& e) {
-    throw SweepFormatError(fmt::format("{}:{}: {}", where, at, e.what()));
+    throw SweepFormatError(organisms::escape_text(fmt::format("{}:{}: {}", where, at, e.what())));
   } catch (const SweepFormatError& e) {
-    throw SweepFormatError(fmt::format("{}:{}: {}", where, at, e.what()));
+    throw SweepFormatError(organisms::escape_text(fmt::format("{}:{}: {}", where, at, e.what())));
   }
 }
 

@@ -120,5 +120,27 @@ TEST(MergePartition, AnInputThatIsNoRegularFileIsRefusedUnread) {
   EXPECT_NE(r.err.find("cannot read sweep report '/dev/zero': not a regular file"), std::string::npos) << r.err;
 }
 
+// Found by fuzz_sweep_shard (issue 27): a number no double holds escaped
+// the reader as a JSON library exception ("failed: ...", exit 1). It is bad
+// input, exit 2; and a message quoting the file's control bytes escapes them.
+TEST(MergePartition, ANumberNoDoubleHoldsIsBadInput) {
+  std::string text = shards()[1].dump();
+  const std::size_t at = text.find("\"seconds\":");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 10, "5.7188e705,\"x\":");
+  const auto fa = scratch("huge-a.json");
+  const auto fb = scratch("huge-b.json");
+  write_text(fa, shards()[0].dump());
+  write_text(fb, text);
+  CommandResult r = run_morphcheck({"merge", fa.string(), fb.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("huge-b.json: not JSON: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("number overflow parsing '5.7188e705'"), std::string::npos) << r.err;
+  write_text(fb, "{\"format\": \"\x1b[2J\"");
+  r = run_morphcheck({"merge", fa.string(), fb.string()});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.find('\x1b'), std::string::npos) << r.err;
+}
+
 }  // namespace
 }  // namespace morphcheck::testing
