@@ -56,12 +56,17 @@ TEST(SeedStates, RefusesMoreRobotsThanItsWidth) {
 // A stop set before the seeds are explored, or before Houdini asks Z3,
 // ends them at once (the combined engine stops Z3 so when the search has
 // decided everything; Ctrl-C too): at most one stride of states, no query.
-TEST(SeedStates, AStopEndsTheSeedsAndHoudiniAtOnce) {
+/// The paper's protocol, multiple entries, one free robot, on `shape`.
+model::AbstractModel one_robot_model(const char* shape) {
   model::Instance inst;
-  inst.target = organisms::resolve_shape("organism2").tree;
+  inst.target = organisms::resolve_shape(shape).tree;
   inst.protocol = {model::Strategy::MultipleEntries, model::Variant::Paper, model::Mutation::None};
   inst.free_robots = 1;
-  const model::AbstractModel m(std::move(inst));
+  return model::AbstractModel(std::move(inst));
+}
+
+TEST(SeedStates, AStopEndsTheSeedsAndHoudiniAtOnce) {
+  const model::AbstractModel m = one_robot_model("organism2");
   const SeedStates all = explicit_seeds(m, 2, 100000);
   const std::atomic<bool> stop{true};
   const SeedStates few = explicit_seeds(m, 2, 100000, &stop);
@@ -80,11 +85,7 @@ TEST(SeedStates, AStopEndsTheSeedsAndHoudiniAtOnce) {
 // all. (What a real limit gives depends on the process's memory, not on the
 // model: docs/reliability.md has the figures.)
 TEST(SeedStates, TheSeedsKeepTheMemoryLimit) {
-  model::Instance inst;
-  inst.target = organisms::resolve_shape("B0").tree;
-  inst.protocol = {model::Strategy::MultipleEntries, model::Variant::Paper, model::Mutation::None};
-  inst.free_robots = 1;
-  const model::AbstractModel m(std::move(inst));
+  const model::AbstractModel m = one_robot_model("B0");
   EXPECT_GT(explicit_seeds(m, 2, 100000, nullptr, 0).size(), 10u);
   EXPECT_EQ(explicit_seeds(m, 2, 100000, nullptr, 1).size(), 0u);
 }

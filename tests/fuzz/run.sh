@@ -74,9 +74,12 @@ libs="$out/libchecker.a $out/libmodel.a -lz3 -lxxhash" build sweep_shard tests/f
 # The Promela readers: the export and the Z3 engine's rules (a rules map is
 # checked against them), on the model.
 flags+=(-Ipromela/include -Ipromela/src -Ichecker/src)
-{ wanted trail || wanted map; } && archive promela promela/src/*.cpp checker/src/symbolic_{encoding,rules}.cpp
-libs="$out/libpromela.a $out/libmodel.a -lz3 -lxxhash" build trail tests/fuzz/fuzz_trail.cpp
-libs="$out/libpromela.a $out/libmodel.a -lz3 -lxxhash" build map tests/fuzz/fuzz_map.cpp
+# (symbolic_check.cpp holds the symbolic view of a state, and brings the Z3 engine.)
+{ wanted trail || wanted map; } && archive promela promela/src/*.cpp \
+  checker/src/symbolic_{encoding,rules,check,counterexamples,invariant,seeds,strengthen}.cpp
+{ wanted trail || wanted map; } && archive checker checker/src/{bfs,liveness,liveness_metrics,sweep,symmetry}.cpp
+libs="$out/libpromela.a $out/libchecker.a $out/libmodel.a -lz3 -lxxhash" build trail tests/fuzz/fuzz_trail.cpp
+libs="$out/libpromela.a $out/libchecker.a $out/libmodel.a -lz3 -lxxhash" build map tests/fuzz/fuzz_map.cpp
 
 for name in $readers; do
   corpus=$out/corpus_$name
