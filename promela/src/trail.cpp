@@ -17,6 +17,19 @@ namespace morphcheck::promela {
 
 namespace {
 
+/// A map's list of whole numbers, read whole: get<std::int64_t> of a float
+/// such as 3.3e52 is undefined behaviour (found by fuzz_map, issue 27).
+detail::Values whole_numbers(const nlohmann::json& list, const char* what, std::size_t id) {
+  if (!list.is_array()) throw ExportError(fmt::format("step MC {}: its {} in the map is not a list of whole numbers", id, what));
+  detail::Values out;
+  for (const nlohmann::json& v : list) {
+    if (!v.is_number_integer()) throw ExportError(fmt::format("step MC {}: its {} in the map holds {}, not a whole number", id, what,
+                                                               organisms::escape_text(v.dump())));
+    out.push_back(v.get<std::int64_t>());
+  }
+  return out;
+}
+
 ImportedTrail read_trail(const checker::ProtocolSystem& system, const nlohmann::json& map, const std::string& spin_output,
                          properties::PropertyMask properties) {
   using detail::Values;
@@ -40,8 +53,8 @@ ImportedTrail read_trail(const checker::ProtocolSystem& system, const nlohmann::
       throw ExportError(fmt::format("step MC {}: its site {} is not one of the model's {} sites", id, site.dump(), m.sites().size()));
     }
     const int s = static_cast<int>(site.get<std::uint64_t>());
-    const Values key = entry.at("key").get<Values>();
-    const Values effect = entry.at("effect").get<Values>();
+    const Values key = whole_numbers(entry.at("key"), "key", id);
+    const Values effect = whole_numbers(entry.at("effect"), "effect", id);
     if (fp.key(d, s) != key) {
       throw ExportError(fmt::format("line {}: step MC {} does not apply here: the state's footprint at site {} is not its own",
                                     line_no, id, s));

@@ -91,13 +91,14 @@ TEST(SpinTrail, AMapOfTheWrongShapeIsAnExportError) {
   const CheckRun run = run_check(s);
   promela::ExportDef def;
   const nlohmann::json good = nlohmann::json::parse(promela::export_promela(*run.system, def).map_json);
-  std::vector<nlohmann::json> bad(6, good);
+  std::vector<nlohmann::json> bad(7, good);
   bad[0]["entries"] = 5;
   bad[1]["entries"] = nlohmann::json::array({5});
   bad[2]["entries"][0]["key"] = "x";
   bad[3]["format"] = 7;
   bad[4] = nlohmann::json::array();
   bad[5]["entries"] = nlohmann::json::object({{"0", 1}});
+  bad[6]["entries"][0]["key"][0] = 3.33333e+52;  // found by fuzz_map: converting it to an integer was undefined behaviour
   for (const nlohmann::json& map : bad) {
     try {
       promela::import_trail(*run.system, map.dump(), "MC 0\n", def.properties);
