@@ -24,6 +24,8 @@ morphcheck_add_test(liveness_test
   LIBS morphcheck::checker morphcheck::organisms morphcheck::properties
   LABELS checker liveness
   SLOW LivenessProtocol.HardenedVariantFinishesUnderItsFairness)
+# liveness_protocol_test.cpp reads the process's memory as the checker does (memory_budget.hpp).
+target_include_directories(liveness_test PRIVATE ${PROJECT_SOURCE_DIR}/checker/src)
 
 # The Z3 engine: drift guard and agreement with the explicit engine (docs/z3-engine.md).
 morphcheck_add_test(symbolic_test
