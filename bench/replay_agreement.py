@@ -80,7 +80,7 @@ def cause(o):
 
 def short_rule(o):
     rule = o.get("world_rule", o.get("error", "?"))
-    return rule.split(" (")[0] if not rule.startswith("none of model.md") else "model: " + rule.split(": ", 1)[-1][:70]
+    return rule.split(" (")[0] if not rule.startswith("none of the world's rules") else "model: " + rule.split(": ", 1)[-1][:70]
 
 
 def table_of(items, table, physical, label):

@@ -60,7 +60,7 @@ for path in sorted(glob.glob(sys.argv[1] + "/k*.json")):
         elif v == "not reproduced":
             r["miss"] += 1
             rule = o.get("world_rule", "?")
-            if rule.startswith("none of model.md"):
+            if rule.startswith("none of the world's rules"):
                 # The model's own choice: the words after the colon say which.
                 rule = "model: " + rule.split(": ", 1)[-1].split(";")[0][:70]
             else:

@@ -353,7 +353,7 @@ void register_check_command(CLI::App& app) {
                   "With --free-robots any: a violation of the capped model is checked again at K = C..N (default C + 1)")
       ->check(CLI::Range(1, model::kMaxFreeRobots));
   cmd->add_option("--faults", opts->faults,
-                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death")->capture_default_str()
+                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death, jostle")->capture_default_str()
       ->check(comma_list());
   cmd->add_option("--property", opts->properties,
                   "Comma-separated: all, no-double-docking, no-overlap, lock-on-sender, shape-correct, beacon-discipline, "

@@ -202,7 +202,7 @@ void register_export_command(CLI::App& app) {
   cmd->add_option("--variant", opts->instance.variant, "Protocol variant: paper or hardened")->capture_default_str();
   cmd->add_option("--free-robots,-k", opts->instance.free_robots, "K, free robots roaming at once (1-8)")->capture_default_str();
   cmd->add_option("--faults", opts->instance.faults,
-                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death")
+                  "Comma-separated: none, ir-loss, ir-loss:KIND, bus-loss, stall, dock-fail, crosstalk, death, jostle")
       ->capture_default_str()->check(comma_list());
   cmd->add_option("--property", opts->properties,
                   "Comma-separated: all, no-double-docking, no-overlap, lock-on-sender, shape-correct, beacon-discipline, "

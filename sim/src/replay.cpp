@@ -391,7 +391,7 @@ class Replayer {
     return false;
   }
 
-  // Crosstalk (model.md §3): a message meant for one face of a recruiter
+  // Crosstalk (the world, docs/model-semantics.md): a message meant for one face of a recruiter
   // heard on a neighbouring face too. When the receiver's next step in the
   // trace is that message's receipt on a face whose channel did not hear it,
   // the channel adds that face.

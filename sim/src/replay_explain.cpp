@@ -1,5 +1,5 @@
 // Why a concrete run left its trace: what the bodies were doing where the
-// trace needed an event, and which world rule of model.md §3 (or the
+// trace needed an event, and which world rule (docs/model-semantics.md, "The world"; or the
 // open-site rule of §1) that points at. The rules are the abstraction's
 // claims about physics; a divergence that fits one confirms the rule (the
 // permissive world's counterexample is ruled out by it), one that fits none
@@ -187,7 +187,7 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
             rule::kGiveUp};
   }
   if (observed == "heard-expelling") {
-    return {fmt::format("{}: a competitor's MSG-Expelling reached it", did), "none of model.md §3 (the protocol's expelling)"};
+    return {fmt::format("{}: a competitor's MSG-Expelling reached it", did), "none of the world's rules (the protocol's expelling)"};
   }
   return {did, "none identified"};
 }

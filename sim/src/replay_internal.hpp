@@ -57,7 +57,7 @@ class SceneGeometry {
 Pose free_robot_start(const SceneGeometry& g, organisms::NodeId recruiter, organisms::Side side, int k,
                       const std::vector<Pose>& placed, const ReplayPlacement& placement);
 
-/// Watches one property of model.md §4 on the concrete run, from bodies,
+/// Watches one property (docs/model-semantics.md, "Properties") on the concrete run, from bodies,
 /// welds, latches, beacons and the messages heard: never from the trace.
 /// The liveness properties (no-deadlock, the lassos, always-assemblable)
 /// are the engine's: they need the protocol's progress and the trace's cycle.
@@ -111,45 +111,45 @@ Explanation explain(const World& world, const SceneGeometry& g, const ReplayScen
                     const std::vector<RobotView>& robots, const ReplayStep& step, const ReplayInput& expected,
                     BodyId robot, const std::string& observed);
 
-/// The rules of model.md §3 (and the open-site rule of §1), in the words reports use.
+/// The world's rules (docs/model-semantics.md, "The world"; and the open-site rule, docs/shapes.md), in the words reports use.
 namespace rule {
 inline constexpr const char* kOcclusion =
-    "occlusion (model.md §3): while a robot holds the docking position c(s), no other robot sees the beacon of s "
+    "occlusion (the world, docs/model-semantics.md): while a robot holds the docking position c(s), no other robot sees the beacon of s "
     "or can become aligned at s";
 inline constexpr const char* kBlocking =
-    "blocking (model.md §3): a free robot standing in c(s') or a(s') of another site blocks s'";
+    "blocking (the world, docs/model-semantics.md): a free robot standing in c(s') or a(s') of another site blocks s'";
 inline constexpr const char* kOneBody =
-    "one body per cell (model.md §3): only one body can hold the docking position c(s)";
+    "one body per cell (the world, docs/model-semantics.md): only one body can hold the docking position c(s)";
 inline constexpr const char* kStalledKeepsCell =
-    "a stalled robot keeps its cell (model.md §3) until it has recovered";
+    "a stalled robot keeps its cell (the world, docs/model-semantics.md) until it has recovered";
 inline constexpr const char* kPushing =
-    "pushing (model.md §3): a lock into a cell where a free robot stands pushes it out (it stalls)";
+    "pushing (the world, docs/model-semantics.md): a lock into a cell where a free robot stands pushes it out (it stalls)";
 inline constexpr const char* kOpenSite =
-    "the open-site rule (model.md §1): a site whose approach cell is taken stays closed";
+    "the open-site rule (docs/shapes.md): a site whose approach cell is taken stays closed";
 inline constexpr const char* kJostling =
-    "jostling (the model's option, not a rule of model.md §3): a competitor at one face stalls the robot there; in "
+    "jostling (the model's option, not a rule of the world): a competitor at one face stalls the robot there; in "
     "Box2D a robot in Docking stands flush against the face and only a body that pushes it stalls it";
 inline constexpr const char* kTimerRace =
-    "none of model.md §3: the model lets a lock close at any time before the recruiter's T_i (15 s) runs out; in "
+    "none of the world's rules: the model lets a lock close at any time before the recruiter's T_i (15 s) runs out; in "
     "Box2D a newcomer squaring up and creeping in takes about 12 s from the beacon to the docking position, and the "
     "lock 2 s more, so T_i can run out first (the timing is the simulation's calibration, not a world rule)";
 inline constexpr const char* kGiveUp =
-    "none of model.md §3: the model's Docking has no give-up; our controller gives a docking whose lock has not "
+    "none of the world's rules: the model's Docking has no give-up; our controller gives a docking whose lock has not "
     "started up after 10 s (as `simulate` runs it; the replay tries the trace again with it off, a named setting)";
 inline constexpr const char* kInFlight =
-    "none of model.md §3: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
+    "none of the world's rules: the abstract channel keeps a one-shot message in flight for as long as a run needs; IR "
     "delivers it within one control period (0.1 s)";
 inline constexpr const char* kBusInFlight =
-    "none of model.md §3: the abstract bus keeps the organism information in flight for as long as a run needs; the "
+    "none of the world's rules: the abstract bus keeps the organism information in flight for as long as a run needs; the "
     "bus delivers it at the next control period";
 inline constexpr const char* kStallInDocking =
-    "none of model.md §3: the model lets a robot stall at any time; in Box2D a robot pressed flush in Docking has its "
+    "none of the world's rules: the model lets a robot stall at any time; in Box2D a robot pressed flush in Docking has its "
     "wheels held still, so its stall detector (3 s of stuck wheels) does not fire before the lock (2 s) closes";
 inline constexpr const char* kRecruitmentGone =
-    "none of model.md §3: the model offers a robot in LocateBeacon `recruitment-gone` (table 2, #2: \"collision, or no "
+    "none of the world's rules: the model offers a robot in LocateBeacon `recruitment-gone` (table 2, #2: \"collision, or no "
     "docking message received\") at any time; physics needs the recruitment to stop, or a collision";
 inline constexpr const char* kLockOnBody =
-    "none of model.md §3: the model lets a lock close on an empty docking position (a one-shot message in "
+    "none of the world's rules: the model lets a lock close on an empty docking position (a one-shot message in "
     "flight); physics closes a lock only on a body within the docking tolerance";
 }  // namespace rule
 

@@ -1,4 +1,4 @@
-// The property monitors of the replay (model.md §4 on the concrete run).
+// The property monitors of the replay (docs/model-semantics.md, "Properties", on the concrete run).
 // Each looks at bodies, welds, latches, beacons and the messages heard,
 // never at the trace: a replay reproduces a safety violation only when the
 // physical state shows it. Deadlock and livelock are the engine's (they

@@ -1,5 +1,5 @@
 // Where the replay's bodies stand: the organism's grid laid into the arena
-// (docs/model.md §1: the seed at (0, 0) facing north, the socket north of
+// (docs/shapes.md, "The grid and the open-site rule": the seed at (0, 0) facing north, the socket north of
 // it), and the free robots' starting places in front of the sites they go for.
 #include <algorithm>
 #include <cmath>

@@ -6,7 +6,7 @@
 // robots, drops the messages the trace loses, holds free robots back until
 // the steps the trace puts before theirs have happened, watches the
 // property, and says either when the property failed or at which step the
-// physics went another way, and which world rule of model.md §3 that
+// physics went another way, and which world rule (docs/model-semantics.md) that
 // divergence points at.
 #include <cstdint>
 #include <optional>
@@ -162,7 +162,7 @@ struct ReplayResult {
   std::optional<double> diverged_at_s; // simulated time at which that was seen
   std::string expected;                // what the trace does there
   std::string physics;                 // what the physics did instead
-  std::string world_rule;              // the rule of model.md §3 (or §1) the divergence points at
+  std::string world_rule;              // the world's rule (docs/model-semantics.md; or the open-site rule) the divergence points at
   // error
   std::string error;
 
