@@ -18,10 +18,11 @@ namespace {
 
 using nlohmann::json;
 
-/// A trace `check` writes (B0 with lossy IR: a deadlock, two messages lost).
+/// A trace `check` writes (B0 with lossy IR and no give-up: a deadlock, two messages lost).
 std::filesystem::path loss_trace() {
   const auto file = scratch("svg_base.json");
-  const CommandResult r = run_morphcheck({"check", "B0", "--faults", "ir-loss", "-q", "--trace", file.string()});
+  const CommandResult r =
+      run_morphcheck({"check", "B0", "--faults", "ir-loss", "--docking-give-up", "off", "-q", "--trace", file.string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   return file;
 }

@@ -89,7 +89,7 @@ TEST(TraceChartBrowser, ChromiumDrawsTheChartOfA44StepTrace) {
 }
 
 TEST(TraceChartBrowser, TheViolationIsDrawnInRed) {
-  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss"});
+  const CheckRun run = run_check({.shape = "B0", .faults = "ir-loss", .docking_give_up = model::DockingGiveUp::Off});
   const auto& o = run.outcome(properties::PropertyId::NoDeadlock);
   ASSERT_EQ(o.verdict, checker::Verdict::Violated);
   const reports::Trace t = reports::build_trace(*run.system, *o.trace, properties::PropertyId::NoDeadlock, "B0");

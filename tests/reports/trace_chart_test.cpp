@@ -140,8 +140,10 @@ TEST(TraceChart, AFreeRobotThatDocksKeepsItsLifeline) {
 
 TEST(TraceChart, ALossTraceOfTheCheckerCrossesEveryLostMessage) {
   // organism2, lossy IR, one robot: a deadlock after messages lost.
+  // Without the stuck-docking give-up (a lost MSG-DockingReady deadlocks only then).
   const CheckRun run = run_check({.shape = "organism2", .faults = "ir-loss",
-                                  .properties = checker::PropertyMask{1} << static_cast<int>(properties::PropertyId::NoDeadlock)});
+                                  .properties = checker::PropertyMask{1} << static_cast<int>(properties::PropertyId::NoDeadlock),
+                                  .docking_give_up = model::DockingGiveUp::Off});
   const auto& o = run.outcome(properties::PropertyId::NoDeadlock);
   ASSERT_EQ(o.verdict, checker::Verdict::Violated);
   const reports::Trace t = reports::build_trace(*run.system, *o.trace, properties::PropertyId::NoDeadlock, "organism2");
