@@ -26,8 +26,9 @@ std::filesystem::path traced(const std::filesystem::path& dir, const std::string
   std::filesystem::create_directories(dir);
   write_text(dir / "my.shape", shape_text);
   const auto trace = dir / "t.json";
-  const CommandResult r = run_morphcheck({"check", (dir / "my.shape").string(), "--faults", "ir-loss:docking-ready", "-q",
-                                          "--property", "no-deadlock", "--trace", trace.string()});
+  const CommandResult r = run_morphcheck({"check", (dir / "my.shape").string(), "--faults", "ir-loss:docking-ready",
+                                          "--docking-give-up", "off", "-q", "--property", "no-deadlock", "--trace",
+                                          trace.string()});
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   return trace;
 }

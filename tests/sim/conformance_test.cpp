@@ -112,19 +112,17 @@ TEST(Conformance, AnAligningRobotsSiteIsTheApproachLineItStandsOn) {
 }
 
 // Organism 1, single entry, dock-fail, seed 1: body 6's lock fails, it gives
-// up after 10 s in Docking (a step the model lacks without `stall`),
-// recovers, aligns again at the same face and docks. The give-up is the one
-// missing step of that episode: the round trip back to "Docking at robot 1's
-// back face" is not explained by a model path that leaves the robot there,
-// and the new MSG-DockingReady it sent is in flight when the lock closes.
-TEST(Conformance, ARoundTripTheModelDidNotTakeIsAMissingStep) {
+// up after 10 s in Docking, recovers, aligns again at the same face and
+// docks. With the model's give-up (after-delivery, the default) the failed
+// lock has used up its MSG-DockingReady, so the give-up is the model's step
+// `give-up`, not a missing one (it was, before the give-up was a rule).
+TEST(Conformance, AGiveUpAfterAFailedLockIsTheModelsStep) {
   model::FaultSet faults;
   faults.dock_fail = true;
   const ConformanceReport r = arena_run("organism1", model::Strategy::SingleEntry, 1, faults);
-  ASSERT_FALSE(r.missing.empty());
-  EXPECT_EQ(r.missing.front().changes,
-            "body 6: Docking at robot 1's back face -> Recover (the stuck-docking give-up: no lock for 10 s)");
-  EXPECT_NEAR(r.missing.front().time_s, 120.1, 1e-6);
+  for (const MissingStep& m : r.missing) {
+    EXPECT_EQ(m.changes.find("stuck-docking give-up"), std::string::npos) << missing_text(r);
+  }
   for (const MissingStep& m : r.missing) {
     EXPECT_EQ(m.changes.find("-> organism"), std::string::npos) << missing_text(r);
   }
