@@ -271,7 +271,7 @@ void AbstractModel::free_robot_steps(StepContext& c) const {
         }
         // The controller's stuck-docking give-up: the core's Stalled, as the
         // controller feeds it, under its own rule name (not a fault).
-        if (c.may_give_up_docking(s, st)) {
+        if (c.may_give_up_docking(st)) {
           robot_step(slot, f, NewcomerEvent::Stalled, StepKind::GiveUp, s, carried(f, s));
         }
         if (repeats.docking_ready) ignored_crosstalk(slot, s, Message::DockingReady);

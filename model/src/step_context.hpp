@@ -218,7 +218,7 @@ struct StepContext {
   bool may_stall_docking(int s) const { return faults.stall || (faults.jostle && close[s] >= 2); }
   /// A robot in Docking at s, no latch closed on it, may give up docking
   /// (the controller's timer, docking_give_up.hpp).
-  bool may_give_up_docking(int s, const SiteState& st) const {
+  bool may_give_up_docking(const SiteState& st) const {
     return model::may_give_up_docking(def, faults, m.instance().docking_give_up, st);
   }
   /// The recruiting neighbour faces a crosstalk copy of a message to s can reach.

@@ -154,8 +154,8 @@ void ConformanceMonitor::Impl::check(const Observation& o) {
   }
   if (!r.matched.empty()) {
     report.explained += 1 + static_cast<std::uint64_t>(skipped);
-    // A stall in Docking that was the controller's stuck-docking give-up is named so: physics
-    // took the give-up, which the model has (without its own rule) only as a stall.
+    // Under `stall` the model may explain the controller's stuck-docking give-up by a stall as
+    // well as by its give-up rule; a stall that was the give-up is named so, to tell the two apart.
     int give_ups = gave_up_since_explained(o);
     for (const auto& [label, actor] : r.witness) {
       std::string rule = conformance_rule_name(label, actor);

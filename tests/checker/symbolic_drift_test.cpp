@@ -143,16 +143,22 @@ INSTANTIATE_TEST_SUITE_P(
                       Config{"BB00", kM, kP, kW, "ir-loss", 2, true, model::Mutation::None, kAnyTime},
                       Config{"BB00", kS, kP, kX, "ir-loss,dock-fail", 2, true, model::Mutation::None, kOff}));
 
+/// Random walks of the explicit model of `explored` that the encoding of
+/// `encoded`, a different instance, does not follow: a guard test's measure.
+int drift_between(const Config& encoded, const Config& explored) {
+  const model::AbstractModel e(instance(encoded));
+  const model::AbstractModel x(instance(explored));
+  const SymbolicModel z(e);
+  return mismatches(x, z, 6, 30, 20261213);
+}
+
 TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheGiveUp) {
   // The encoding of B0 with the give-up off, against the explicit model
   // with it: a robot whose MSG-DockingReady was lost gives up in one only.
   Config with{"B0", kM, kP, kX, "ir-loss:docking-ready", 1};
   Config without = with;
   without.give_up = kOff;
-  const model::AbstractModel encoded(instance(without));
-  const model::AbstractModel explored(instance(with));
-  const SymbolicModel z(encoded);
-  EXPECT_GT(mismatches(explored, z, 6, 30, 20261213), 0);
+  EXPECT_GT(drift_between(without, with), 0);
 }
 
 TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheKnockOut) {
@@ -161,10 +167,7 @@ TEST(SymbolicDriftGuard, CatchesAnEncodingWithoutTheKnockOut) {
   Config with{"B0", kM, kP, kX, "jostle", 2};
   Config without = with;
   without.faults = "none";
-  const model::AbstractModel encoded(instance(with));
-  const model::AbstractModel explored(instance(without));
-  const SymbolicModel z(encoded);
-  EXPECT_GT(mismatches(explored, z, 6, 30, 20261213), 0);
+  EXPECT_GT(drift_between(with, without), 0);
 }
 
 TEST(SymbolicDriftGuard, CatchesAnEncodingOfAnotherInstance) {
@@ -173,10 +176,7 @@ TEST(SymbolicDriftGuard, CatchesAnEncodingOfAnotherInstance) {
   Config with{"B0", kM, kP, kX, "none", 2, true};
   Config without = with;
   without.jostling = false;
-  const model::AbstractModel encoded(instance(with));
-  const model::AbstractModel explored(instance(without));
-  const SymbolicModel z(encoded);
-  EXPECT_GT(mismatches(explored, z, 6, 30, 20261213), 0);
+  EXPECT_GT(drift_between(with, without), 0);
 }
 
 TEST(SymbolicDriftGuard, RefusesSingleEntryPaperBusLoss) {
