@@ -4,8 +4,9 @@
 // for state) and in the exclusive world with bodies (the default). Reported as
 // counters: distinct states per second, transitions per second, bytes per
 // stored state. Every instance has the fault `jostle` (the knock-out of a
-// robot in Docking), so that they stay the instances docs/performance.md
-// measured before it left the default. The second argument is the visited set (state_store.hpp):
+// robot in Docking) and the paper's FSM without the controller's give-up
+// (`--docking-give-up off`), so that they stay the instances
+// docs/performance.md measured before each left the default. The second argument is the visited set (state_store.hpp):
 // store:0 is the default layout (automatic), store:2 the plain table of whole
 // states, so the compact set's price in time is measured, not guessed.
 // Run a release build:
@@ -31,6 +32,7 @@ void explore(benchmark::State& state, model::Strategy strategy, const char* shap
   inst.protocol.strategy = strategy;
   inst.free_robots = k;
   inst.faults = model::parse_faults(faults);
+  inst.docking_give_up = model::DockingGiveUp::Off;
   const model::AbstractModel model(inst);
   const checker::ProtocolSystem system(model);
   checker::CheckDef def;

@@ -43,22 +43,22 @@ NICE="nice -n 10"
 # name | shape and options (as for check and export) | pan's -w
 if [ "${SPIN_INSTANCES:-}" = bench ]; then
   INSTANCES=(
-    "organism 2, single, K = 3, IR loss, permissive|organism2 --strategy single -k 3 --faults ir-loss,jostle --world permissive|22"
-    "organism 2, multiple, K = 3, IR loss, permissive|organism2 --strategy multiple -k 3 --faults ir-loss,jostle --world permissive|26"
+    "organism 2, single, K = 3, IR loss, permissive|organism2 --strategy single -k 3 --faults ir-loss,jostle --docking-give-up off --world permissive|22"
+    "organism 2, multiple, K = 3, IR loss, permissive|organism2 --strategy multiple -k 3 --faults ir-loss,jostle --docking-give-up off --world permissive|26"
     "organism 2, multiple, K = 2, permissive|organism2 --strategy multiple -k 2 --world permissive --faults jostle|22"
-    "organism 2, single, K = 3, IR loss|organism2 --strategy single -k 3 --faults ir-loss,jostle|22"
+    "organism 2, single, K = 3, IR loss|organism2 --strategy single -k 3 --faults ir-loss,jostle --docking-give-up off|22"
     "organism 2, multiple, K = 2|organism2 --strategy multiple -k 2 --faults jostle|24"
   )
 elif [ "$FROM" = rules ]; then
   INSTANCES=(
-    "organism 1, single, K = 2, IR loss|organism1 --strategy single -k 2 --faults ir-loss,jostle|22"
-    "organism 1, multiple, K = 2, IR loss|organism1 --strategy multiple -k 2 --faults ir-loss,jostle|22"
-    "organism 1, single, K = 3, IR loss|organism1 --strategy single -k 3 --faults ir-loss,jostle|22"
-    "organism 1, multiple, K = 3, IR loss|organism1 --strategy multiple -k 3 --faults ir-loss,jostle|24"
-    "organism 2, single, K = 2, IR loss|organism2 --strategy single -k 2 --faults ir-loss,jostle|22"
-    "organism 2, multiple, K = 2, IR loss|organism2 --strategy multiple -k 2 --faults ir-loss,jostle|24"
-    "organism 2, single, K = 3, IR loss|organism2 --strategy single -k 3 --faults ir-loss,jostle|22"
-    "organism 2, multiple, K = 3, IR loss|organism2 --strategy multiple -k 3 --faults ir-loss,jostle|26"
+    "organism 1, single, K = 2, IR loss|organism1 --strategy single -k 2 --faults ir-loss,jostle --docking-give-up off|22"
+    "organism 1, multiple, K = 2, IR loss|organism1 --strategy multiple -k 2 --faults ir-loss,jostle --docking-give-up off|22"
+    "organism 1, single, K = 3, IR loss|organism1 --strategy single -k 3 --faults ir-loss,jostle --docking-give-up off|22"
+    "organism 1, multiple, K = 3, IR loss|organism1 --strategy multiple -k 3 --faults ir-loss,jostle --docking-give-up off|24"
+    "organism 2, single, K = 2, IR loss|organism2 --strategy single -k 2 --faults ir-loss,jostle --docking-give-up off|22"
+    "organism 2, multiple, K = 2, IR loss|organism2 --strategy multiple -k 2 --faults ir-loss,jostle --docking-give-up off|24"
+    "organism 2, single, K = 3, IR loss|organism2 --strategy single -k 3 --faults ir-loss,jostle --docking-give-up off|22"
+    "organism 2, multiple, K = 3, IR loss|organism2 --strategy multiple -k 3 --faults ir-loss,jostle --docking-give-up off|26"
   )
 else
   INSTANCES=(
